@@ -1,0 +1,44 @@
+#pragma once
+
+#include "jointid.h"
+
+#include <QHash>
+
+#include <array>
+#include <vector>
+
+namespace marionette {
+
+/// One MS3D animation key: time in seconds, value = Euler radians (rotation) or a translation,
+/// both relative to the joint's rest transform.
+struct AnimationKey
+{
+    float time = 0.0f;
+    std::array<float, 3> value{};
+    friend bool operator==(const AnimationKey &, const AnimationKey &) = default;
+};
+
+/// The keys of one joint; rotation and translation channels are independent.
+struct JointKeys
+{
+    std::vector<AnimationKey> rotation;
+    std::vector<AnimationKey> translation;
+    friend bool operator==(const JointKeys &, const JointKeys &) = default;
+};
+
+/// MS3D keyframe animation, kept so that files survive a round trip (Marionette does not edit
+/// keys yet). Keyed by joint so it survives joint reordering.
+struct Animation
+{
+    float fps = 24.0f;
+    /// The editor's current frame as MilkShape stores it (fCurrentTime).
+    float currentTime = 1.0f;
+    int totalFrames = 30;
+    QHash<JointId, JointKeys> keys;
+
+    int rotationKeyCount() const;
+    int translationKeyCount() const;
+    friend bool operator==(const Animation &, const Animation &) = default;
+};
+
+} // namespace marionette

@@ -1,0 +1,36 @@
+#pragma once
+
+#include "jointid.h"
+
+#include <array>
+#include <span>
+#include <utility>
+
+namespace marionette {
+
+/// Skin weights of one vertex: up to 4 (joint, weight) slots, filled in order from slot 0, sorted
+/// by descending weight, weights > 0 summing to 1 (or no slot at all: an unskinned vertex, which
+/// stays at its bind position). Floats inside; MS3D's whole percents are converted at the edge.
+struct SkinInfluences
+{
+    static constexpr int kMaxInfluences = 4;
+
+    std::array<JointId, kMaxInfluences> joints{};
+    std::array<float, kMaxInfluences> weights{};
+
+    /// Number of used slots (a slot is used when its joint is valid and its weight > 0).
+    int count() const;
+    bool isEmpty() const { return count() == 0; }
+    /// Weight of `joint` in this vertex (0 if it has none).
+    float weightOf(JointId joint) const;
+
+    /// All weight on one joint.
+    static SkinInfluences single(JointId joint);
+    /// From any number of (joint, weight) pairs: merges duplicate joints, drops weights <= 0,
+    /// keeps the 4 largest, renormalises to 1, sorts descending. Empty when nothing is left.
+    static SkinInfluences fromPairs(std::span<const std::pair<JointId, float>> pairs);
+
+    friend bool operator==(const SkinInfluences &, const SkinInfluences &) = default;
+};
+
+} // namespace marionette

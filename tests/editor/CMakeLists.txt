@@ -1,0 +1,7 @@
+# One QTest executable per tst_*.cpp file, label "editor".
+file(GLOB tests CONFIGURE_DEPENDS tst_*.cpp)
+foreach(src ${tests})
+  get_filename_component(name ${src} NAME_WE)
+  marionette_add_qtest(${name} LABEL editor SOURCES ${src}
+                       LIBS marionette_editor GUI)
+endforeach()

@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# Marionette developer entry point.
+#   tools/dev.sh run   [FILE]   install what is missing, build (release), open the editor
+#   tools/dev.sh test           install, build, run every test (ctest), exit non-zero on failure
+#   tools/dev.sh bench [ARGS]   install, build, run marionette-bench
+#   tools/dev.sh deps           only install the Debian packages that are missing
+# Environment: JOBS (parallel build jobs, default: number of cores), SKIP_ASAN=1 (test: skip the
+# AddressSanitizer pass over the file readers).
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+jobs=${JOBS:-$(nproc)}
+
+# One line of Debian 12 packages: build tools, Qt 6 (+ Qt3D, tools, translations), OpenMesh,
+# Eigen, the cross-check libraries used by tests (Assimp, Orocos KDL), nanoflann, Google
+# Benchmark, Mesa software GL + Xvfb for headless rendering, clang for the fuzz target.
+packages=(
+  cmake ninja-build g++ ccache pkg-config
+  qt6-base-dev libqt6opengl6-dev qt6-3d-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+  qt6-image-formats-plugins libqt6svg6
+  libopenmesh-dev libeigen3-dev libnanoflann-dev
+  libassimp-dev liborocos-kdl-dev libbenchmark-dev
+  libgl1-mesa-dri libglx-mesa0 xvfb xauth
+  clang libclang-rt-14-dev
+)
+
+install_deps() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  echo "dev.sh: installing ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+configure() {
+  local preset=$1
+  if [ ! -f "build/$preset/build.ninja" ]; then
+    cmake --preset "$preset"
+  fi
+}
+
+build() {
+  local preset=$1
+  shift
+  configure "$preset"
+  cmake --build --preset "$preset" -j "$jobs" "$@"
+}
+
+xvfb() {
+  export QT3D_RENDERER=opengl
+  if [ -z "${DISPLAY:-}" ]; then
+    xvfb-run -a -s "-screen 0 1600x1000x24" "$@"
+  else
+    "$@"
+  fi
+}
+
+cmd=${1:-run}
+shift || true
+case "$cmd" in
+  deps)
+    install_deps
+    ;;
+  run)
+    install_deps
+    build release --target marionette
+    xvfb_needed=0
+    [ -z "${DISPLAY:-}" ] && xvfb_needed=1
+    if [ "$xvfb_needed" = 1 ] && [ $# -eq 0 ]; then
+      echo "dev.sh: no DISPLAY; rendering a screenshot instead (build/release/marionette.png)"
+      xvfb build/release/editor/marionette --screenshot build/release/marionette.png
+    else
+      QT3D_RENDERER=opengl exec build/release/editor/marionette "$@"
+    fi
+    ;;
+  test)
+    install_deps
+    build release
+    status=0
+    (cd build/release && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
+    if [ "${SKIP_ASAN:-0}" != 1 ]; then
+      # The readers meet hostile files: run the model and CLI suites once more under ASan+UBSan.
+      build asan
+      (cd build/asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j "$jobs" \
+         -L 'model|cli|kinematics' --timeout 900) || status=1
+    fi
+    if [ $status -ne 0 ]; then
+      echo "dev.sh: TESTS FAILED" >&2
+    else
+      echo "dev.sh: all tests passed"
+    fi
+    exit $status
+    ;;
+  bench)
+    install_deps
+    build release --target marionette-bench
+    build/release/tests/bench/marionette-bench "$@"
+    ;;
+  *)
+    echo "usage: tools/dev.sh run [FILE] | test | bench [benchmark args] | deps" >&2
+    exit 2
+    ;;
+esac
