@@ -68,8 +68,10 @@ public:
     void setMs3dModelInfo(const Ms3dModelInfo &info);
 
     /// Canonical byte dump of the whole content (every element, property and field, floats as
-    /// bits): equal fingerprints mean equal documents. For tests and change detection.
-    QByteArray fingerprint() const;
+    /// bits; derived vertex/face normals excluded): equal fingerprints mean equal documents.
+    /// For tests and change detection. Also available for a bare content (static overload).
+    QByteArray fingerprint() const { return fingerprint(m_content); }
+    static QByteArray fingerprint(const DocumentContent &content);
 
 Q_SIGNALS:
     void changed(const marionette::ChangeEvent &event);

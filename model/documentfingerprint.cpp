@@ -35,14 +35,15 @@ public:
         m_stream << v;
         return *this;
     }
+    // Length + contents, so that a null and an empty string (or byte array) compare equal.
     Dump &s(const QString &v)
     {
-        m_stream << v;
-        return *this;
+        return b(v.toUtf8());
     }
     Dump &b(const QByteArray &v)
     {
-        m_stream << v;
+        m_stream << quint64(v.size());
+        m_stream.writeRawData(v.constData(), static_cast<int>(v.size()));
         return *this;
     }
     template <typename Vec>
@@ -54,8 +55,7 @@ public:
     }
     Dump &tag(const char *name)
     {
-        m_stream << QByteArray(name);
-        return *this;
+        return b(QByteArray(name));
     }
 
 private:
@@ -65,33 +65,35 @@ private:
 void dumpMesh(Dump &out, const Mesh &mesh)
 {
     out.tag("mesh").i(mesh.n_vertices()).i(mesh.n_faces()).i(meshprops::sourceVertexCount(mesh));
+    // Vertex and face normals are derived from the corners (no file stores them as such), so they
+    // are left out: the per-corner normals below are the data.
     for (auto v : mesh.vertices())
-        out.vec(mesh.point(v), 3).vec(mesh.normal(v), 3);
+        out.vec(mesh.point(v), 3);
     for (auto f : mesh.faces()) {
-        out.vec(mesh.normal(f), 3);
         for (auto h : mesh.fh_range(f))
             out.i(mesh.to_vertex_handle(h).idx()).vec(mesh.normal(h), 3).vec(mesh.texcoord2D(h), 2);
     }
     out.tag("weights");
-    for (const SkinInfluences &w : meshprops::weights(mesh)) {
+    // A mesh without the weights property is all unskinned: dump it as such, so that a command
+    // which creates the property (setting one vertex) and undoes it compares equal.
+    const std::span<const SkinInfluences> weights = meshprops::weights(mesh);
+    for (size_t v = 0; v < mesh.n_vertices(); ++v) {
+        const SkinInfluences w = v < weights.size() ? weights[v] : SkinInfluences{};
         for (int k = 0; k < SkinInfluences::kMaxInfluences; ++k)
             out.i(w.joints[k].value).f(w.weights[k]);
     }
-    out.tag("source");
-    for (int s : meshprops::sourceVertex(mesh))
-        out.i(s);
-    out.tag("vflags");
-    for (auto x : meshprops::vertexFlags(mesh))
-        out.i(x);
-    out.tag("fgroup");
-    for (auto x : meshprops::faceGroup(mesh))
-        out.i(x);
-    out.tag("fflags");
-    for (auto x : meshprops::faceFlags(mesh))
-        out.i(x);
-    out.tag("smoothing");
-    for (auto x : meshprops::smoothingGroup(mesh))
-        out.i(x);
+    // A missing property reads as its default, so "never set" equals "set to the default".
+    auto dumpProperty = [&out](const char *tag, auto values, size_t count, qint64 missing,
+                               bool identity = false) {
+        out.tag(tag);
+        for (size_t k = 0; k < count; ++k)
+            out.i(k < values.size() ? qint64(values[k]) : (identity ? qint64(k) : missing));
+    };
+    dumpProperty("source", meshprops::sourceVertex(mesh), mesh.n_vertices(), 0, true);
+    dumpProperty("vflags", meshprops::vertexFlags(mesh), mesh.n_vertices(), 0);
+    dumpProperty("fgroup", meshprops::faceGroup(mesh), mesh.n_faces(), 0);
+    dumpProperty("fflags", meshprops::faceFlags(mesh), mesh.n_faces(), 0);
+    dumpProperty("smoothing", meshprops::smoothingGroup(mesh), mesh.n_faces(), 1);
 }
 
 void dumpJoint(Dump &out, const RigJoint &j)
@@ -106,11 +108,10 @@ void dumpJoint(Dump &out, const RigJoint &j)
 
 } // namespace
 
-QByteArray Document::fingerprint() const
+QByteArray Document::fingerprint(const DocumentContent &c)
 {
     QByteArray bytes;
     Dump out(&bytes);
-    const DocumentContent &c = m_content;
     dumpMesh(out, c.mesh);
     out.tag("groups").i(static_cast<qint64>(c.groups.size()));
     for (const MeshGroup &g : c.groups) {
@@ -145,8 +146,9 @@ QByteArray Document::fingerprint() const
         out.d(r.width).d(r.opacity).i(r.visible).i(r.locked);
     }
     const Ms3dModelInfo &m = c.ms3d;
-    out.tag("ms3d").i(m.version).i(m.hasModelExtra).f(m.jointSize).i(m.transparencyMode).f(m.alphaRef);
-    out.s(m.modelComment).i(m.hasModelComment).i(m.vertexExtraSubVersion);
+    // version and vertexExtraSubVersion describe the file it came from, not the content.
+    out.tag("ms3d").f(m.jointSize).i(m.transparencyMode).f(m.alphaRef);
+    out.s(m.modelComment).i(m.hasModelComment);
     out.tag("hanim").s(c.hanimTemplate).i(c.inHanimFrame).d(c.unitsPerMetre);
     return bytes;
 }

@@ -2,6 +2,8 @@
 
 #include "meshproperties.h"
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 namespace marionette {
 
 MeshBuilder::MeshBuilder(int vertexCountHint, int triangleCountHint)
@@ -32,8 +34,15 @@ void MeshBuilder::addTriangle(int a, int b, int c,
     OpenMesh::FaceHandle face;
     OpenMesh::VertexHandle handles[3] = {OpenMesh::VertexHandle(a), OpenMesh::VertexHandle(b),
                                          OpenMesh::VertexHandle(c)};
-    if (!repeated)
+    if (!repeated) {
+        // A refused face is expected here and handled below; OpenMesh would print a line per
+        // face to stderr. The count goes into the reader's warnings instead.
+        const bool wasEnabled = omerr().is_enabled();
+        omerr().disable();
         face = m_mesh.add_face(handles[0], handles[1], handles[2]);
+        if (wasEnabled)
+            omerr().enable();
+    }
     if (!face.is_valid()) {
         // OpenMesh cannot hold this triangle on the shared vertices (it would make an edge or a
         // vertex non-manifold). Private copies of the corners keep it, and keep face k = triangle k.
@@ -55,8 +64,8 @@ void MeshBuilder::addTriangle(int a, int b, int c,
                 continue;
             if (cornerNormals)
                 m_mesh.set_normal(heh, (*cornerNormals)[k]);
-            if (cornerUvs)
-                m_mesh.set_texcoord2D(heh, (*cornerUvs)[k]);
+            // OpenMesh leaves new property values uninitialised: always write a UV.
+            m_mesh.set_texcoord2D(heh, cornerUvs ? (*cornerUvs)[k] : OpenMesh::Vec2f(0.0f, 0.0f));
         }
     }
     m_faceHasNormals.push_back(cornerNormals != nullptr);

@@ -8,18 +8,19 @@ namespace marionette {
 /// File-level MS3D state that has no other home in the document, kept for a faithful rewrite.
 struct Ms3dModelInfo
 {
-    /// Header version read (3 or 4); files are always written as 4.
+    /// Header version read (3 or 4); files are always written as 4. Describes the source file,
+    /// not the content (left out of Document::fingerprint()).
     int version = 4;
     /// Model extra block (MilkShape 1.8.2+): editor joint size, transparency mode (kept as the
-    /// exact integer: two official sources number it differently), alpha reference.
-    bool hasModelExtra = false;
+    /// exact integer: two official sources number it differently), alpha reference. A file
+    /// without the block reads as the MilkShape viewer's defaults, which are written back.
     float jointSize = 1.0f;
     int transparencyMode = 0;
     float alphaRef = 0.5f;
     /// The user's own model comment (Marionette's data block, when present, is stripped out).
     QString modelComment;
     bool hasModelComment = false;
-    /// Vertex-extra sub-version the file had (1..3), 0 if none; informational.
+    /// Vertex-extra sub-version the file had (1..3), 0 if none; describes the source file.
     int vertexExtraSubVersion = 0;
 
     friend bool operator==(const Ms3dModelInfo &, const Ms3dModelInfo &) = default;

@@ -97,6 +97,42 @@ JointId Rig::allocateId()
     return JointId{m_nextId++};
 }
 
+bool Rig::setJoints(std::vector<RigJoint> joints, QString *error)
+{
+    auto fail = [error](const QString &message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    QHash<std::uint32_t, int> index;
+    for (int i = 0; i < static_cast<int>(joints.size()); ++i) {
+        const JointId id = joints[i].id;
+        if (!id.isValid())
+            return fail(QStringLiteral("joint '%1' has no id").arg(joints[i].name));
+        if (index.contains(id.value))
+            return fail(QStringLiteral("joint id %1 is used twice").arg(id.value));
+        index.insert(id.value, i);
+    }
+    for (const RigJoint &j : joints) {
+        if (j.parent.isValid() && !index.contains(j.parent.value))
+            return fail(QStringLiteral("joint '%1': parent does not exist").arg(j.name));
+        // Walk up: a cycle never reaches a root within jointCount steps.
+        JointId up = j.parent;
+        for (size_t steps = 0; up.isValid(); ++steps) {
+            if (up == j.id || steps > joints.size())
+                return fail(QStringLiteral("joint '%1' is its own ancestor").arg(j.name));
+            up = joints[index.value(up.value)].parent;
+        }
+    }
+    std::uint32_t next = 1;
+    for (const RigJoint &j : joints)
+        next = std::max(next, j.id.value + 1);
+    m_joints = std::move(joints);
+    m_nextId = std::max(m_nextId, next);
+    sortParentsFirst();
+    return true;
+}
+
 JointId Rig::addJoint(RigJoint joint)
 {
     if (joint.parent.isValid() && indexOf(joint.parent) < 0)

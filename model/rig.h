@@ -37,6 +37,10 @@ public:
     /// True when `ancestor` is `id` or above it.
     bool isAncestorOrSelf(JointId ancestor, JointId id) const;
 
+    /// Replaces all joints at once, keeping their order when it is already parents-first (file
+    /// order matters: other tools index joints by position). Ids must be valid and unique and
+    /// parents must exist without cycles; false + message otherwise (the rig is then unchanged).
+    bool setJoints(std::vector<RigJoint> joints, QString *error = nullptr);
     /// Adds a joint (assigning a fresh id when joint.id is invalid) after its parent's subtree
     /// and returns its id. The parent must exist (or be invalid for a root).
     JointId addJoint(RigJoint joint);

@@ -39,8 +39,11 @@ struct RigJoint
     /// Preview pose angles (radians) applied after the rest rotation: L = T·R(rest)·R(pose).
     Eigen::Vector3d pose = Eigen::Vector3d::Zero();
 
-    /// Display colour (RGB 0..1, the MS3D joint-extra colour); hasColor false = default colour.
-    std::array<float, 3> color{1.0f, 1.0f, 0.0f};
+    /// The colour MS3D files get for joints that have none of their own.
+    static constexpr std::array<float, 3> kDefaultColor{1.0f, 1.0f, 0.0f};
+    /// Display colour (RGB 0..1, the MS3D joint-extra colour); hasColor false = the editor's
+    /// theme colour (and kDefaultColor in files; a file colour equal to it reads as "none").
+    std::array<float, 3> color = kDefaultColor;
     bool hasColor = false;
     /// MS3D editor flags (selected, dirty, ...), kept for a faithful round trip.
     std::uint8_t ms3dFlags = 0;

@@ -30,6 +30,12 @@ struct SkinInfluences
     /// keeps the 4 largest, renormalises to 1, sorts descending. Empty when nothing is left.
     static SkinInfluences fromPairs(std::span<const std::pair<JointId, float>> pairs);
 
+    /// These weights as MS3D stores them: whole percents summing to 100 (largest-remainder
+    /// rounding), decoded back to floats exactly as the MS3D reader decodes them. Weights in this
+    /// form survive a save and reload bit for bit; every weight-producing path applies it.
+    SkinInfluences quantisedToPercent() const;
+    bool isQuantisedToPercent() const { return *this == quantisedToPercent(); }
+
     friend bool operator==(const SkinInfluences &, const SkinInfluences &) = default;
 };
 

@@ -1,10 +1,67 @@
-// Placeholder until the format lands: registers nothing yet.
+#include "ms3dformat.h"
+
 #include "formatregistry.h"
+#include "ms3dconversion.h"
+#include "ms3dreader.h"
+#include "ms3dwriter.h"
+
+#include "model/documentcontent.h"
+
+#include <QCoreApplication>
+#include <QFile>
 
 namespace marionette {
 
-void registerMs3dFormats(std::vector<std::unique_ptr<FileFormat>> &)
+QString Ms3dFormat::displayName() const
 {
+    return QCoreApplication::translate("Ms3dFormat", "MilkShape 3D");
+}
+
+bool Ms3dFormat::read(const QString &path, DocumentContent *out, IoError *error,
+                      QStringList *warnings, const ReadOptions &options) const
+{
+    auto cancelled = [&] {
+        if (options.cancel && options.cancel->load()) {
+            if (error)
+                *error = {path, {}, -1, QCoreApplication::translate("Ms3dFormat", "cancelled")};
+            return true;
+        }
+        return false;
+    };
+    if (options.progress)
+        options.progress(0);
+    Ms3dFile file;
+    if (!readMs3dFile(path, &file, error, warnings) || cancelled())
+        return false;
+    if (options.progress)
+        options.progress(50);
+    DocumentContent content;
+    if (!ms3dToContent(file, path, &content, error, warnings) || cancelled())
+        return false;
+    *out = std::move(content);
+    if (options.progress)
+        options.progress(100);
+    return true;
+}
+
+bool Ms3dFormat::write(const QString &path, const DocumentContent &content,
+                       const WriteOptions &options, IoError *error, QStringList *warnings) const
+{
+    Ms3dFile file;
+    QString problem;
+    if (!contentToMs3d(content, &file, &problem, warnings)) {
+        if (error)
+            *error = {path, {}, -1, problem};
+        return false;
+    }
+    Ms3dWriteOptions writeOptions;
+    writeOptions.compatible = options.compatible;
+    return writeMs3dFile(path, file, writeOptions, error, warnings);
+}
+
+void registerMs3dFormats(std::vector<std::unique_ptr<FileFormat>> &formats)
+{
+    formats.push_back(std::make_unique<Ms3dFormat>());
 }
 
 } // namespace marionette

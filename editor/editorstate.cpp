@@ -1,0 +1,92 @@
+#include "editorstate.h"
+
+#include "model/document.h"
+
+#include <algorithm>
+
+namespace marionette {
+
+EditorState::EditorState(QObject *parent) : QObject(parent)
+{
+}
+
+void EditorState::setDocument(Document *document)
+{
+    if (m_document == document)
+        return;
+    m_document = document;
+    m_selection.clear();
+    m_hovered = {};
+    Q_EMIT documentChanged(document);
+    Q_EMIT selectionChanged();
+}
+
+bool EditorState::isSelected(JointId id) const
+{
+    return std::find(m_selection.begin(), m_selection.end(), id) != m_selection.end();
+}
+
+void EditorState::setSelection(std::vector<JointId> joints)
+{
+    std::erase_if(joints, [](JointId id) { return !id.isValid(); });
+    if (joints == m_selection)
+        return;
+    m_selection = std::move(joints);
+    Q_EMIT selectionChanged();
+}
+
+void EditorState::selectJoint(JointId id, bool addToSelection)
+{
+    std::vector<JointId> selection = addToSelection ? m_selection : std::vector<JointId>{};
+    std::erase(selection, id);
+    if (id.isValid())
+        selection.push_back(id);
+    setSelection(std::move(selection));
+}
+
+void EditorState::clearSelection()
+{
+    setSelection({});
+}
+
+void EditorState::setHoveredJoint(JointId id)
+{
+    if (m_hovered == id)
+        return;
+    m_hovered = id;
+    Q_EMIT hoveredJointChanged(id);
+}
+
+void EditorState::setMirrorMode(bool on)
+{
+    if (m_mirror == on)
+        return;
+    m_mirror = on;
+    Q_EMIT mirrorModeChanged(on);
+}
+
+void EditorState::setShadingMode(ShadingMode mode)
+{
+    if (m_shading == mode)
+        return;
+    m_shading = mode;
+    Q_EMIT shadingModeChanged(mode);
+}
+
+void EditorState::setActiveTool(AbstractTool *tool)
+{
+    if (m_tool == tool)
+        return;
+    m_tool = tool;
+    Q_EMIT activeToolChanged(tool);
+}
+
+void EditorState::setStatusMessage(const QString &message)
+{
+    if (m_status == message)
+        return;
+    m_status = message;
+    Q_EMIT statusMessageChanged(message);
+}
+
+} // namespace marionette

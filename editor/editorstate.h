@@ -1,0 +1,78 @@
+#pragma once
+
+#include "model/jointid.h"
+
+#include <QObject>
+#include <QString>
+
+#include <vector>
+
+namespace marionette {
+
+class Document;
+class AbstractTool;
+
+/// How the viewport draws the mesh.
+enum class ShadingMode { Solid, Wireframe, SolidWireframe, XRay };
+
+/// The four views of the quad layout.
+enum class ViewKind { Front, Side, Top, Perspective };
+
+/// Editor-wide state shared by the main window, the panels, the tools and the viewport: the
+/// current document, the joint selection, hover, mirror mode, shading and the active tool.
+/// Not part of the document (not saved, not undone).
+class EditorState : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit EditorState(QObject *parent = nullptr);
+
+    Document *document() const { return m_document; }
+    void setDocument(Document *document);
+
+    const std::vector<JointId> &selectedJoints() const { return m_selection; }
+    /// The joint the inspector shows: the last one selected, or invalid.
+    JointId currentJoint() const { return m_selection.empty() ? JointId{} : m_selection.back(); }
+    bool isSelected(JointId id) const;
+    void setSelection(std::vector<JointId> joints);
+    void selectJoint(JointId id, bool addToSelection = false);
+    void clearSelection();
+
+    JointId hoveredJoint() const { return m_hovered; }
+    void setHoveredJoint(JointId id);
+
+    /// Mirror mode: edits of an l_ joint are applied, mirrored across X, to its r_ partner.
+    bool mirrorMode() const { return m_mirror; }
+    void setMirrorMode(bool on);
+
+    ShadingMode shadingMode() const { return m_shading; }
+    void setShadingMode(ShadingMode mode);
+
+    AbstractTool *activeTool() const { return m_tool; }
+    void setActiveTool(AbstractTool *tool);
+
+    /// One line for the status bar: what is under the cursor / what the tool does.
+    QString statusMessage() const { return m_status; }
+    void setStatusMessage(const QString &message);
+
+Q_SIGNALS:
+    void documentChanged(marionette::Document *document);
+    void selectionChanged();
+    void hoveredJointChanged(marionette::JointId id);
+    void mirrorModeChanged(bool on);
+    void shadingModeChanged(marionette::ShadingMode mode);
+    void activeToolChanged(marionette::AbstractTool *tool);
+    void statusMessageChanged(const QString &message);
+
+private:
+    Document *m_document = nullptr;
+    std::vector<JointId> m_selection;
+    JointId m_hovered;
+    bool m_mirror = false;
+    ShadingMode m_shading = ShadingMode::Solid;
+    AbstractTool *m_tool = nullptr;
+    QString m_status;
+};
+
+} // namespace marionette

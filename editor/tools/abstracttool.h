@@ -1,0 +1,45 @@
+#pragma once
+
+#include "toolevent.h"
+
+#include <QIcon>
+#include <QKeySequence>
+#include <QObject>
+#include <QString>
+
+namespace marionette {
+
+class EditorState;
+
+/// An interactive tool (Select, Move joint, later Paint weights, Pose). The viewport forwards
+/// events; a tool that drags previews the change on the document, puts the old value back on
+/// release and pushes one undo command (Tiled's rule). Tools never touch Qt3D.
+class AbstractTool : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit AbstractTool(EditorState *state, QObject *parent = nullptr);
+
+    virtual QString name() const = 0;
+    virtual QIcon icon() const { return {}; }
+    virtual QKeySequence shortcut() const;
+    /// What the tool does, for the status bar.
+    virtual QString statusText() const = 0;
+
+    virtual void activate() {}
+    virtual void deactivate() {}
+    virtual void mousePressed(const ToolEvent &event) { Q_UNUSED(event); }
+    virtual void mouseMoved(const ToolEvent &event) { Q_UNUSED(event); }
+    virtual void mouseReleased(const ToolEvent &event) { Q_UNUSED(event); }
+    /// Returns true when the tool used the key.
+    virtual bool keyPressed(const ToolEvent &event) { Q_UNUSED(event); return false; }
+
+protected:
+    EditorState *state() const { return m_state; }
+
+private:
+    EditorState *m_state;
+};
+
+} // namespace marionette
