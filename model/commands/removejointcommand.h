@@ -1,0 +1,37 @@
+#pragma once
+
+#include "documentcommand.h"
+
+#include "model/animation.h"
+#include "model/rig.h"
+#include "model/skininfluences.h"
+
+#include <vector>
+
+namespace marionette {
+
+/// Removes one joint. Its children move to its parent keeping their rest world transform
+/// (Rig::removeJoint); the weight it had on each vertex moves to its parent (so the mesh stays
+/// bound), or, for a root, is dropped and the vertex's other weights renormalised (a vertex left
+/// with nothing becomes unskinned). Its animation keys go too. Undo brings everything back.
+/// Refused when the joint does not exist.
+class RemoveJointCommand : public DocumentCommand
+{
+public:
+    RemoveJointCommand(Document *document, JointId joint);
+
+    void redo() override;
+    void undo() override;
+
+private:
+    Rig m_rigBefore;
+    Rig m_rigAfter;
+    std::vector<int> m_vertices;
+    std::vector<SkinInfluences> m_weightsBefore;
+    std::vector<SkinInfluences> m_weightsAfter;
+    bool m_hadKeys = false;
+    Animation m_animationBefore;
+    Animation m_animationAfter;
+};
+
+} // namespace marionette
