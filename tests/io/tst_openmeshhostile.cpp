@@ -1,0 +1,151 @@
+// Hostile and broken files for the OpenMesh formats: each fails with a message naming the file
+// and the problem, never crashes, never allocates by a header's word, and leaves the caller's
+// content untouched.
+
+#include "openmeshtestutil.h"
+
+#include <QDir>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cstring>
+#include <limits>
+
+using namespace marionette;
+using namespace openmeshtest;
+
+class TestOpenMeshHostile : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+private slots:
+    void initTestCase() { QVERIFY(m_dir.isValid()); }
+
+    void hostileFilesFailWithAMessage_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QByteArray>("bytes");
+        QTest::addColumn<QString>("expected"); // a word the reason must contain
+
+        // A valid binary PLY triangle, then cut short.
+        QByteArray ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                         "property float x\nproperty float y\nproperty float z\n"
+                         "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+        for (float f : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+            ply += raw(f);
+        QByteArray face(1, char(3));
+        for (int i : {0, 1, 2})
+            face += raw(i);
+        QByteArray nanPly = ply;
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        std::memcpy(nanPly.data() + nanPly.indexOf("end_header\n") + 11 + 4, &nan, 4);
+        nanPly += face;
+        ply += face;
+
+        QByteArray stl(80, ' ');
+        stl += raw(quint32(2));
+        for (int t = 0; t < 2; ++t) {
+            for (float f : {0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, float(t), 1.f, 0.f})
+                stl += raw(f);
+            stl += QByteArray(2, '\0');
+        }
+
+        QTest::newRow("missing file") << "missing.obj" << QByteArray() << "does not exist";
+        QTest::newRow("empty obj") << "empty.obj" << QByteArray("") << "empty";
+        QTest::newRow("empty ply") << "empty.ply" << QByteArray("") << "empty";
+        QTest::newRow("truncated binary ply")
+            << "cut.ply" << ply.left(ply.size() - 7) << "truncated";
+        QTest::newRow("truncated ply header") << "header.ply" << ply.left(60) << "end_header";
+        QTest::newRow("truncated binary stl")
+            << "cut.stl" << stl.left(stl.size() - 20) << "binary STL";
+        QTest::newRow("text garbage as obj")
+            << "garbage.obj" << QByteArray("Dear user,\nthis is not a mesh at all.\n") << "OBJ";
+        QTest::newRow("binary garbage as obj")
+            << "binary.obj" << QByteArray("\x01\x02\x00\xff", 4) << "binary";
+        QTest::newRow("obj without faces")
+            << "points.obj" << QByteArray("v 0 0 0\nv 1 0 0\n") << "no faces";
+        QTest::newRow("nan in binary ply") << "nan.ply" << nanPly << "finite";
+        QTest::newRow("nan in obj")
+            << "nan.obj" << QByteArray("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n") << "line 2";
+        QTest::newRow("infinity in off")
+            << "inf.off" << QByteArray("OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n")
+            << "vertex 1";
+        QTest::newRow("obj index out of range")
+            << "range.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n")
+            << "vertex 9";
+        QTest::newRow("obj index out of range with uv")
+            << "rangeuv.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 7/1\n")
+            << "vertex 7";
+        QTest::newRow("obj index zero")
+            << "zero.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n") << "vertex 0";
+        QTest::newRow("off index out of range")
+            << "range.off" << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n")
+            << "vertex 5";
+        QTest::newRow("off huge counts")
+            << "huge.off" << QByteArray("OFF\n2000000000 1 0\n") << "2000000000";
+        QTest::newRow("off huge face")
+            << "hugeface.off"
+            << QByteArray("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n4000000000 0 1 2\n")
+            << "corners";
+        QTest::newRow("off negative count")
+            << "negative.off" << QByteArray("OFF\n-3 1 0\n0 0 0\n") << "counts";
+        QTest::newRow("off truncated")
+            << "cut.off" << QByteArray("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1")
+            << "truncated";
+        QTest::newRow("ply huge count")
+            << "huge.ply"
+            << QByteArray("ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n0 0 0\n")
+            << "truncated";
+        QTest::newRow("ply huge list")
+            << "hugelist.ply"
+            << QByteArray("ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                          "property float x\nproperty float y\nproperty float z\n"
+                          "element face 1\nproperty list int int vertex_indices\nend_header\n") +
+                   QByteArray(36, '\0') + raw(qint32(0x7fffffff)) + QByteArray(12, '\0')
+            << "list";
+        QTest::newRow("obj content named ply")
+            << "wrong.ply" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n") << "OBJ";
+        QTest::newRow("om garbage")
+            << "garbage.om" << QByteArray("OMX\x01garbagegarbage", 18) << "OpenMesh";
+        QByteArray om("OMT\x42", 4);
+        om += raw(quint32(1000000)) + raw(quint32(1)) + raw(quint32(3));
+        QTest::newRow("om huge header") << "huge.om" << om << "1000000";
+        QTest::newRow("folder") << "folder.obj" << QByteArray() << "folder";
+    }
+
+    void hostileFilesFailWithAMessage()
+    {
+        QFETCH(QString, name);
+        QFETCH(QByteArray, bytes);
+        QFETCH(QString, expected);
+        const QString file = path(name);
+        if (name == QLatin1String("folder.obj"))
+            QDir().mkpath(file);
+        else if (name != QLatin1String("missing.obj"))
+            writeBytes(file, bytes);
+
+        // What a failed load must leave alone.
+        DocumentContent content = contentOf(testmeshes::wavySheet(3, 3));
+        content.groups[0].name = QStringLiteral("untouched");
+        const int faces = int(content.mesh.n_faces());
+        IoError error;
+        QStringList warnings;
+        const long memoryBefore = peakMemoryKb();
+        QVERIFY(!FormatRegistry::readFile(file, &content, &error, &warnings));
+        QVERIFY2(peakMemoryKb() - memoryBefore < 256 * 1024, "the read allocated hundreds of MB");
+        QCOMPARE(error.file, file);
+        QVERIFY(error.message().contains(file));
+        QVERIFY2(error.reason.contains(expected, Qt::CaseInsensitive), qPrintable(error.message()));
+        QCOMPARE(content.groups[0].name, QStringLiteral("untouched"));
+        QCOMPARE(int(content.mesh.n_faces()), faces);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestOpenMeshHostile)
+#include "tst_openmeshhostile.moc"
