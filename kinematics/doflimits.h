@@ -22,8 +22,15 @@ struct AxisLimit
     double max = kFullTurnRad;
 
     bool isFree() const { return min <= -kFullTurnRad && max >= kFullTurnRad; }
-    bool contains(double angle) const { return angle >= min && angle <= max; }
-    double clamp(double angle) const { return angle < min ? min : (angle > max ? max : angle); }
+    /// True when `angle` is within [min, max]; a free axis contains every angle.
+    bool contains(double angle) const { return isFree() || (angle >= min && angle <= max); }
+    /// `angle` moved into [min, max]; a free axis returns it unchanged (no wrapping either).
+    double clamp(double angle) const
+    {
+        if (isFree())
+            return angle;
+        return angle < min ? min : (angle > max ? max : angle);
+    }
     friend bool operator==(const AxisLimit &, const AxisLimit &) = default;
 
     /// Builds a limit from degrees (the API edge). False and a message naming the problem when

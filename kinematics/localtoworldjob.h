@@ -16,9 +16,10 @@ struct LocalToWorldJob
 {
     // Inputs.
     const Skeleton *skeleton = nullptr;
-    /// Pose angles in radians, one per joint (size == jointCount()).
+    /// Pose angles in radians, one per joint (size == jointCount()), or empty for the rest pose.
     std::span<const Eigen::Vector3d> angles;
-    /// Transform applied above every root (model placement); identity by default.
+    /// Transform applied above every root (model placement); identity by default. Any 4×4 works
+    /// (the product is exact for affine joint matrices).
     Eigen::Matrix4d root = Eigen::Matrix4d::Identity();
 
     // Output: one world matrix per joint (size == jointCount()).

@@ -31,8 +31,8 @@ Eigen::Matrix3d ballRotation(const Eigen::Vector3d &anglesRad);
 /// Rotation about a unit axis by `angle` radians (Rodrigues).
 Eigen::Matrix3d axisAngleRotation(const Eigen::Vector3d &unitAxis, double angle);
 
-/// Inverse of ballRotation(): X-Y-Z angles (radians) of a rotation matrix; at gimbal lock (|y| = 90°)
-/// x is set to 0 and the whole remaining rotation is put on z.
+/// Inverse of ballRotation(): X-Y-Z angles (radians) of a rotation matrix; at gimbal lock (|y| =
+/// 90°) x is set to 0 and the whole remaining rotation is put on z.
 Eigen::Vector3d ballAnglesFromRotation(const Eigen::Matrix3d &rotation);
 
 } // namespace marionette

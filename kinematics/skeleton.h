@@ -26,8 +26,8 @@ public:
     /// non-finite offsets/rotations, a zero hinge axis, invalid limits. nullopt on error, with
     /// an English message in `error` and the same as a code in `details` (each when given).
     /// Hinge axes are normalised.
-    static std::optional<Skeleton> build(const SkeletonDescription &description,
-                                         std::string *error, SkeletonError *details = nullptr);
+    static std::optional<Skeleton> build(const SkeletonDescription &description, std::string *error,
+                                         SkeletonError *details = nullptr);
 
     int jointCount() const { return static_cast<int>(m_names.size()); }
     bool isEmpty() const { return m_names.empty(); }

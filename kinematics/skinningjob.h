@@ -13,8 +13,7 @@ namespace marionette {
 /// A view of `count` records placed every `strideBytes` bytes (interleaved vertex buffers);
 /// record i starts with element operator[](i), its other components follow contiguously
 /// (a position is 3 consecutive floats). A stride of 0 means tightly packed (sizeof(T)).
-template <typename T>
-struct StridedSpan
+template <typename T> struct StridedSpan
 {
     T *data = nullptr;
     std::size_t count = 0;
@@ -30,7 +29,12 @@ struct StridedSpan
 
 /// Linear blend skinning of positions (and optionally normals) with up to 4 influences per
 /// vertex: p' = Σ w_k · S(j_k) · p, S = W · inverseBind. Single precision (the real-time path).
-/// Weights are used as given (callers normalise). No allocation in run().
+/// Weights are used as given (callers normalise). Normals get the blended 3×3 part and are not
+/// renormalised (shaders normalise). A joint index past the last matrix reads the last matrix, so
+/// bad indices never read out of bounds; validate() does not scan them (that would cost a pass
+/// over the mesh). Exactly 3 floats are written per output record, so interleaved buffers keep
+/// their other fields. Uses AVX2/FMA when the CPU has it (chosen at run time), SSE2 otherwise.
+/// No allocation in run().
 struct SkinningJob
 {
     /// Skinning matrices S = W · inverseBind, one per joint (only the top 3 rows are read).
@@ -55,9 +59,10 @@ struct SkinningJob
     void runRange(std::size_t begin, std::size_t end) const;
 };
 
-/// Runs `job` split over `threads` worker threads (0 = hardware concurrency), each on a
-/// contiguous range. Falls back to one thread for small meshes. Thread creation is the only
-/// allocation; the skinning itself allocates nothing.
+/// Runs `job` on `threads` threads (0 = hardware concurrency) including the caller, which take
+/// chunks of vertices from a shared counter until none are left (a thread on a busy core simply
+/// takes fewer). Small meshes run on the caller alone. Thread creation is the only allocation;
+/// the skinning itself allocates nothing. False (nothing written) when validate() fails.
 bool runSkinningThreaded(const SkinningJob &job, int threads = 0);
 
 } // namespace marionette

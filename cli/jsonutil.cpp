@@ -1,0 +1,56 @@
+#include "jsonutil.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonArray>
+
+namespace jsonutil {
+
+namespace {
+
+class Text
+{
+    Q_DECLARE_TR_FUNCTIONS(JsonFile)
+};
+
+} // namespace
+
+bool readFile(const QString &path, QJsonDocument *document, QString *error)
+{
+    QFile file(path);
+    if (!file.exists()) {
+        *error = Text::tr("no such file");
+        return false;
+    }
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = Text::tr("cannot read: %1").arg(file.errorString());
+        return false;
+    }
+    const QByteArray bytes = file.readAll();
+    QJsonParseError parseError;
+    *document = QJsonDocument::fromJson(bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError) {
+        *error = Text::tr("malformed JSON at byte %1: %2")
+                     .arg(parseError.offset)
+                     .arg(parseError.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool readVector3(const QJsonValue &value, Eigen::Vector3d *out)
+{
+    if (!value.isArray())
+        return false;
+    const QJsonArray a = value.toArray();
+    if (a.size() != 3)
+        return false;
+    for (int i = 0; i < 3; ++i) {
+        if (!a[i].isDouble())
+            return false;
+        (*out)[i] = a[i].toDouble();
+    }
+    return true;
+}
+
+} // namespace jsonutil
