@@ -48,9 +48,8 @@ private:
     int m_vertexCount = 0;
     Skeleton m_skeleton;
     // Skeleton::build() keeps a parents-first rig in its order; these map the two anyway.
-    std::vector<int> m_skeletonToRig; // rig index of skeleton joint s
-    bool m_identityOrder = true;
-    std::vector<Eigen::Matrix4d> m_inverseBind; // skeleton order
+    std::vector<int> m_skeletonToRig;             // rig index of skeleton joint s
+    std::vector<Eigen::Matrix4d> m_inverseBind;   // skeleton order
     std::vector<Eigen::Matrix4d> m_skeletonWorld; // LocalToWorldJob output, skeleton order
     std::vector<Eigen::Matrix4d> m_world;         // rig order (what jointWorld() returns)
     std::vector<Eigen::Vector3d> m_angles;        // skeleton order

@@ -61,8 +61,12 @@ public:
     bool isMeshVisible() const;
 
     /// Renders a frame of the current state and returns it (the whole quad or the maximised
-    /// view), waiting up to `timeoutMs` for Qt3D; a null image on timeout.
+    /// view), waiting up to `timeoutMs` for Qt3D; a null image on timeout. Renders until two
+    /// frames in a row agree, so what was just changed (a new shader, texture or mesh) is in it.
     QImage captureFrame(int timeoutMs = 10000);
+    /// Just the next frame Qt3D draws, even if it still lacks something Qt3D is preparing: for
+    /// timing frames (one frame per call).
+    QImage captureNextFrame(int timeoutMs = 10000);
 
     /// The window Qt3D draws into (tests send mouse events to it) and a view's rectangle in it.
     QWindow *renderWindow() const;

@@ -66,7 +66,9 @@ QList<Ms3dKey> keys(const std::vector<AnimationKey> &in)
     return out;
 }
 
-Mesh buildMesh(const Ms3dFile &file, QStringList *warnings)
+/// The file's mesh, built straight into `*out` (OpenMesh meshes cannot be moved, only copied).
+/// A warning about duplicated corners goes to position `warningAt` of `warnings`.
+void buildMesh(const Ms3dFile &file, Mesh *out, QStringList *warnings, qsizetype warningAt)
 {
     MeshBuilder builder(static_cast<int>(file.vertices.size()), static_cast<int>(file.triangles.size()));
     for (const Ms3dVertex &v : file.vertices)
@@ -81,10 +83,11 @@ Mesh buildMesh(const Ms3dFile &file, QStringList *warnings)
         builder.addTriangle(t.vertexIndices[0], t.vertexIndices[1], t.vertexIndices[2], &normals, &uvs);
     }
     if (builder.duplicatedTriangles() > 0 && warnings)
-        warnings->append(tr("%n triangle(s) share edges or corners in a way a manifold mesh cannot; "
+        warnings->insert(warningAt, tr("%n triangle(s) share edges or corners in a way a manifold mesh cannot; "
                             "they were kept with their own copies of the corners",
                             nullptr, builder.duplicatedTriangles()));
-    Mesh mesh = builder.finish();
+    builder.finish(out);
+    Mesh &mesh = *out;
     auto vflags = meshprops::vertexFlags(mesh);
     for (qsizetype v = 0; v < file.vertices.size(); ++v)
         vflags[v] = file.vertices[v].flags;
@@ -99,7 +102,6 @@ Mesh buildMesh(const Ms3dFile &file, QStringList *warnings)
         smoothing[t] = file.triangles[t].smoothingGroup;
         group[t] = file.triangles[t].groupIndex;
     }
-    return mesh;
 }
 
 /// True when the document holds something only Marionette's block can carry.
@@ -130,7 +132,9 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         return false;
 
     DocumentContent content;
-    content.mesh = buildMesh(file, warnings);
+    // The mesh is built last, straight into *out, once nothing can fail any more; its warning
+    // keeps its place first in the list.
+    const qsizetype meshWarningAt = warnings ? warnings->size() : 0;
     if (!file.unparsedTail.isEmpty() && warnings)
         warnings->append(tr("%1 bytes at the end of the file were not understood and will not "
                             "be saved again").arg(file.unparsedTail.size()));
@@ -221,24 +225,6 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
     content.animation.currentTime = file.keyframer.currentTime;
     content.animation.totalFrames = file.keyframer.totalFrames;
 
-    // Weights: the codec's decode is the one rule (see ms3dweights.h).
-    {
-        auto weights = meshprops::weights(content.mesh);
-        const int scale = ms3dWeightScale(file.vertexExtra);
-        for (qsizetype v = 0; v < file.vertices.size(); ++v) {
-            const Ms3dInfluences influences = ms3dVertexInfluences(file, static_cast<int>(v), scale);
-            SkinInfluences s;
-            for (int k = 0; k < influences.count; ++k) {
-                s.joints[k] = JointId{static_cast<std::uint32_t>(influences.items[k].joint + 1)};
-                s.weights[k] = influences.items[k].weight;
-            }
-            weights[v] = s;
-        }
-        auto source = meshprops::sourceVertex(content.mesh);
-        for (size_t v = file.vertices.size(); v < content.mesh.n_vertices(); ++v)
-            weights[v] = weights[source[v]];
-    }
-
     Ms3dModelInfo &info = content.ms3d;
     info.version = file.version;
     if (file.modelExtra.present) {
@@ -263,6 +249,50 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         }
     }
     *out = std::move(content);
+    buildMesh(file, &out->mesh, warnings, meshWarningAt);
+
+    // Weights: the codec's decode is the one rule (see ms3dweights.h).
+    {
+        auto weights = meshprops::weights(out->mesh);
+        const int scale = ms3dWeightScale(file.vertexExtra);
+        // Models reuse a few hundred stored weight records over thousands of vertices: each
+        // distinct record is decoded once (the decode is a pure function of boneId and the
+        // record; a small direct-mapped cache keyed by their 7 bytes).
+        struct Decoded
+        {
+            quint64 key = ~quint64(0); // no real key has 0xff in its "has a record" byte
+            SkinInfluences value;
+        };
+        std::vector<Decoded> cache(1024);
+        for (qsizetype v = 0; v < file.vertices.size(); ++v) {
+            const qint8 bone = file.vertices[v].boneId;
+            const Ms3dVertexExtraRecord *extra =
+                file.vertexExtra.present && v < file.vertexExtra.records.size()
+                    ? &file.vertexExtra.records[v]
+                    : nullptr;
+            quint64 key = quint8(bone);
+            if (extra) {
+                key |= quint64(1) << 8;
+                for (int k = 0; k < 3; ++k)
+                    key |= quint64(quint8(extra->boneIds[k])) << (16 + 8 * k) |
+                           quint64(extra->weights[k]) << (40 + 8 * k);
+            }
+            Decoded &slot = cache[(key * 0x9E3779B97F4A7C15ull) >> 54];
+            if (slot.key != key) {
+                const Ms3dInfluences influences = decodeMs3dInfluences(bone, extra, scale);
+                slot.key = key;
+                slot.value = SkinInfluences();
+                for (int k = 0; k < influences.count; ++k) {
+                    slot.value.joints[k] = JointId{static_cast<std::uint32_t>(influences.items[k].joint + 1)};
+                    slot.value.weights[k] = influences.items[k].weight;
+                }
+            }
+            weights[v] = slot.value;
+        }
+        auto source = meshprops::sourceVertex(out->mesh);
+        for (size_t v = file.vertices.size(); v < out->mesh.n_vertices(); ++v)
+            weights[v] = weights[source[v]];
+    }
     return true;
 }
 

@@ -35,10 +35,11 @@ bool Ms3dFormat::read(const QString &path, DocumentContent *out, IoError *error,
         return false;
     if (options.progress)
         options.progress(50);
-    DocumentContent content;
-    if (!ms3dToContent(file, path, &content, error, warnings) || cancelled())
+    // Straight into *out: ms3dToContent() leaves it untouched on failure, and a local content
+    // moved into *out would copy the whole mesh (OpenMesh meshes have no move). A cancel is
+    // honoured up to here; the conversion itself is not interrupted.
+    if (!ms3dToContent(file, path, out, error, warnings))
         return false;
-    *out = std::move(content);
     if (options.progress)
         options.progress(100);
     return true;

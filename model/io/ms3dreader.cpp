@@ -5,7 +5,9 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QSysInfo>
 
+#include <cstddef>
 #include <cstring>
 #include <utility>
 
@@ -120,6 +122,7 @@ private:
                        QT_TRANSLATE_NOOP("Ms3dReader", "vertices"), &count))
             return false;
         m_verticesOffset = m_c.pos();
+        file.vertices.reserve(count); // exactly: resize() alone may round the block up
         file.vertices.resize(count);
         Ms3dVertex *v = file.vertices.data();
         for (int i = 0; i < count; ++i) {
@@ -142,8 +145,11 @@ private:
             return false;
         m_trianglesOffset = m_c.pos();
         const int vertexCount = int(file.vertices.size());
+        file.triangles.reserve(count); // exactly: resize() alone may round the block up
         file.triangles.resize(count);
         Ms3dTriangle *t = file.triangles.data();
+        if constexpr (QSysInfo::ByteOrder == QSysInfo::LittleEndian)
+            return readTrianglesLittleEndian(t, count, vertexCount);
         for (int i = 0; i < count; ++i) {
             const qint64 at = m_c.pos();
             t[i].flags = m_c.u16();
@@ -172,6 +178,52 @@ private:
         return true;
     }
 
+    /// readTriangles() on a little-endian machine, where a record's 15 floats are stored
+    /// exactly as Ms3dTriangle holds them (normals, s, t at the file's offsets 8..67): one copy
+    /// and one finiteness pass per record instead of field-by-field reads, with the same checks
+    /// in the same order, so the same first error. readCount() checked the bytes.
+    bool readTrianglesLittleEndian(Ms3dTriangle *t, int count, int vertexCount)
+    {
+        static_assert(offsetof(Ms3dTriangle, s) == offsetof(Ms3dTriangle, normals) + 36 &&
+                      offsetof(Ms3dTriangle, t) == offsetof(Ms3dTriangle, s) + 12);
+        const char *records = m_c.ptr();
+        for (int i = 0; i < count; ++i) {
+            const char *r = records + TriangleSize * i;
+            const qint64 at = m_trianglesOffset + TriangleSize * i;
+            t[i].flags = qFromLittleEndian<quint16>(r);
+            for (int k = 0; k < 3; ++k) {
+                const quint16 index = qFromLittleEndian<quint16>(r + 2 + 2 * k);
+                if (index >= vertexCount)
+                    return fail("triangles", at + 2 + 2 * k,
+                                tr("triangle %1: vertex index %2 is out of range (%3 vertices)")
+                                    .arg(i)
+                                    .arg(index)
+                                    .arg(vertexCount));
+                t[i].vertexIndices[k] = index;
+            }
+            std::memcpy(&t[i].normals[0][0], r + 8, 15 * sizeof(float));
+            quint32 bits[15];
+            std::memcpy(bits, r + 8, sizeof bits);
+            quint32 allOnes = 0; // any float whose exponent is all ones (Inf or NaN)?
+            for (quint32 b : bits)
+                allOnes |= (b & 0x7f800000u) == 0x7f800000u ? 1u : 0u;
+            if (allOnes) {
+                int bad = 0;
+                while ((bits[bad] & 0x7f800000u) != 0x7f800000u)
+                    ++bad;
+                if (bad < 9)
+                    return fail("triangles", at + 8 + 4 * bad,
+                                tr("triangle %1: a normal is not a finite number").arg(i));
+                return fail("triangles", at + 8 + 4 * bad,
+                            tr("triangle %1: a texture coordinate is not a finite number").arg(i));
+            }
+            t[i].smoothingGroup = quint8(r[68]);
+            t[i].groupIndex = quint8(r[69]);
+        }
+        m_c.skip(TriangleSize * count);
+        return true;
+    }
+
     bool readGroups()
     {
         int count = 0;
@@ -191,6 +243,7 @@ private:
             if (!need("groups", 2 * qint64(n) + 1,
                       [&] { return tr("the %1 triangle indices of group %2").arg(n).arg(g); }))
                 return false;
+            group.triangleIndices.reserve(n);
             group.triangleIndices.resize(n);
             quint16 *indices = group.triangleIndices.data();
             for (int k = 0; k < n; ++k) {
@@ -472,6 +525,7 @@ private:
         const int jointCount = int(file.joints.size());
         Ms3dVertexExtra &extra = file.vertexExtra;
         extra.subVersion = subVersion;
+        extra.records.reserve(count); // exactly: resize() alone may round the block up
         extra.records.resize(count);
         Ms3dVertexExtraRecord *r = extra.records.data();
         for (qsizetype i = 0; i < count; ++i) {
@@ -604,7 +658,20 @@ bool readMs3dFile(const QString &path, Ms3dFile *out, IoError *error, QStringLis
                                  .arg(file.errorString())};
         return false;
     }
-    const QByteArray bytes = file.readAll();
+    // One block of the file's size: readAll() grows its buffer in steps (4 MiB for a 2.7 MB
+    // file), which costs a copy and, being over malloc's mmap threshold, fresh pages every time.
+    QByteArray bytes;
+    const qint64 size = file.size();
+    if (size > 0 && size < (qint64(1) << 31)) {
+        bytes = QByteArray(size, Qt::Uninitialized); // exactly (resize() rounds up)
+        const qint64 got = file.read(bytes.data(), size);
+        if (got >= 0 && got < size)
+            bytes.truncate(got); // shorter than its size said: parse what is there
+        if (got == size && !file.atEnd())
+            bytes += file.readAll(); // grew meanwhile (or a special file): take the rest too
+    } else {
+        bytes = file.readAll();
+    }
     if (file.error() != QFileDevice::NoError) {
         if (error)
             *error = IoError{path, QString(), -1,

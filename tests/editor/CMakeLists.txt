@@ -4,4 +4,6 @@ foreach(src ${tests})
   get_filename_component(name ${src} NAME_WE)
   marionette_add_qtest(${name} LABEL editor SOURCES ${src}
                        LIBS marionette_editor GUI)
+  # Some tests start the real editor binary (screenshots, a crash for recovery).
+  add_dependencies(${name} marionette)
 endforeach()

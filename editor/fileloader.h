@@ -1,0 +1,34 @@
+#pragma once
+
+#include "model/documentcontent.h"
+#include "model/io/ioerror.h"
+
+#include <QString>
+#include <QStringList>
+
+class QWidget;
+
+namespace marionette {
+
+/// Reads a file into a DocumentContent in a worker thread (QtConcurrent) while the event loop
+/// keeps the window responsive; a progress dialog with Cancel appears when the read takes
+/// longer than a moment. The caller's document is not involved: it is only changed (by the
+/// caller) once the read succeeded.
+class FileLoader
+{
+public:
+    struct Result
+    {
+        bool ok = false;
+        bool cancelled = false;
+        DocumentContent content;
+        IoError error;
+        QStringList warnings;
+    };
+
+    /// Reads `path` (any registered format, by extension). `progressParent` owns the progress
+    /// dialog (window-modal), `label` is its text.
+    static Result read(const QString &path, QWidget *progressParent, const QString &label);
+};
+
+} // namespace marionette

@@ -1,0 +1,55 @@
+// marionette: the editor. `marionette [--screenshot OUT.png] [--view V] [--size WxH] [FILE]`.
+#include "application.h"
+#include "commandline.h"
+#include "languagemanager.h"
+#include "mainwindow.h"
+#include "preferences.h"
+#include "screenshotrenderer.h"
+
+#include <QApplication>
+#include <QTextStream>
+#include <QTimer>
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    marionette::Application::initResources();
+    marionette::Application::setIdentity();
+
+    marionette::LanguageManager languages;
+    languages.setLanguage(marionette::Preferences::load().language);
+
+    marionette::CommandLineOptions options;
+    QString message;
+    switch (marionette::CommandLine::parse(QCoreApplication::arguments(), &options, &message)) {
+    case marionette::CommandLine::Outcome::Exit:
+        QTextStream(stdout) << message;
+        return 0;
+    case marionette::CommandLine::Outcome::UsageError:
+        QTextStream(stderr) << "marionette: " << message << "\n"
+                            << QCoreApplication::translate("CommandLine",
+                                                           "Try 'marionette --help'.")
+                            << "\n";
+        return 2;
+    case marionette::CommandLine::Outcome::Run:
+        break;
+    }
+
+    if (options.screenshot())
+        return marionette::ScreenshotRenderer::run(options);
+
+    marionette::MainWindow window(&languages);
+    window.show();
+    // After the window is up: the recovery offer and any error dialog have a parent to sit on.
+    QTimer::singleShot(0, &window, [&window, options] {
+        // Autosave first: recovered work is then written to this session's recovery file at
+        // once (a session never offers its own file, only those of dead sessions).
+        window.startAutosave();
+        window.offerRecovery();
+        if (!options.file.isEmpty())
+            window.openFile(options.file);
+        if (!options.importMesh.isEmpty())
+            window.importFile(options.importMesh);
+    });
+    return app.exec();
+}

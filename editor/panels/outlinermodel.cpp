@@ -1,0 +1,305 @@
+#include "outlinermodel.h"
+
+#include "model/commands/renamejointcommand.h"
+#include "model/commands/reparentjointcommand.h"
+#include "model/commands/setjointpropertiescommand.h"
+#include "model/document.h"
+
+#include <QGuiApplication>
+#include <QMimeData>
+#include <QPalette>
+#include <QUndoStack>
+
+namespace marionette {
+
+QString OutlinerModel::mimeType()
+{
+    return QStringLiteral("application/x-marionette-joints");
+}
+
+OutlinerModel::OutlinerModel(Document *document, QObject *parent)
+    : QAbstractItemModel(parent), m_document(document),
+      m_ballIcon(QStringLiteral(":/icons/joint-ball.svg")),
+      m_hingeIcon(QStringLiteral(":/icons/joint-hinge.svg")),
+      m_fixedIcon(QStringLiteral(":/icons/joint-fixed.svg"))
+{
+    rebuild();
+    connect(document, &Document::changed, this, &OutlinerModel::onDocumentChanged);
+}
+
+void OutlinerModel::rebuild()
+{
+    m_children.clear();
+    m_row.clear();
+    // Rig order is parents-first, so siblings keep the array order.
+    for (const RigJoint &joint : m_document->rig().joints()) {
+        auto &siblings = m_children[joint.parent.value];
+        m_row.insert(joint.id.value, static_cast<int>(siblings.size()));
+        siblings.push_back(joint.id);
+    }
+}
+
+void OutlinerModel::onDocumentChanged(const ChangeEvent &event)
+{
+    if (event.touches(ChangeEvent::RigStructure)) {
+        beginResetModel();
+        rebuild();
+        endResetModel();
+        return;
+    }
+    if (!event.touches(ChangeEvent::JointData))
+        return;
+    if (event.joints.empty()) {
+        // Possibly all joints: refresh every row cheaply through a layout-neutral reset of data.
+        beginResetModel();
+        rebuild();
+        endResetModel();
+        return;
+    }
+    for (JointId id : event.joints) {
+        const QModelIndex first = indexOf(id, NameColumn);
+        if (first.isValid())
+            Q_EMIT dataChanged(first, indexOf(id, HanimNameColumn));
+    }
+}
+
+JointId OutlinerModel::jointAt(const QModelIndex &index) const
+{
+    if (!index.isValid())
+        return {};
+    return JointId{static_cast<std::uint32_t>(index.internalId())};
+}
+
+QModelIndex OutlinerModel::indexOf(JointId id, int column) const
+{
+    const auto it = m_row.constFind(id.value);
+    if (!id.isValid() || it == m_row.constEnd())
+        return {};
+    return createIndex(*it, column, quintptr(id.value));
+}
+
+QModelIndex OutlinerModel::index(int row, int column, const QModelIndex &parent) const
+{
+    if (column < 0 || column >= ColumnCount || row < 0)
+        return {};
+    if (parent.isValid() && parent.column() != NameColumn)
+        return {};
+    const auto it = m_children.constFind(jointAt(parent).value);
+    if (it == m_children.constEnd() || row >= static_cast<int>(it->size()))
+        return {};
+    return createIndex(row, column, quintptr((*it)[row].value));
+}
+
+QModelIndex OutlinerModel::parent(const QModelIndex &child) const
+{
+    const RigJoint *joint = m_document->rig().joint(jointAt(child));
+    if (!joint || !joint->parent.isValid())
+        return {};
+    return indexOf(joint->parent, NameColumn);
+}
+
+int OutlinerModel::rowCount(const QModelIndex &parent) const
+{
+    if (parent.isValid() && parent.column() != NameColumn)
+        return 0;
+    const auto it = m_children.constFind(jointAt(parent).value);
+    return it == m_children.constEnd() ? 0 : static_cast<int>(it->size());
+}
+
+int OutlinerModel::columnCount(const QModelIndex &) const
+{
+    return ColumnCount;
+}
+
+QVariant OutlinerModel::data(const QModelIndex &index, int role) const
+{
+    const RigJoint *joint = m_document->rig().joint(jointAt(index));
+    if (!joint)
+        return {};
+    switch (role) {
+    case Qt::DisplayRole:
+    case Qt::EditRole:
+        return index.column() == NameColumn ? joint->name : joint->hanimName;
+    case Qt::ForegroundRole:
+        // An H-Anim name equal to the joint's own name is shown dimmed: nothing new to read.
+        if (index.column() == HanimNameColumn && joint->hanimName == joint->name)
+            return QGuiApplication::palette().brush(QPalette::Disabled, QPalette::Text);
+        return {};
+    case Qt::DecorationRole:
+        if (index.column() != NameColumn)
+            return {};
+        switch (joint->type) {
+        case JointType::Ball:
+            return m_ballIcon;
+        case JointType::Hinge:
+            return m_hingeIcon;
+        case JointType::Fixed:
+            return m_fixedIcon;
+        }
+        return {};
+    case Qt::ToolTipRole: {
+        QString type;
+        switch (joint->type) {
+        case JointType::Ball:
+            type = tr("ball joint");
+            break;
+        case JointType::Hinge:
+            type = tr("hinge joint");
+            break;
+        case JointType::Fixed:
+            type = tr("fixed joint");
+            break;
+        }
+        if (joint->hanimName.isEmpty())
+            return tr("%1 (%2)").arg(joint->name, type);
+        return tr("%1 (%2, H-Anim %3)").arg(joint->name, type, joint->hanimName);
+    }
+    default:
+        return {};
+    }
+}
+
+bool OutlinerModel::setData(const QModelIndex &index, const QVariant &value, int role)
+{
+    const RigJoint *joint = m_document->rig().joint(jointAt(index));
+    if (!joint || role != Qt::EditRole)
+        return false;
+    const QString text = value.toString().trimmed();
+    QString error;
+    bool ok = false;
+    if (index.column() == NameColumn) {
+        if (text == joint->name)
+            return true;
+        ok = pushCommand(std::make_unique<RenameJointCommand>(m_document, joint->id, text), &error);
+    } else {
+        if (text == joint->hanimName)
+            return true;
+        RigJoint changed = *joint;
+        changed.hanimName = text;
+        ok = pushCommand(std::make_unique<SetJointPropertiesCommand>(m_document, changed), &error);
+    }
+    if (!ok && !error.isEmpty())
+        Q_EMIT editRefused(error);
+    return ok;
+}
+
+Qt::ItemFlags OutlinerModel::flags(const QModelIndex &index) const
+{
+    if (!index.isValid())
+        return Qt::ItemIsDropEnabled; // dropping on the empty area makes roots
+    return Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable | Qt::ItemIsDragEnabled |
+           Qt::ItemIsDropEnabled;
+}
+
+QVariant OutlinerModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    return section == NameColumn ? tr("Joint") : tr("H-Anim name");
+}
+
+Qt::DropActions OutlinerModel::supportedDragActions() const
+{
+    return Qt::MoveAction;
+}
+
+Qt::DropActions OutlinerModel::supportedDropActions() const
+{
+    return Qt::MoveAction;
+}
+
+QStringList OutlinerModel::mimeTypes() const
+{
+    return {mimeType()};
+}
+
+QMimeData *OutlinerModel::mimeData(const QModelIndexList &indexes) const
+{
+    QStringList ids;
+    for (const QModelIndex &index : indexes) {
+        const QString id = QString::number(jointAt(index).value);
+        if (index.isValid() && !ids.contains(id))
+            ids << id;
+    }
+    auto *data = new QMimeData;
+    data->setData(mimeType(), ids.join(QLatin1Char('\n')).toLatin1());
+    return data;
+}
+
+std::vector<JointId> OutlinerModel::decode(const QMimeData *data)
+{
+    std::vector<JointId> joints;
+    if (!data || !data->hasFormat(mimeType()))
+        return joints;
+    for (const QByteArray &line : data->data(mimeType()).split('\n')) {
+        bool ok = false;
+        const uint value = line.trimmed().toUInt(&ok);
+        if (ok && value != 0)
+            joints.push_back(JointId{value});
+    }
+    return joints;
+}
+
+bool OutlinerModel::canDropMimeData(const QMimeData *data, Qt::DropAction action, int, int,
+                                    const QModelIndex &parent) const
+{
+    if (action != Qt::MoveAction)
+        return false;
+    const std::vector<JointId> joints = decode(data);
+    if (joints.empty())
+        return false;
+    const JointId newParent = jointAt(parent);
+    for (JointId joint : joints) {
+        if (!ReparentJointCommand::validate(m_document->rig(), joint, newParent).isEmpty())
+            return false;
+    }
+    return true;
+}
+
+bool OutlinerModel::dropMimeData(const QMimeData *data, Qt::DropAction action, int, int,
+                                 const QModelIndex &parent)
+{
+    if (action != Qt::MoveAction)
+        return false;
+    const std::vector<JointId> joints = decode(data);
+    return !joints.empty() && reparent(joints, jointAt(parent));
+}
+
+bool OutlinerModel::reparent(const std::vector<JointId> &joints, JointId newParent)
+{
+    std::vector<JointId> moving;
+    for (JointId joint : joints) {
+        const RigJoint *j = m_document->rig().joint(joint);
+        if (j && j->parent == newParent)
+            continue; // already there
+        const QString error = ReparentJointCommand::validate(m_document->rig(), joint, newParent);
+        if (!error.isEmpty()) {
+            Q_EMIT editRefused(error);
+            return false;
+        }
+        moving.push_back(joint);
+    }
+    if (moving.empty())
+        return false;
+    QUndoStack *stack = m_document->undoStack();
+    if (moving.size() > 1)
+        stack->beginMacro(tr("Reparent %n joints", nullptr, int(moving.size())));
+    bool ok = true;
+    QString error;
+    for (JointId joint : moving) {
+        // Validate again: an earlier move of this drop may have changed the hierarchy.
+        if (!pushCommand(std::make_unique<ReparentJointCommand>(m_document, joint, newParent),
+                         &error) &&
+            !error.isEmpty()) {
+            ok = false;
+            break;
+        }
+    }
+    if (moving.size() > 1)
+        stack->endMacro();
+    if (!ok)
+        Q_EMIT editRefused(error);
+    return ok;
+}
+
+} // namespace marionette

@@ -1,0 +1,200 @@
+#include "movejointtool.h"
+
+#include "jointpicker.h"
+#include "selecttool.h"
+
+#include "editor/editorstate.h"
+#include "model/commands/jointmirror.h"
+#include "model/document.h"
+
+#include <algorithm>
+
+namespace marionette {
+
+MoveJointTool::MoveJointTool(EditorState *state, QObject *parent) : AbstractTool(state, parent)
+{
+}
+
+MoveJointTool::~MoveJointTool() = default;
+
+QString MoveJointTool::name() const
+{
+    return tr("Move joint");
+}
+
+QKeySequence MoveJointTool::shortcut() const
+{
+    return QKeySequence(Qt::Key_W);
+}
+
+QString MoveJointTool::statusText() const
+{
+    return tr("Drag a joint in the front, side or top view to move its pivot; Shift keeps the "
+              "children in place");
+}
+
+void MoveJointTool::activate()
+{
+    state()->setStatusMessage(statusText());
+}
+
+void MoveJointTool::deactivate()
+{
+    if (m_dragging) {
+        restore();
+        endDrag();
+    }
+}
+
+void MoveJointTool::mousePressed(const ToolEvent &event)
+{
+    if (event.button != Qt::LeftButton || m_dragging)
+        return;
+    Document *document = state()->document();
+    if (!document)
+        return;
+    const bool toggle = event.modifiers.testFlag(Qt::ControlModifier);
+    const JointId hit =
+        pickJoint(document->rig(), event, jointDisplayRadius(document->content()));
+    // Only the orthographic views fix a drag plane; elsewhere (and for Ctrl) a press selects.
+    if (!hit.isValid() || toggle || !event.orthographic) {
+        SelectTool::clickSelect(state(), event);
+        return;
+    }
+    if (!state()->isSelected(hit))
+        state()->selectJoint(hit);
+
+    const Rig &rig = document->rig();
+    const std::vector<Eigen::Vector3d> rest = rig.restWorldPositions();
+    m_document = document;
+    m_original = rig;
+    m_moved.clear();
+    m_start.clear();
+    for (JointId id : state()->selectedJoints()) {
+        const int index = rig.indexOf(id);
+        if (index < 0)
+            continue;
+        m_moved.push_back(id);
+        m_start.push_back(rest[index]);
+    }
+    m_anchor = rest[rig.indexOf(hit)];
+    m_pressPoint = event.pointOnViewPlane(m_anchor);
+    m_scratch = std::make_unique<Document>();
+    m_scratch->setRig(m_original);
+    m_touched.clear();
+    m_dragging = true;
+}
+
+MoveJointCommand::Mode MoveJointTool::modeFor(const ToolEvent &event)
+{
+    return event.modifiers.testFlag(Qt::ShiftModifier) ? MoveJointCommand::Mode::ChildrenStay
+                                                       : MoveJointCommand::Mode::ChildrenFollow;
+}
+
+std::vector<JointMove> MoveJointTool::movesFor(const ToolEvent &event) const
+{
+    const Eigen::Vector3d delta = event.pointOnViewPlane(m_anchor) - m_pressPoint;
+    std::vector<JointMove> moves;
+    for (size_t i = 0; i < m_moved.size(); ++i)
+        moves.push_back(JointMove{m_moved[i], m_start[i] + delta});
+    if (state()->mirrorMode()) {
+        const size_t own = moves.size();
+        for (size_t i = 0; i < own; ++i) {
+            const JointId partner = mirrorPartner(m_original, moves[i].joint);
+            const bool listed = std::any_of(moves.begin(), moves.end(), [&](const JointMove &m) {
+                return m.joint == partner;
+            });
+            if (partner.isValid() && !listed)
+                moves.push_back(JointMove{partner, mirroredAcrossX(moves[i].worldPosition)});
+        }
+    }
+    return moves;
+}
+
+void MoveJointTool::preview(const ToolEvent &event)
+{
+    MoveJointCommand command(m_scratch.get(), movesFor(event), modeFor(event));
+    std::vector<RigJoint> joints = command.after();
+    // Joints an earlier preview changed that this one leaves alone (Shift released) go back.
+    for (JointId id : m_touched) {
+        const bool changed = std::any_of(joints.begin(), joints.end(),
+                                         [&](const RigJoint &j) { return j.id == id; });
+        if (!changed)
+            joints.push_back(*m_original.joint(id));
+    }
+    m_touched.clear();
+    for (const RigJoint &j : command.after())
+        m_touched.push_back(j.id);
+    if (!joints.empty())
+        m_document->setJoints(joints, ChangeEvent::JointData);
+
+    const Eigen::Vector3d delta = event.pointOnViewPlane(m_anchor) - m_pressPoint;
+    const RigJoint *first = m_original.joint(m_moved.front());
+    state()->setStatusMessage(tr("Moving %1 by (%2, %3, %4)")
+                                  .arg(first ? first->name : QString())
+                                  .arg(delta.x(), 0, 'f', 3)
+                                  .arg(delta.y(), 0, 'f', 3)
+                                  .arg(delta.z(), 0, 'f', 3));
+}
+
+void MoveJointTool::mouseMoved(const ToolEvent &event)
+{
+    if (!m_dragging)
+        return;
+    if (state()->document() != m_document) {
+        endDrag(); // the document was replaced under the drag
+        return;
+    }
+    preview(event);
+}
+
+void MoveJointTool::mouseReleased(const ToolEvent &event)
+{
+    if (!m_dragging || event.button != Qt::LeftButton)
+        return;
+    if (state()->document() != m_document) {
+        endDrag();
+        return;
+    }
+    const std::vector<JointMove> moves = movesFor(event);
+    const MoveJointCommand::Mode mode = modeFor(event);
+    restore();
+    Document *document = m_document;
+    endDrag();
+    // A click without movement makes an inert command, which pushCommand() does not push.
+    pushCommand(std::make_unique<MoveJointCommand>(document, moves, mode));
+}
+
+bool MoveJointTool::keyPressed(const ToolEvent &event)
+{
+    if (m_dragging && event.key == Qt::Key_Escape) {
+        restore();
+        endDrag();
+        return true;
+    }
+    return false;
+}
+
+void MoveJointTool::restore()
+{
+    if (!m_document || m_touched.empty())
+        return;
+    std::vector<RigJoint> joints;
+    for (JointId id : m_touched) {
+        if (const RigJoint *j = m_original.joint(id))
+            joints.push_back(*j);
+    }
+    m_touched.clear();
+    m_document->setJoints(joints, ChangeEvent::JointData);
+}
+
+void MoveJointTool::endDrag()
+{
+    m_dragging = false;
+    m_document = nullptr;
+    m_scratch.reset();
+    m_touched.clear();
+    state()->setStatusMessage(statusText());
+}
+
+} // namespace marionette

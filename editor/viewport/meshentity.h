@@ -1,0 +1,125 @@
+#pragma once
+
+#include "editor/editorstate.h"
+
+#include <Eigen/Geometry>
+#include <Qt3DCore/QEntity>
+
+#include <cstdint>
+#include <initializer_list>
+#include <span>
+#include <vector>
+
+namespace Qt3DCore {
+class QAttribute;
+class QBuffer;
+class QGeometry;
+} // namespace Qt3DCore
+namespace Qt3DRender {
+class QGeometryRenderer;
+class QLayer;
+class QMaterial;
+} // namespace Qt3DRender
+
+namespace marionette {
+
+/// The mesh as the viewport receives it (from DeformedMesh, or the rest mesh as a fallback):
+/// per-vertex positions and normals, per-corner normals, three vertex indices per triangle.
+struct MeshArrays
+{
+    std::span<const float> vertexPositions; // 3 per vertex
+    std::span<const float> vertexNormals;   // 3 per vertex
+    std::span<const float> cornerNormals;   // 3 per corner (may be empty: vertex normals used)
+    std::span<const std::uint32_t> triangles;
+};
+
+/// The document's skinned mesh: a triangle entity (solid or X-ray material) and a line entity
+/// (wireframe) sharing one dynamic position buffer updated with QBuffer::setData on every pose
+/// change, plus a per-vertex RGBA colour buffer (white; the weights display will fill it).
+///
+/// Layout: up to kSoupTriangleLimit triangles the buffers are an unindexed triangle soup so
+/// MS3D's per-corner normals (hard edges) show exactly; above it (big imported scans) they are
+/// indexed per vertex with vertex normals, to keep a 1M-triangle mesh near 30 MB instead of 90.
+class MeshEntity : public Qt3DCore::QEntity
+{
+    Q_OBJECT
+
+public:
+    static constexpr std::size_t kSoupTriangleLimit = 400000;
+
+    MeshEntity(Qt3DRender::QLayer *solidLayer, Qt3DRender::QLayer *wireLayer,
+               Qt3DCore::QNode *parent = nullptr);
+
+    /// New topology (and positions): rebuilds every buffer.
+    void setMesh(const MeshArrays &mesh);
+    /// Same topology, new positions and normals (the real-time path).
+    void updateGeometry(const MeshArrays &mesh);
+    /// Per-vertex colours (RGBA8, see packColor), multiplied with the material colour; an empty
+    /// span goes back to white.
+    void setVertexColors(std::span<const std::uint32_t> colors);
+
+    void setShading(ShadingMode mode);
+    /// While the camera moves, a big mesh (above kProxyTriangleLimit) is drawn from a coarse
+    /// proxy over the same vertex buffers, and its wireframe is left out; the full mesh comes
+    /// back when navigation ends.
+    void setNavigating(bool navigating);
+    static constexpr std::size_t kProxyTriangleLimit = 250000;
+    /// Size of the proxy: llvmpipe draws ~60k triangles in a few ms, so even the quad layout
+    /// (four views) stays interactive.
+    static constexpr std::size_t kProxyTriangles = 60000;
+    /// Triangles of the navigation proxy (0 when the mesh is small enough to need none).
+    std::size_t proxyTriangleCount() const { return m_proxyTriangleCount; }
+    void setMeshVisible(bool visible);
+    bool isEmpty() const { return m_triangleCount == 0; }
+    bool usesTriangleSoup() const { return m_soup; }
+    /// Bounds of the current (posed) positions; empty box without a mesh.
+    Eigen::AlignedBox3d bounds() const { return m_bounds; }
+
+private:
+    void uploadPositions(const MeshArrays &mesh);
+    void uploadColors();
+    void ensureWireframe();
+    void applyVisibility();
+    static void useMaterial(Qt3DCore::QEntity *entity, Qt3DRender::QMaterial *wanted,
+                            std::initializer_list<Qt3DRender::QMaterial *> all);
+
+    Qt3DCore::QEntity *m_solid;
+    Qt3DCore::QEntity *m_proxy;
+    Qt3DCore::QEntity *m_wire;
+    Qt3DRender::QGeometryRenderer *m_solidRenderer;
+    Qt3DRender::QGeometryRenderer *m_wireRenderer;
+    Qt3DRender::QGeometryRenderer *m_proxyRenderer;
+    Qt3DCore::QBuffer *m_proxyIndices;
+    Qt3DCore::QAttribute *m_proxyIndexAttribute;
+    std::vector<Qt3DCore::QAttribute *> m_proxyVertexAttributes;
+    Qt3DCore::QBuffer *m_positions;
+    Qt3DCore::QBuffer *m_normals;
+    Qt3DCore::QBuffer *m_colors;
+    Qt3DCore::QBuffer *m_triangleIndices;
+    Qt3DCore::QBuffer *m_edgeIndices;
+    std::vector<Qt3DCore::QAttribute *> m_solidVertexAttributes; // position, normal, colour
+    std::vector<Qt3DCore::QAttribute *> m_wireVertexAttributes;  // position, colour
+    Qt3DCore::QAttribute *m_triangleIndexAttribute;
+    Qt3DCore::QAttribute *m_edgeIndexAttribute;
+    Qt3DCore::QGeometry *m_solidGeometry;
+    Qt3DRender::QMaterial *m_solidMaterial;
+    Qt3DRender::QMaterial *m_xrayMaterial;
+    Qt3DRender::QMaterial *m_depthMaterial;
+    Qt3DRender::QMaterial *m_wireMaterial;       // on the solid surface
+    Qt3DRender::QMaterial *m_hiddenWireMaterial; // alone: hidden lines dimmed
+
+    ShadingMode m_shading = ShadingMode::Solid;
+    bool m_visible = true;
+    bool m_soup = true;
+    bool m_wireDirty = true;
+    bool m_navigating = false;
+    std::size_t m_proxyTriangleCount = 0;
+    std::size_t m_vertexCount = 0;
+    std::size_t m_triangleCount = 0;
+    std::vector<std::uint32_t> m_triangles;   // copy of the topology (soup gathers, edges)
+    std::vector<std::uint32_t> m_vertexColors; // per mesh vertex, empty = white
+    std::vector<float> m_scratch;              // soup gather buffer, reused
+    Eigen::AlignedBox3d m_bounds;
+};
+
+} // namespace marionette

@@ -1,0 +1,483 @@
+#include "viewportscene.h"
+
+#include "geometryentity.h"
+#include "gridentity.h"
+#include "meshentity.h"
+#include "referenceplanes.h"
+#include "skeletonentity.h"
+#include "viewhud.h"
+#include "viewportinput.h"
+#include "viewportmaterials.h"
+#include "viewportwidget.h"
+#include "viewportwindow.h"
+
+#include "editor/tools/jointpicker.h"
+#include "model/document.h"
+
+#include <Qt3DCore/QEntity>
+#include <Qt3DRender/QMaterial>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSettings>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QMatrix4x4>
+#include <QTimer>
+#include <QWidget>
+
+#include <cmath>
+
+namespace marionette {
+
+namespace {
+
+constexpr int kGapPx = 2;
+const QColor kBorder(20, 21, 24);
+
+QString viewTitle(ViewKind view)
+{
+    switch (view) {
+    case ViewKind::Front:
+        return QCoreApplication::translate("ViewportWidget", "Front");
+    case ViewKind::Side:
+        return QCoreApplication::translate("ViewportWidget", "Side (right)");
+    case ViewKind::Top:
+        return QCoreApplication::translate("ViewportWidget", "Top");
+    case ViewKind::Perspective:
+        break;
+    }
+    return QCoreApplication::translate("ViewportWidget", "Perspective");
+}
+
+QMatrix4x4 toQt(const Eigen::Matrix4d &m)
+{
+    QMatrix4x4 q;
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c)
+            q(r, c) = float(m(r, c));
+    }
+    return q;
+}
+
+QVector3D toQt(const Eigen::Vector3d &v)
+{
+    return {float(v.x()), float(v.y()), float(v.z())};
+}
+
+constexpr std::array<ViewKind, kViewCount> kViews = {ViewKind::Front, ViewKind::Side,
+                                                     ViewKind::Top, ViewKind::Perspective};
+
+} // namespace
+
+ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
+    : m_state(state), m_cameras{ViewCamera(ViewKind::Front),
+                                                 ViewCamera(ViewKind::Side),
+                                                 ViewCamera(ViewKind::Top),
+                                                 ViewCamera(ViewKind::Perspective)}
+{
+    m_window = new ViewportWindow;
+    m_container = QWidget::createWindowContainer(m_window, widget);
+    m_container->setFocusPolicy(Qt::StrongFocus);
+    m_container->setMinimumSize(64, 64);
+
+    m_root = new Qt3DCore::QEntity;
+    m_frameGraph = std::make_unique<QuadFrameGraph>(m_window, m_root, kBorder);
+    m_window->setActiveFrameGraph(m_frameGraph->root());
+    // Idle editor, idle CPU: Qt3D draws only when something changed.
+    m_window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+
+    const QuadFrameGraph::SharedLayers &layers = m_frameGraph->layers();
+    m_references = new ReferencePlanes({m_frameGraph->view(ViewKind::Front).reference,
+                                        m_frameGraph->view(ViewKind::Side).reference,
+                                        m_frameGraph->view(ViewKind::Top).reference},
+                                       m_root);
+    for (ViewKind view : kViews) {
+        const int i = viewIndex(view);
+        const QuadFrameGraph::View &nodes = m_frameGraph->view(view);
+        m_backgrounds[i] = new GeometryEntity(Qt3DRender::QGeometryRenderer::Triangles, m_root);
+        m_backgrounds[i]->addComponent(viewportmaterials::createFlat(
+            viewportmaterials::FlatStyle::ClipSpace, Qt::white, m_backgrounds[i]));
+        m_backgrounds[i]->addComponent(nodes.background);
+        m_backgrounds[i]->setData(view == ViewKind::Perspective
+                                      ? backgroundQuad(QColor(74, 80, 90), QColor(38, 40, 45))
+                                      : backgroundQuad(QColor(60, 63, 69), QColor(45, 47, 52)));
+        m_grids[i] = new GridEntity(view, m_root);
+        m_grids[i]->addComponent(nodes.grid);
+        m_huds[i] = new ViewHud(viewTitle(view), m_root);
+        m_huds[i]->addComponent(nodes.hud);
+        nodes.hudCamera->setPosition(QVector3D(0, 0, 0));
+        nodes.hudCamera->setViewCenter(QVector3D(0, 0, -1));
+        nodes.hudCamera->setUpVector(QVector3D(0, 1, 0));
+    }
+    m_mesh = new MeshEntity(layers.mesh, layers.wireframe, m_root);
+    m_skeleton = new SkeletonEntity(layers.skeleton, m_root);
+    m_window->setRootEntity(m_root);
+
+    m_navigationTimer = new QTimer(m_container);
+    m_navigationTimer->setSingleShot(true);
+    m_navigationTimer->setInterval(300);
+    connect(m_navigationTimer, &QTimer::timeout, this, [this] {
+        // Still dragging (frames slower than the interval): stay coarse.
+        if (m_input && m_input->isNavigating())
+            m_navigationTimer->start();
+        else
+            m_mesh->setNavigating(false);
+    });
+
+    m_input = std::make_unique<ViewportInput>(this, widget);
+    m_window->setInputHandler(m_input.get());
+
+    connect(state, &EditorState::documentChanged, this, &ViewportScene::setDocument);
+    connect(state, &EditorState::selectionChanged, this, &ViewportScene::updateSkeleton);
+    connect(state, &EditorState::hoveredJointChanged, this, &ViewportScene::updateSkeleton);
+    connect(state, &EditorState::shadingModeChanged, this, &ViewportScene::updateShading);
+    m_window->resize(widget->size().isEmpty() ? QSize(800, 600) : widget->size());
+    relayout();
+    updateShading();
+    setDocument(state->document());
+}
+
+ViewportScene::~ViewportScene()
+{
+    m_window->setInputHandler(nullptr);
+}
+
+void ViewportScene::setDocument(Document *document)
+{
+    disconnect(m_documentConnection);
+    m_document = document;
+    if (document) {
+        m_documentConnection = connect(document, &Document::changed, this,
+                                       &ViewportScene::documentChanged);
+    }
+    ChangeEvent everything;
+    everything.parts = ChangeEvent::Everything;
+    documentChanged(everything);
+}
+
+void ViewportScene::documentChanged(const ChangeEvent &event)
+{
+    const bool everything = event.parts == ChangeEvent::Parts(ChangeEvent::Everything);
+    const bool structural = event.touches(ChangeEvent::MeshTopology) ||
+                            event.touches(ChangeEvent::MeshGeometry) ||
+                            event.touches(ChangeEvent::RigStructure);
+    if (everything || structural)
+        updateModelSize();
+    // Rest transforms are the bind pose of the skin: a moved pivot re-binds, it does not drag
+    // the mesh along; only pose changes take the cheap re-skinning path.
+    if (everything || structural || event.touches(ChangeEvent::Weights) ||
+        event.touches(ChangeEvent::JointData)) {
+        rebuildMesh();
+    } else if (event.touches(ChangeEvent::Pose) && m_document) {
+        m_meshSource.update(m_document->rig());
+        m_mesh->updateGeometry(m_meshSource.arrays());
+    }
+    if (everything || event.touches(ChangeEvent::RigStructure) ||
+        event.touches(ChangeEvent::JointData) || event.touches(ChangeEvent::Pose))
+        updateSkeleton();
+    if (everything || event.touches(ChangeEvent::ReferenceImages))
+        m_references->sync(m_document ? m_document->referenceImages()
+                                      : std::vector<ReferenceImage>{});
+    if (everything)
+        frameBox(modelBounds(), std::nullopt);
+    // What is under a still cursor may have moved (undo, a panel edit).
+    if (m_input)
+        m_input->refreshHover();
+}
+
+void ViewportScene::rebuildMesh()
+{
+    if (!m_document) {
+        m_meshSource.rebuild(DocumentContent{});
+    } else {
+        m_meshSource.rebuild(m_document->content());
+    }
+    m_mesh->setMesh(m_meshSource.arrays());
+}
+
+void ViewportScene::updateModelSize()
+{
+    const DocumentContent empty;
+    const DocumentContent &content = m_document ? m_document->content() : empty;
+    m_jointRadius = jointDisplayRadius(content);
+    const Eigen::AlignedBox3d box = restModelBounds(content);
+    const double size = box.isEmpty() ? 1.8 : std::max(box.sizes().maxCoeff(), 1e-6);
+    // A humanoid in metres gets 1 m major lines, one in centimetres 100, in millimetres 1000.
+    m_gridUnit = std::pow(10.0, std::round(std::log10(size / 1.8)));
+    for (ViewKind view : kViews) {
+        camera(view).setSceneRadius(box.isEmpty() ? 1.0 : 0.5 * box.sizes().norm());
+        updateViewDecorations(view);
+    }
+}
+
+void ViewportScene::updateSkeleton()
+{
+    if (!m_document) {
+        m_skeleton->update(Rig{}, {}, {}, m_jointRadius);
+        return;
+    }
+    m_skeleton->update(m_document->rig(), m_state->selectedJoints(), m_state->hoveredJoint(),
+                       m_jointRadius);
+}
+
+void ViewportScene::updateShading()
+{
+    const ShadingMode mode = m_state->shadingMode();
+    m_mesh->setShading(mode);
+    // The wireframe fills depth with the (invisible) surface to dim its hidden lines; the
+    // skeleton must still show through it, as in X-ray.
+    m_frameGraph->setSkeletonOnTop(mode == ShadingMode::XRay || mode == ShadingMode::Wireframe);
+}
+
+// --- Layout -----------------------------------------------------------------------------------
+
+void ViewportScene::showQuad()
+{
+    m_maximised.reset();
+    relayout();
+}
+
+void ViewportScene::maximise(ViewKind view)
+{
+    m_maximised = view;
+    relayout();
+}
+
+bool ViewportScene::isVisible(ViewKind view) const
+{
+    return !m_maximised || *m_maximised == view;
+}
+
+QRect ViewportScene::viewRect(ViewKind view) const
+{
+    return isVisible(view) ? m_rects[viewIndex(view)] : QRect();
+}
+
+std::optional<ViewKind> ViewportScene::viewAt(const QPointF &windowPos) const
+{
+    for (ViewKind view : kViews) {
+        const QRect r = viewRect(view);
+        if (!r.isEmpty() && QRectF(r).contains(windowPos))
+            return view;
+    }
+    return std::nullopt;
+}
+
+void ViewportScene::relayout()
+{
+    const int w = std::max(m_window->width(), 2);
+    const int h = std::max(m_window->height(), 2);
+    const int left = (w - kGapPx) / 2;
+    const int top = (h - kGapPx) / 2;
+    // MilkShape's arrangement: front | side over top | perspective.
+    m_rects[viewIndex(ViewKind::Front)] = QRect(0, 0, left, top);
+    m_rects[viewIndex(ViewKind::Side)] = QRect(left + kGapPx, 0, w - left - kGapPx, top);
+    m_rects[viewIndex(ViewKind::Top)] = QRect(0, top + kGapPx, left, h - top - kGapPx);
+    m_rects[viewIndex(ViewKind::Perspective)] =
+        QRect(left + kGapPx, top + kGapPx, w - left - kGapPx, h - top - kGapPx);
+    if (m_maximised)
+        m_rects[viewIndex(*m_maximised)] = QRect(0, 0, w, h);
+    for (ViewKind view : kViews) {
+        const QRect r = m_rects[viewIndex(view)];
+        m_frameGraph->setViewRect(view,
+                                  QRectF(double(r.x()) / w, double(r.y()) / h,
+                                         double(r.width()) / w, double(r.height()) / h),
+                                  isVisible(view));
+        cameraChanged(view);
+    }
+}
+
+// --- Cameras ----------------------------------------------------------------------------------
+
+double ViewportScene::aspect(ViewKind view) const
+{
+    const QRect r = m_rects[viewIndex(view)];
+    return r.height() > 0 ? double(r.width()) / r.height() : 1.0;
+}
+
+Eigen::Matrix4d ViewportScene::viewProjection(ViewKind view) const
+{
+    return camera(view).viewProjection(aspect(view));
+}
+
+void ViewportScene::cameraChanged(ViewKind view)
+{
+    const ViewCamera &cam = camera(view);
+    const QuadFrameGraph::View &nodes = m_frameGraph->view(view);
+    Qt3DRender::QCamera *qcam = nodes.camera;
+    qcam->lens()->setProjectionMatrix(toQt(cam.projectionMatrix(aspect(view))));
+    qcam->setUpVector(toQt(cam.up()));
+    qcam->setPosition(toQt(cam.eye()));
+    qcam->setViewCenter(toQt(cam.target()));
+
+    const QRect r = m_rects[viewIndex(view)];
+    QMatrix4x4 hud;
+    hud.ortho(0.0f, float(std::max(r.width(), 1)), -float(std::max(r.height(), 1)), 0.0f, -1.0f,
+              1.0f);
+    nodes.hudCamera->lens()->setProjectionMatrix(hud);
+    updateViewDecorations(view);
+    if (m_input)
+        m_input->cameraMoved(view);
+}
+
+void ViewportScene::updateViewDecorations(ViewKind view)
+{
+    const int i = viewIndex(view);
+    const QRect r = m_rects[i];
+    m_grids[i]->update(camera(view), aspect(view), std::max(r.height(), 1), m_gridUnit);
+    m_grids[i]->setEnabled(m_gridVisible);
+    m_huds[i]->update(camera(view), r.size());
+}
+
+void ViewportScene::frameBox(const Eigen::AlignedBox3d &box, std::optional<ViewKind> only)
+{
+    if (box.isEmpty())
+        return;
+    double orthoHalfHeight = 0.0;
+    for (ViewKind view : kViews) {
+        if (only && *only != view)
+            continue;
+        camera(view).frame(box, aspect(view));
+        if (camera(view).isOrthographic() && isVisible(view))
+            orthoHalfHeight = std::max(orthoHalfHeight, camera(view).orthoHalfHeight());
+    }
+    // Framing every view at once gives the orthographic views one scale, like the views of a
+    // technical drawing: a pivot dragged in one view moves as far on screen in the others.
+    if (!only && orthoHalfHeight > 0.0) {
+        for (ViewKind view : kViews) {
+            if (camera(view).isOrthographic() && isVisible(view))
+                camera(view).setOrthoHalfHeight(orthoHalfHeight);
+        }
+    }
+    for (ViewKind view : kViews) {
+        if (!only || *only == view)
+            cameraChanged(view);
+    }
+}
+
+Eigen::AlignedBox3d ViewportScene::modelBounds() const
+{
+    Eigen::AlignedBox3d box = m_mesh->bounds();
+    if (m_document) {
+        for (const Eigen::Matrix4d &w : m_document->rig().posedWorldMatrices())
+            box.extend(Eigen::Vector3d(w.topRightCorner<3, 1>()));
+    }
+    if (box.isEmpty())
+        box = Eigen::AlignedBox3d(Eigen::Vector3d(-0.4, 0.0, -0.2), Eigen::Vector3d(0.4, 1.8, 0.2));
+    box.extend(box.min() - Eigen::Vector3d::Constant(m_jointRadius));
+    box.extend(box.max() + Eigen::Vector3d::Constant(m_jointRadius));
+    return box;
+}
+
+Eigen::AlignedBox3d ViewportScene::selectionBounds() const
+{
+    Eigen::AlignedBox3d box;
+    if (!m_document)
+        return box;
+    const Rig &rig = m_document->rig();
+    const std::vector<Eigen::Matrix4d> world = rig.posedWorldMatrices();
+    for (JointId id : m_state->selectedJoints()) {
+        const int index = rig.indexOf(id);
+        if (index >= 0 && index < int(world.size()))
+            box.extend(Eigen::Vector3d(world[index].topRightCorner<3, 1>()));
+    }
+    if (box.isEmpty())
+        return box;
+    // A single joint still gets a neighbourhood worth looking at: a tenth of the model.
+    const double pad = std::max(6.0 * m_jointRadius, 0.1 * modelBounds().sizes().maxCoeff());
+    box.extend(box.min() - Eigen::Vector3d::Constant(pad));
+    box.extend(box.max() + Eigen::Vector3d::Constant(pad));
+    return box;
+}
+
+void ViewportScene::noteNavigation()
+{
+    m_mesh->setNavigating(true);
+    m_navigationTimer->start();
+}
+
+// --- Display options --------------------------------------------------------------------------
+
+void ViewportScene::setGridVisible(bool visible)
+{
+    m_gridVisible = visible;
+    for (GridEntity *grid : m_grids)
+        grid->setEnabled(visible);
+}
+
+void ViewportScene::setBonesVisible(bool visible)
+{
+    m_bonesVisible = visible;
+    m_skeleton->setSkeletonVisible(visible);
+}
+
+void ViewportScene::setMeshVisible(bool visible)
+{
+    m_meshVisible = visible;
+    m_mesh->setMeshVisible(visible);
+}
+
+void ViewportScene::retranslate()
+{
+    for (ViewKind view : kViews)
+        m_huds[viewIndex(view)]->setTitle(viewTitle(view));
+}
+
+void ViewportScene::setHoverLabel(ViewKind view, const QString &text, const QPointF &pixel)
+{
+    for (ViewKind v : kViews)
+        m_huds[viewIndex(v)]->setHoverLabel(v == view ? text : QString(), pixel);
+}
+
+// --- Capture ----------------------------------------------------------------------------------
+
+QImage ViewportScene::captureNext(int timeoutMs)
+{
+    QElapsedTimer timer;
+    timer.start();
+    // Nothing is drawn before the window is exposed (shown and mapped).
+    while (!m_window->isExposed() && timer.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (!m_window->isExposed())
+        return {};
+
+    Qt3DRender::QRenderCaptureReply *reply = m_frameGraph->capture()->requestCapture();
+    QEventLoop loop;
+    QTimer timeout;
+    timeout.setSingleShot(true);
+    connect(&timeout, &QTimer::timeout, &loop, &QEventLoop::quit);
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
+    timeout.start(std::max(1, timeoutMs - int(timer.elapsed())));
+    if (!reply->isComplete())
+        loop.exec();
+    QImage image;
+    if (reply->isComplete())
+        image = reply->image().convertToFormat(QImage::Format_RGB32);
+    reply->deleteLater();
+    return image;
+}
+
+QImage ViewportScene::capture(int timeoutMs)
+{
+    // Qt3D compiles a shader, uploads a texture or a buffer in the frame that first needs it and
+    // draws with it from the next one, so the first frame after a change can miss parts. A
+    // frame equal to the one before it is complete.
+    QElapsedTimer timer;
+    timer.start();
+    QImage previous = captureNext(timeoutMs);
+    while (!previous.isNull()) {
+        const int remaining = timeoutMs - int(timer.elapsed());
+        if (remaining <= 0)
+            break;
+        QImage image = captureNext(remaining);
+        if (image.isNull() || image == previous)
+            break;
+        previous = std::move(image);
+    }
+    return previous;
+}
+
+} // namespace marionette

@@ -1,0 +1,143 @@
+#pragma once
+
+#include "meshsource.h"
+#include "quadframegraph.h"
+#include "viewcamera.h"
+
+#include "editor/editorstate.h"
+#include "model/changeevent.h"
+
+#include <Eigen/Geometry>
+#include <QImage>
+#include <QObject>
+#include <QPointer>
+#include <QRect>
+
+#include <array>
+#include <memory>
+#include <optional>
+
+class QTimer;
+class QWidget;
+
+namespace Qt3DCore {
+class QEntity;
+}
+
+namespace marionette {
+
+class Document;
+class GeometryEntity;
+class GridEntity;
+class MeshEntity;
+class ReferencePlanes;
+class SkeletonEntity;
+class ViewHud;
+class ViewportInput;
+class ViewportWidget;
+class ViewportWindow;
+
+/// Everything behind ViewportWidget: the Qt3D window and its framegraph, the scene entities kept
+/// in sync with the document and the editor state, the four view cameras and the layout.
+/// Qt3D types stay in editor/viewport/.
+class ViewportScene : public QObject
+{
+    Q_OBJECT
+
+public:
+    ViewportScene(EditorState *state, ViewportWidget *widget);
+    ~ViewportScene() override;
+
+    ViewportWindow *window() const { return m_window; }
+    QWidget *container() const { return m_container; }
+    EditorState *state() const { return m_state; }
+
+    // Layout.
+    void showQuad();
+    void maximise(ViewKind view);
+    bool isMaximised() const { return m_maximised.has_value(); }
+    ViewKind maximisedView() const { return m_maximised.value_or(ViewKind::Perspective); }
+    bool isVisible(ViewKind view) const;
+    /// The view's rectangle in render-window pixels (empty when hidden).
+    QRect viewRect(ViewKind view) const;
+    /// The visible view containing `windowPos`, if any.
+    std::optional<ViewKind> viewAt(const QPointF &windowPos) const;
+    /// Recomputes the view rectangles from the window size.
+    void relayout();
+
+    // Cameras.
+    const ViewCamera &camera(ViewKind view) const { return m_cameras[viewIndex(view)]; }
+    ViewCamera &camera(ViewKind view) { return m_cameras[viewIndex(view)]; }
+    /// Pushes a camera's state to Qt3D (and the grid and gizmo that follow it).
+    void cameraChanged(ViewKind view);
+    double aspect(ViewKind view) const;
+    /// projection · view of a view's camera at its current size.
+    Eigen::Matrix4d viewProjection(ViewKind view) const;
+    void frameBox(const Eigen::AlignedBox3d &box, std::optional<ViewKind> view);
+    /// Model bounds: posed mesh and joints (a default humanoid-sized box when empty).
+    Eigen::AlignedBox3d modelBounds() const;
+    /// Bounds of the selected joints (empty box without a selection).
+    Eigen::AlignedBox3d selectionBounds() const;
+
+    /// Called on every camera move by the mouse: big meshes draw coarse until the camera has
+    /// been still for a moment (then one full-quality frame).
+    void noteNavigation();
+
+    // Display options.
+    void setGridVisible(bool visible);
+    void setBonesVisible(bool visible);
+    void setMeshVisible(bool visible);
+    bool isGridVisible() const { return m_gridVisible; }
+    bool areBonesVisible() const { return m_bonesVisible; }
+    bool isMeshVisible() const { return m_meshVisible; }
+    /// Radius of the drawn joint spheres (model units).
+    double jointRadius() const { return m_jointRadius; }
+    /// Shows a joint's name next to it in `view` (an invalid id hides it).
+    void setHoverLabel(ViewKind view, const QString &text, const QPointF &pixel);
+
+    /// Re-reads the translated view titles.
+    void retranslate();
+    /// Renders frames until one equals the one before (every shader, texture and buffer in
+    /// use has arrived) and returns it (RGB32), or a null image after `timeoutMs`.
+    QImage capture(int timeoutMs);
+    /// The next frame Qt3D draws, as it is (for timing).
+    QImage captureNext(int timeoutMs);
+    ViewportInput *input() const { return m_input.get(); }
+
+private:
+    void setDocument(Document *document);
+    void documentChanged(const ChangeEvent &event);
+    void rebuildMesh();
+    void updateSkeleton();
+    void updateModelSize();
+    void updateShading();
+    void updateViewDecorations(ViewKind view);
+
+    EditorState *m_state;
+    QPointer<Document> m_document;
+    ViewportWindow *m_window;
+    QWidget *m_container;
+    Qt3DCore::QEntity *m_root;
+    std::unique_ptr<QuadFrameGraph> m_frameGraph;
+    MeshEntity *m_mesh;
+    SkeletonEntity *m_skeleton;
+    ReferencePlanes *m_references;
+    std::array<GridEntity *, kViewCount> m_grids{};
+    std::array<GeometryEntity *, kViewCount> m_backgrounds{};
+    std::array<ViewHud *, kViewCount> m_huds{};
+    std::array<ViewCamera, kViewCount> m_cameras;
+    std::array<QRect, kViewCount> m_rects;
+    std::optional<ViewKind> m_maximised;
+    MeshSource m_meshSource;
+    std::unique_ptr<ViewportInput> m_input;
+    QMetaObject::Connection m_documentConnection;
+    QTimer *m_navigationTimer;
+
+    bool m_gridVisible = true;
+    bool m_bonesVisible = true;
+    bool m_meshVisible = true;
+    double m_jointRadius = 0.027;
+    double m_gridUnit = 1.0;
+};
+
+} // namespace marionette

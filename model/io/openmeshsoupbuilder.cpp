@@ -1,0 +1,240 @@
+#include "openmeshsoupbuilder.h"
+
+#include "openmeshtriangulation.h"
+
+#include "model/documentcontent.h"
+#include "model/meshbuilder.h"
+#include "model/meshproperties.h"
+
+#include <QCoreApplication>
+
+#include <array>
+#include <cmath>
+
+namespace marionette {
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("OpenMeshFormat", text);
+}
+
+bool isFinite(const OpenMesh::Vec3f &v)
+{
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+bool isFinite(const OpenMesh::Vec2f &v)
+{
+    return std::isfinite(v[0]) && std::isfinite(v[1]);
+}
+
+// Unit normal, or false when the vector has no usable direction.
+bool unitNormal(OpenMesh::Vec3f n, OpenMesh::Vec3f *out)
+{
+    if (!isFinite(n))
+        return false;
+    const float length = n.norm();
+    if (!(length > 1e-20f))
+        return false;
+    *out = n / length;
+    return true;
+}
+
+bool cancelled(const std::atomic<bool> *cancel)
+{
+    return cancel && cancel->load(std::memory_order_relaxed);
+}
+
+} // namespace
+
+bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &groupName,
+                                int indexBase, const std::atomic<bool> *cancel,
+                                const std::function<void(int)> &progress, DocumentContent *out,
+                                Report *report, QString *reason)
+{
+    *report = {};
+    const int vertexCount = soup.vertexCount();
+    for (int v = 0; v < vertexCount; ++v) {
+        const OpenMesh::Vec3f &p = soup.positions[v];
+        if (!isFinite(p)) {
+            *reason = tr("vertex %1 has a coordinate that is not a finite number (%2, %3, %4)")
+                          .arg(static_cast<qint64>(v) + indexBase)
+                          .arg(p[0])
+                          .arg(p[1])
+                          .arg(p[2]);
+            return false;
+        }
+    }
+    if (soup.polygonCount() == 0) {
+        *reason = tr("the file has no faces with three or more distinct corners");
+        return false;
+    }
+
+    // Triangles as corner indices into the soup (so corner data stays reachable) + polygon.
+    std::vector<std::array<int, 3>> triangles;
+    std::vector<int> trianglePolygon;
+    triangles.reserve(soup.cornerVertex.size() - 2 * static_cast<size_t>(soup.polygonCount()));
+    trianglePolygon.reserve(triangles.capacity());
+    std::vector<std::array<int, 3>> local;
+    std::vector<OpenMesh::Vec3f> ring;
+    for (int p = 0; p < soup.polygonCount(); ++p) {
+        const int first = soup.polygonStart[p];
+        const int n = soup.polygonStart[p + 1] - first;
+        if (n == 3) {
+            triangles.push_back({first, first + 1, first + 2});
+            trianglePolygon.push_back(p);
+            continue;
+        }
+        ring.clear();
+        for (int k = 0; k < n; ++k)
+            ring.push_back(soup.positions[soup.cornerVertex[first + k]]);
+        local.clear();
+        triangulatePolygon(ring, local);
+        for (const auto &t : local) {
+            triangles.push_back({first + t[0], first + t[1], first + t[2]});
+            trianglePolygon.push_back(p);
+        }
+        ++report->polygonsSplit;
+        report->trianglesFromPolygons += static_cast<qint64>(local.size());
+    }
+    if (triangles.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 3)) {
+        *reason = tr("the mesh has too many triangles");
+        return false;
+    }
+
+    // Corner data, in order of preference: the file's corner value, its vertex value, the
+    // face's normal (STL facets); otherwise MeshBuilder computes normals.
+    auto cornerNormal = [&](int corner, int polygon, OpenMesh::Vec3f *n) {
+        const int v = soup.cornerVertex[corner];
+        if (!soup.hasCornerNormal.empty() && soup.hasCornerNormal[corner]) {
+            if (unitNormal(soup.cornerNormals[corner], n))
+                return true;
+            ++report->invalidNormals;
+        }
+        if (!soup.hasVertexNormal.empty() && soup.hasVertexNormal[v]) {
+            if (unitNormal(soup.vertexNormals[v], n))
+                return true;
+            ++report->invalidNormals;
+        }
+        if (!soup.hasPolygonNormal.empty() && soup.hasPolygonNormal[polygon])
+            return unitNormal(soup.polygonNormals[polygon], n);
+        return false;
+    };
+    auto cornerUv = [&](int corner, OpenMesh::Vec2f *uv) {
+        const int v = soup.cornerVertex[corner];
+        if (!soup.hasCornerUv.empty() && soup.hasCornerUv[corner]) {
+            if (isFinite(soup.cornerUvs[corner])) {
+                *uv = soup.cornerUvs[corner];
+                return true;
+            }
+            ++report->invalidUvs;
+        }
+        if (!soup.hasVertexUv.empty() && soup.hasVertexUv[v]) {
+            if (isFinite(soup.vertexUvs[v])) {
+                *uv = soup.vertexUvs[v];
+                return true;
+            }
+            ++report->invalidUvs;
+        }
+        return false;
+    };
+
+    const int triangleCount = static_cast<int>(triangles.size());
+    MeshBuilder builder(vertexCount, triangleCount);
+    for (int v = 0; v < vertexCount; ++v)
+        builder.addVertex(soup.positions[v]);
+    std::vector<std::uint8_t> fileNormals(triangleCount, 0);
+    for (int t = 0; t < triangleCount; ++t) {
+        if ((t & 0xffff) == 0) {
+            if (cancelled(cancel)) {
+                *reason = tr("cancelled");
+                return false;
+            }
+            if (progress)
+                progress(static_cast<int>(80.0 * t / triangleCount));
+        }
+        const auto &c = triangles[t];
+        std::array<OpenMesh::Vec3f, 3> normals;
+        std::array<OpenMesh::Vec2f, 3> uvs{OpenMesh::Vec2f(0, 0), OpenMesh::Vec2f(0, 0),
+                                           OpenMesh::Vec2f(0, 0)};
+        bool allNormals = true, anyUv = false;
+        for (int k = 0; k < 3; ++k) {
+            allNormals = cornerNormal(c[k], trianglePolygon[t], &normals[k]) && allNormals;
+            anyUv = cornerUv(c[k], &uvs[k]) || anyUv;
+        }
+        fileNormals[t] = allNormals;
+        builder.addTriangle(soup.cornerVertex[c[0]], soup.cornerVertex[c[1]],
+                            soup.cornerVertex[c[2]], allNormals ? &normals : nullptr,
+                            anyUv ? &uvs : nullptr);
+    }
+    report->duplicatedTriangles = builder.duplicatedTriangles();
+    // Nothing below can fail: build straight into *out (OpenMesh meshes cannot be moved, only
+    // copied, so building elsewhere and moving would copy every array).
+    *out = DocumentContent();
+    builder.finish(&out->mesh);
+    Mesh &mesh = out->mesh;
+
+    // Vertex normals per file vertex (duplicates get their source's): the file's own vertex
+    // normal, else the mean of the file's corner normals there, else area-weighted face normals
+    // over every face using the vertex or one of its duplicates (MeshBuilder's update only sees
+    // the faces of each copy).
+    const auto source = meshprops::sourceVertex(mesh);
+    std::vector<OpenMesh::Vec3f> cornerSum(vertexCount, OpenMesh::Vec3f(0, 0, 0));
+    std::vector<OpenMesh::Vec3f> areaSum(vertexCount, OpenMesh::Vec3f(0, 0, 0));
+    for (auto face : mesh.faces()) {
+        const bool fromFile = fileNormals[face.idx()];
+        OpenMesh::Vec3f p[3];
+        int s[3];
+        int k = 0;
+        for (auto heh : mesh.fh_range(face)) {
+            const auto vh = mesh.to_vertex_handle(heh);
+            p[k] = mesh.point(vh);
+            s[k] = source[vh.idx()];
+            if (fromFile)
+                cornerSum[s[k]] += mesh.normal(heh);
+            ++k;
+        }
+        const OpenMesh::Vec3f area = (p[1] - p[0]) % (p[2] - p[0]); // |area| = 2 × triangle area
+        for (int j = 0; j < 3; ++j)
+            areaSum[s[j]] += area;
+    }
+    std::vector<OpenMesh::Vec3f> vertexNormal(vertexCount, OpenMesh::Vec3f(0, 0, 0));
+    for (int v = 0; v < vertexCount; ++v) {
+        OpenMesh::Vec3f n;
+        if (!soup.hasVertexNormal.empty() && soup.hasVertexNormal[v] &&
+            unitNormal(soup.vertexNormals[v], &n))
+            vertexNormal[v] = n;
+        else if (unitNormal(cornerSum[v], &n) || unitNormal(areaSum[v], &n))
+            vertexNormal[v] = n;
+    }
+    for (auto vh : mesh.vertices())
+        mesh.set_normal(vh, vertexNormal[source[vh.idx()]]);
+    for (auto face : mesh.faces()) {
+        if (fileNormals[face.idx()])
+            continue;
+        for (auto heh : mesh.fh_range(face))
+            mesh.set_normal(heh, vertexNormal[source[mesh.to_vertex_handle(heh).idx()]]);
+    }
+    if (progress)
+        progress(95);
+
+    auto groups = meshprops::faceGroup(mesh);
+    std::fill(groups.begin(), groups.end(), 0);
+    MeshGroup group;
+    group.name = groupName;
+    group.materialIndex = 0;
+    group.triangleOrder.resize(triangleCount);
+    for (int t = 0; t < triangleCount; ++t)
+        group.triangleOrder[t] = t;
+    Material material;
+    material.name = QStringLiteral("default");
+    if (!soup.textures.isEmpty())
+        material.texture = soup.textures.front();
+
+    out->groups.push_back(std::move(group));
+    out->materials.push_back(std::move(material));
+    return true;
+}
+
+} // namespace marionette

@@ -1,0 +1,2726 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es" sourcelanguage="en">
+<context>
+    <name>CommandLine</name>
+    <message>
+        <source>Modelling and rigging editor for H-Anim humanoid virtual agents.</source>
+        <translation>Editor de modelado y rigging de agentes virtuales humanoides H-Anim.</translation>
+    </message>
+    <message>
+        <source>Render the views of FILE to the PNG &lt;out&gt; and exit.</source>
+        <translation>Representar las vistas de FILE en el PNG &lt;out&gt; y salir.</translation>
+    </message>
+    <message>
+        <source>View to render: front, side, top, perspective or quad.</source>
+        <translation>Vista que representar: front, side, top, perspective o quad.</translation>
+    </message>
+    <message>
+        <source>Screenshot size in pixels, e.g. 1280x800.</source>
+        <translation>Tamaño de la captura en píxeles, p. ej. 1280x800.</translation>
+    </message>
+    <message>
+        <source>Screenshot the whole main window instead of the views.</source>
+        <translation>Capturar la ventana principal completa en lugar de las vistas.</translation>
+    </message>
+    <message>
+        <source>Import the mesh &lt;mesh&gt; after opening.</source>
+        <translation>Importar la malla &lt;mesh&gt; después de abrir.</translation>
+    </message>
+    <message>
+        <source>Project (.ms3d) or mesh to open; none: the sample humanoid.</source>
+        <translation>Proyecto (.ms3d) o malla que abrir; si no se indica, el humanoide de ejemplo.</translation>
+    </message>
+    <message>
+        <source>Expected at most one FILE, got %1: %2</source>
+        <translation>Se esperaba como mucho un FILE y se recibieron %1: %2</translation>
+    </message>
+    <message>
+        <source>--screenshot needs a file name.</source>
+        <translation>--screenshot necesita un nombre de archivo.</translation>
+    </message>
+    <message>
+        <source>Unknown view &apos;%1&apos; (expected front, side, top, perspective or quad).</source>
+        <translation>Vista desconocida &apos;%1&apos; (se espera front, side, top, perspective o quad).</translation>
+    </message>
+    <message>
+        <source>Bad --size &apos;%1&apos; (expected WxH, each between 16 and 8192, e.g. 1280x800).</source>
+        <translation>--size incorrecto &apos;%1&apos; (se espera AxH, cada uno entre 16 y 8192, p. ej. 1280x800).</translation>
+    </message>
+    <message>
+        <source>Try &apos;marionette --help&apos;.</source>
+        <translation>Pruebe &apos;marionette --help&apos;.</translation>
+    </message>
+</context>
+<context>
+    <name>FileLoader</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+</context>
+<context>
+    <name>FormatRegistry</name>
+    <message>
+        <source>All supported files (%1)</source>
+        <translation>Todos los archivos admitidos (%1)</translation>
+    </message>
+    <message>
+        <source>unsupported file type &apos;.%1&apos;</source>
+        <translation>tipo de archivo no admitido &apos;.%1&apos;</translation>
+    </message>
+    <message>
+        <source>cannot write files of type &apos;.%1&apos;</source>
+        <translation>no se pueden escribir archivos de tipo &apos;.%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>HanimTemplate</name>
+    <message>
+        <source>H-Anim LOA 1 (18 joints)</source>
+        <translation>H-Anim LOA 1 (18 articulaciones)</translation>
+    </message>
+    <message>
+        <source>H-Anim LOA 2 (71 joints)</source>
+        <translation>H-Anim LOA 2 (71 articulaciones)</translation>
+    </message>
+    <message>
+        <source>H-Anim LOA 3 (94 joints)</source>
+        <translation>H-Anim LOA 3 (94 articulaciones)</translation>
+    </message>
+    <message>
+        <source>Seed paper (14 joints)</source>
+        <translation>Artículo de partida (14 articulaciones)</translation>
+    </message>
+</context>
+<context>
+    <name>IoError</name>
+    <message>
+        <source>at byte %1</source>
+        <translation>en el byte %1</translation>
+    </message>
+    <message>
+        <source>%1 at byte %2</source>
+        <translation>%1 en el byte %2</translation>
+    </message>
+</context>
+<context>
+    <name>Ms3dFormat</name>
+    <message>
+        <source>MilkShape 3D</source>
+        <translation>MilkShape 3D</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+</context>
+<context>
+    <name>Ms3dReader</name>
+    <message>
+        <source>joint %1 has the same name &apos;%2&apos; as joint %3; children attach to joint %3</source>
+        <translation>la articulación %1 tiene el mismo nombre &apos;%2&apos; que la articulación %3; las hijas se unen a la articulación %3</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: parent &apos;%2&apos; matched joint &apos;%3&apos; ignoring case</source>
+        <translation>articulación &apos;%1&apos;: el padre &apos;%2&apos; coincidió con la articulación &apos;%3&apos; sin distinguir mayúsculas</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: parent &apos;%2&apos; not found; treated as a root</source>
+        <translation>articulación &apos;%1&apos;: no se encontró el padre &apos;%2&apos;; se trata como raíz</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; is its own ancestor (cycle %2)</source>
+        <translation>la articulación &apos;%1&apos; es su propio antepasado (ciclo %2)</translation>
+    </message>
+    <message>
+        <source>truncated: %1 needs %2 bytes but only %3 remain</source>
+        <translation>truncado: %1 necesita %2 bytes pero solo quedan %3</translation>
+    </message>
+    <message>
+        <source>%1 %2: MS3D holds at most %3</source>
+        <translation>%1 %2: MS3D admite como mucho %3</translation>
+    </message>
+    <message>
+        <source>truncated: %1 %2 need at least %3 bytes but only %4 remain</source>
+        <translation>truncado: %1 %2 necesitan al menos %3 bytes pero solo quedan %4</translation>
+    </message>
+    <message>
+        <source>truncated: the header needs %1 bytes but the file has %2</source>
+        <translation>truncado: la cabecera necesita %1 bytes pero el archivo tiene %2</translation>
+    </message>
+    <message>
+        <source>not a MilkShape 3D file (the magic is not MS3D000000)</source>
+        <translation>no es un archivo de MilkShape 3D (la firma no es MS3D000000)</translation>
+    </message>
+    <message>
+        <source>unsupported version %1 (3 or 4 expected)</source>
+        <translation>versión no admitida %1 (se espera 3 o 4)</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>vértices</translation>
+    </message>
+    <message>
+        <source>vertex %1: the position is not a finite number</source>
+        <translation>vértice %1: la posición no es un número finito</translation>
+    </message>
+    <message>
+        <source>triangles</source>
+        <translation>triángulos</translation>
+    </message>
+    <message>
+        <source>triangle %1: vertex index %2 is out of range (%3 vertices)</source>
+        <translation>triángulo %1: el índice de vértice %2 está fuera de rango (%3 vértices)</translation>
+    </message>
+    <message>
+        <source>triangle %1: a normal is not a finite number</source>
+        <translation>triángulo %1: una normal no es un número finito</translation>
+    </message>
+    <message>
+        <source>triangle %1: a texture coordinate is not a finite number</source>
+        <translation>triángulo %1: una coordenada de textura no es un número finito</translation>
+    </message>
+    <message>
+        <source>groups</source>
+        <translation>grupos</translation>
+    </message>
+    <message>
+        <source>group %1</source>
+        <translation>grupo %1</translation>
+    </message>
+    <message>
+        <source>the %1 triangle indices of group %2</source>
+        <translation>los %1 índices de triángulo del grupo %2</translation>
+    </message>
+    <message>
+        <source>group %1: triangle index %2 is out of range (%3 triangles)</source>
+        <translation>grupo %1: el índice de triángulo %2 está fuera de rango (%3 triángulos)</translation>
+    </message>
+    <message>
+        <source>triangle %1: group index %2 is out of range (%3 groups)</source>
+        <translation>triángulo %1: el índice de grupo %2 está fuera de rango (%3 grupos)</translation>
+    </message>
+    <message>
+        <source>materials</source>
+        <translation>materiales</translation>
+    </message>
+    <message>
+        <source>material %1: a colour, shininess or transparency is not a finite number</source>
+        <translation>material %1: un color, el brillo o la transparencia no es un número finito</translation>
+    </message>
+    <message>
+        <source>group %1: material index %2 is out of range (%3 materials)</source>
+        <translation>grupo %1: el índice de material %2 está fuera de rango (%3 materiales)</translation>
+    </message>
+    <message>
+        <source>the keyframer section</source>
+        <translation>la sección de fotogramas clave</translation>
+    </message>
+    <message>
+        <source>the frame rate or current time is not a finite number</source>
+        <translation>la frecuencia de fotogramas o el tiempo actual no es un número finito</translation>
+    </message>
+    <message>
+        <source>joint %1 (&apos;%2&apos;): rotation key %3 is not a finite number</source>
+        <translation>articulación %1 (&apos;%2&apos;): la clave de rotación %3 no es un número finito</translation>
+    </message>
+    <message>
+        <source>joint %1 (&apos;%2&apos;): translation key %3 is not a finite number</source>
+        <translation>articulación %1 (&apos;%2&apos;): la clave de traslación %3 no es un número finito</translation>
+    </message>
+    <message>
+        <source>joints</source>
+        <translation>articulaciones</translation>
+    </message>
+    <message>
+        <source>joint %1</source>
+        <translation>articulación %1</translation>
+    </message>
+    <message>
+        <source>joint %1 (&apos;%2&apos;): the rest rotation or position is not a finite number</source>
+        <translation>articulación %1 (&apos;%2&apos;): la rotación o la posición de reposo no es un número finito</translation>
+    </message>
+    <message>
+        <source>the %1 rotation and %2 translation keys of joint %3</source>
+        <translation>las %1 claves de rotación y %2 de traslación de la articulación %3</translation>
+    </message>
+    <message>
+        <source>vertex %1: joint index %2 is out of range (%3 joints)</source>
+        <translation>vértice %1: el índice de articulación %2 está fuera de rango (%3 articulaciones)</translation>
+    </message>
+    <message>
+        <source>%1 at byte %2: unknown sub-version %3; the last %4 bytes are kept but not interpreted</source>
+        <translation>%1 en el byte %2: subversión desconocida %3; los últimos %4 bytes se conservan pero no se interpretan</translation>
+    </message>
+    <message>
+        <source>comment %1</source>
+        <translation>comentario %1</translation>
+    </message>
+    <message>
+        <source>a comment length</source>
+        <translation>una longitud de comentario</translation>
+    </message>
+    <message>
+        <source>%1: negative length %2</source>
+        <translation>%1: longitud negativa %2</translation>
+    </message>
+    <message>
+        <source>truncated: %1: a text of %2 bytes runs past the end of the file (%3 bytes left)</source>
+        <translation>truncado: %1: un texto de %2 bytes pasa del final del archivo (quedan %3 bytes)</translation>
+    </message>
+    <message>
+        <source>the comments sub-version</source>
+        <translation>la subversión de los comentarios</translation>
+    </message>
+    <message>
+        <source>the model comment flag</source>
+        <translation>el indicador de comentario del modelo</translation>
+    </message>
+    <message>
+        <source>model comment flag %1 (0 or 1 expected)</source>
+        <translation>indicador de comentario del modelo %1 (se espera 0 o 1)</translation>
+    </message>
+    <message>
+        <source>model comment</source>
+        <translation>comentario del modelo</translation>
+    </message>
+    <message>
+        <source>the vertex extra sub-version</source>
+        <translation>la subversión del extra de vértices</translation>
+    </message>
+    <message>
+        <source>%1 vertex extra records</source>
+        <translation>%1 registros extra de vértice</translation>
+    </message>
+    <message>
+        <source>the joint extra sub-version</source>
+        <translation>la subversión del extra de articulaciones</translation>
+    </message>
+    <message>
+        <source>%1 joint colours</source>
+        <translation>%1 colores de articulación</translation>
+    </message>
+    <message>
+        <source>joint %1: the colour is not a finite number</source>
+        <translation>articulación %1: el color no es un número finito</translation>
+    </message>
+    <message>
+        <source>the model extra sub-version</source>
+        <translation>la subversión del extra del modelo</translation>
+    </message>
+    <message>
+        <source>the model extra values</source>
+        <translation>los valores extra del modelo</translation>
+    </message>
+    <message>
+        <source>the joint size is not a finite number</source>
+        <translation>el tamaño de articulación no es un número finito</translation>
+    </message>
+    <message>
+        <source>the alpha reference is not a finite number</source>
+        <translation>la referencia alfa no es un número finito</translation>
+    </message>
+    <message>
+        <source>%1 bytes after the model extra block at byte %2 are kept but not interpreted</source>
+        <translation>%1 bytes tras el bloque extra del modelo en el byte %2 se conservan pero no se interpretan</translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>no se puede abrir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>no se puede leer el archivo: %1</translation>
+    </message>
+    <message>
+        <source>the count of %1</source>
+        <translation>el número de %1</translation>
+    </message>
+    <message>
+        <source>negative count %2 of %1</source>
+        <translation>número negativo %2 de %1</translation>
+    </message>
+    <message>
+        <source>%1, entry %2: index %3 is out of range (%4 items)</source>
+        <translation>%1, entrada %2: el índice %3 está fuera de rango (%4 elementos)</translation>
+    </message>
+    <message>
+        <source>group comments</source>
+        <translation>comentarios de grupo</translation>
+    </message>
+    <message>
+        <source>material comments</source>
+        <translation>comentarios de material</translation>
+    </message>
+    <message>
+        <source>joint comments</source>
+        <translation>comentarios de articulación</translation>
+    </message>
+</context>
+<context>
+    <name>Ms3dWriter</name>
+    <message>
+        <source>%1 &apos;%2&apos; is %3 bytes long: MS3D holds at most %4</source>
+        <translation>%1 &apos;%2&apos; tiene %3 bytes: MS3D admite como mucho %4</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; contains a NUL byte</source>
+        <translation>%1 &apos;%2&apos; contiene un byte NUL</translation>
+    </message>
+    <message>
+        <source>%1 %2: MS3D holds at most %3</source>
+        <translation>%1 %2: MS3D admite como mucho %3</translation>
+    </message>
+    <message>
+        <source>%1: index %2 is out of range (%3 %4)</source>
+        <translation>%1: el índice %2 está fuera de rango (%3 %4)</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>vértices</translation>
+    </message>
+    <message>
+        <source>triangles</source>
+        <translation>triángulos</translation>
+    </message>
+    <message>
+        <source>groups</source>
+        <translation>grupos</translation>
+    </message>
+    <message>
+        <source>materials</source>
+        <translation>materiales</translation>
+    </message>
+    <message>
+        <source>joints</source>
+        <translation>articulaciones</translation>
+    </message>
+    <message>
+        <source>vertex %1: the position is not a finite number</source>
+        <translation>vértice %1: la posición no es un número finito</translation>
+    </message>
+    <message>
+        <source>vertex %1 joint</source>
+        <translation>articulación del vértice %1</translation>
+    </message>
+    <message>
+        <source>triangle %1 vertex</source>
+        <translation>vértice del triángulo %1</translation>
+    </message>
+    <message>
+        <source>triangle %1 group</source>
+        <translation>grupo del triángulo %1</translation>
+    </message>
+    <message>
+        <source>triangle %1: a normal or texture coordinate is not a finite number</source>
+        <translation>triángulo %1: una normal o coordenada de textura no es un número finito</translation>
+    </message>
+    <message>
+        <source>group name</source>
+        <translation>nombre de grupo</translation>
+    </message>
+    <message>
+        <source>triangles in group &apos;%1&apos;</source>
+        <translation>triángulos del grupo &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>group %1 material</source>
+        <translation>material del grupo %1</translation>
+    </message>
+    <message>
+        <source>group %1 triangle</source>
+        <translation>triángulo del grupo %1</translation>
+    </message>
+    <message>
+        <source>material name</source>
+        <translation>nombre de material</translation>
+    </message>
+    <message>
+        <source>texture path</source>
+        <translation>ruta de la textura</translation>
+    </message>
+    <message>
+        <source>alpha map path</source>
+        <translation>ruta del mapa alfa</translation>
+    </message>
+    <message>
+        <source>material %1: a value is not a finite number</source>
+        <translation>material %1: un valor no es un número finito</translation>
+    </message>
+    <message>
+        <source>the frame rate or current time is not a finite number</source>
+        <translation>la frecuencia de fotogramas o el tiempo actual no es un número finito</translation>
+    </message>
+    <message>
+        <source>joint name</source>
+        <translation>nombre de articulación</translation>
+    </message>
+    <message>
+        <source>parent name</source>
+        <translation>nombre del padre</translation>
+    </message>
+    <message>
+        <source>rotation keys on joint &apos;%1&apos;</source>
+        <translation>claves de rotación de la articulación &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>translation keys on joint &apos;%1&apos;</source>
+        <translation>claves de traslación de la articulación &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: a rest value or key is not a finite number</source>
+        <translation>articulación &apos;%1&apos;: un valor de reposo o una clave no es un número finito</translation>
+    </message>
+    <message>
+        <source>comments</source>
+        <translation>comentarios</translation>
+    </message>
+    <message>
+        <source>vertex extra</source>
+        <translation>extra de vértice</translation>
+    </message>
+    <message>
+        <source>joint extra</source>
+        <translation>extra de articulación</translation>
+    </message>
+    <message>
+        <source>model extra</source>
+        <translation>extra del modelo</translation>
+    </message>
+    <message>
+        <source>the %1 block is present but the %2 block before it is not (the blocks have no IDs, only an order)</source>
+        <translation>el bloque %1 está presente pero no el bloque %2 que lo precede (los bloques no tienen identificadores, solo un orden)</translation>
+    </message>
+    <message>
+        <source>group comment</source>
+        <translation>comentario de grupo</translation>
+    </message>
+    <message>
+        <source>material comment</source>
+        <translation>comentario de material</translation>
+    </message>
+    <message>
+        <source>joint comment</source>
+        <translation>comentario de articulación</translation>
+    </message>
+    <message>
+        <source>the vertex extra block has %1 records for %2 vertices</source>
+        <translation>el bloque extra de vértices tiene %1 registros para %2 vértices</translation>
+    </message>
+    <message>
+        <source>vertex extra sub-version %1 is unknown</source>
+        <translation>la subversión %1 del extra de vértices es desconocida</translation>
+    </message>
+    <message>
+        <source>vertex %1 extra joint</source>
+        <translation>articulación extra del vértice %1</translation>
+    </message>
+    <message>
+        <source>the joint extra block has %1 colours for %2 joints</source>
+        <translation>el bloque extra de articulaciones tiene %1 colores para %2 articulaciones</translation>
+    </message>
+    <message>
+        <source>a joint colour is not a finite number</source>
+        <translation>un color de articulación no es un número finito</translation>
+    </message>
+    <message>
+        <source>the joint size or alpha reference is not a finite number</source>
+        <translation>el tamaño de articulación o la referencia alfa no es un número finito</translation>
+    </message>
+    <message numerus="yes">
+        <source>compatible export: %n comment(s) left out (Assimp refuses files with comments)</source>
+        <translation>
+            <numerusform>exportación compatible: se omitió %n comentario (Assimp rechaza archivos con comentarios)</numerusform>
+            <numerusform>exportación compatible: se omitieron %n comentarios (Assimp rechaza archivos con comentarios)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>compatible export: Assimp refuses files with no group</source>
+        <translation>exportación compatible: Assimp rechaza archivos sin ningún grupo</translation>
+    </message>
+    <message>
+        <source>compatible export: Assimp refuses files with more than 32767 triangles (%1)</source>
+        <translation>exportación compatible: Assimp rechaza archivos con más de 32767 triángulos (%1)</translation>
+    </message>
+    <message>
+        <source>compatible export: Assimp drops joint &apos;%1&apos; and its children (parent &apos;%2&apos; does not exist)</source>
+        <translation>exportación compatible: Assimp descarta la articulación &apos;%1&apos; y sus hijas (el padre &apos;%2&apos; no existe)</translation>
+    </message>
+    <message>
+        <source>%1 bytes of uninterpreted data (from byte %2 of the file read) were not written</source>
+        <translation>no se escribieron %1 bytes de datos sin interpretar (desde el byte %2 del archivo leído)</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1</source>
+        <translation>no se puede escribir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>cannot save the file: %1</source>
+        <translation>no se puede guardar el archivo: %1</translation>
+    </message>
+    <message>
+        <source>bytes in %1</source>
+        <translation>bytes en %1</translation>
+    </message>
+    <message>
+        <source>bytes in the model comment</source>
+        <translation>bytes en el comentario del modelo</translation>
+    </message>
+</context>
+<context>
+    <name>OpenMeshFormat</name>
+    <message>
+        <source>Wavefront OBJ</source>
+        <translation>Wavefront OBJ</translation>
+    </message>
+    <message>
+        <source>Object File Format (OFF)</source>
+        <translation>Object File Format (OFF)</translation>
+    </message>
+    <message>
+        <source>Stanford PLY</source>
+        <translation>Stanford PLY</translation>
+    </message>
+    <message>
+        <source>STL (stereolithography)</source>
+        <translation>STL (estereolitografía)</translation>
+    </message>
+    <message>
+        <source>OpenMesh</source>
+        <translation>OpenMesh</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 (%n times)</source>
+        <translation>
+            <numerusform>%1 (%n vez)</numerusform>
+            <numerusform>%1 (%n veces)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices have different texture coordinates on different faces; this format keeps one per vertex (the first)</source>
+        <translation>
+            <numerusform>%n vértice tiene coordenadas de textura distintas en caras distintas; este formato guarda una por vértice (la primera)</numerusform>
+            <numerusform>%n vértices tienen coordenadas de textura distintas en caras distintas; este formato guarda una por vértice (la primera)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ScreenshotRenderer</name>
+    <message>
+        <source>the views did not render (no frame in time)</source>
+        <translation>las vistas no se han representado (ningún fotograma a tiempo)</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>no se puede escribir %1</translation>
+    </message>
+    <message>
+        <source>the window was never shown</source>
+        <translation>la ventana no llegó a mostrarse</translation>
+    </message>
+    <message>
+        <source>the views were never shown</source>
+        <translation>las vistas no llegaron a mostrarse</translation>
+    </message>
+</context>
+<context>
+    <name>UndoCommands</name>
+    <message>
+        <source>%1 (mirrored)</source>
+        <translation>%1 (reflejado)</translation>
+    </message>
+    <message>
+        <source>Add joint %1</source>
+        <translation>Añadir articulación %1</translation>
+    </message>
+    <message>
+        <source>The parent of the new joint does not exist.</source>
+        <translation>El padre de la nueva articulación no existe.</translation>
+    </message>
+    <message>
+        <source>The position of the new joint is not a finite number.</source>
+        <translation>La posición de la nueva articulación no es un número finito.</translation>
+    </message>
+    <message>
+        <source>The joint could not be added.</source>
+        <translation>No se pudo añadir la articulación.</translation>
+    </message>
+    <message>
+        <source>Add reference image %1</source>
+        <translation>Añadir imagen de referencia %1</translation>
+    </message>
+    <message>
+        <source>The document already has this reference image.</source>
+        <translation>El documento ya tiene esta imagen de referencia.</translation>
+    </message>
+    <message>
+        <source>%1 is not an image Marionette can read.</source>
+        <translation>%1 no es una imagen que Marionette pueda leer.</translation>
+    </message>
+    <message>
+        <source>Import mesh %1</source>
+        <translation>Importar malla %1</translation>
+    </message>
+    <message>
+        <source>%1 contains no triangles.</source>
+        <translation>%1 no contiene triángulos.</translation>
+    </message>
+    <message>
+        <source>The joint to move does not exist.</source>
+        <translation>La articulación que mover no existe.</translation>
+    </message>
+    <message>
+        <source>The new position of joint %1 is not a finite number.</source>
+        <translation>La nueva posición de la articulación %1 no es un número finito.</translation>
+    </message>
+    <message>
+        <source>Move joint %1</source>
+        <translation>Mover articulación %1</translation>
+    </message>
+    <message>
+        <source>The joint to remove does not exist.</source>
+        <translation>La articulación que eliminar no existe.</translation>
+    </message>
+    <message>
+        <source>Remove joint %1</source>
+        <translation>Eliminar articulación %1</translation>
+    </message>
+    <message>
+        <source>Remove reference image %1</source>
+        <translation>Quitar imagen de referencia %1</translation>
+    </message>
+    <message>
+        <source>The reference image to remove does not exist.</source>
+        <translation>La imagen de referencia que quitar no existe.</translation>
+    </message>
+    <message>
+        <source>A joint name cannot be empty.</source>
+        <translation>El nombre de una articulación no puede estar vacío.</translation>
+    </message>
+    <message>
+        <source>The joint name &apos;%1&apos; contains characters that MS3D files cannot store (only Latin-1 letters, digits and signs are allowed).</source>
+        <translation>El nombre de articulación &apos;%1&apos; contiene caracteres que los archivos MS3D no pueden guardar (solo se permiten letras, dígitos y signos Latin-1).</translation>
+    </message>
+    <message>
+        <source>The joint name &apos;%1&apos; has %2 characters; MS3D files allow at most %3.</source>
+        <translation>El nombre de articulación &apos;%1&apos; tiene %2 caracteres; los archivos MS3D permiten como mucho %3.</translation>
+    </message>
+    <message>
+        <source>Another joint is already called &apos;%1&apos;.</source>
+        <translation>Ya hay otra articulación llamada &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>The joint to rename does not exist.</source>
+        <translation>La articulación que renombrar no existe.</translation>
+    </message>
+    <message>
+        <source>Rename joint %1 to %2</source>
+        <translation>Renombrar articulación %1 a %2</translation>
+    </message>
+    <message>
+        <source>The new parent joint does not exist.</source>
+        <translation>La nueva articulación padre no existe.</translation>
+    </message>
+    <message>
+        <source>A joint cannot be its own parent.</source>
+        <translation>Una articulación no puede ser su propio padre.</translation>
+    </message>
+    <message>
+        <source>%1 cannot become the parent of %2: it is below %2 in the hierarchy.</source>
+        <translation>%1 no puede ser el padre de %2: está por debajo de %2 en la jerarquía.</translation>
+    </message>
+    <message>
+        <source>Move joint %1 under %2</source>
+        <translation>Mover la articulación %1 bajo %2</translation>
+    </message>
+    <message>
+        <source>Make joint %1 a root</source>
+        <translation>Hacer raíz la articulación %1</translation>
+    </message>
+    <message>
+        <source>X axis</source>
+        <translation>eje X</translation>
+    </message>
+    <message>
+        <source>Y axis</source>
+        <translation>eje Y</translation>
+    </message>
+    <message>
+        <source>Z axis</source>
+        <translation>eje Z</translation>
+    </message>
+    <message>
+        <source>%1: the limits must be numbers.</source>
+        <translation>%1: los límites deben ser números.</translation>
+    </message>
+    <message>
+        <source>%1: limits must lie between -360° and 360° (they are %2° and %3°).</source>
+        <translation>%1: los límites deben estar entre -360° y 360° (son %2° y %3°).</translation>
+    </message>
+    <message>
+        <source>%1: the minimum (%2°) is greater than the maximum (%3°).</source>
+        <translation>%1: el mínimo (%2°) es mayor que el máximo (%3°).</translation>
+    </message>
+    <message>
+        <source>The joint to limit does not exist.</source>
+        <translation>La articulación que limitar no existe.</translation>
+    </message>
+    <message>
+        <source>Set limits of %1</source>
+        <translation>Fijar los límites de %1</translation>
+    </message>
+    <message>
+        <source>The joint to edit does not exist.</source>
+        <translation>La articulación que editar no existe.</translation>
+    </message>
+    <message>
+        <source>Unknown joint type.</source>
+        <translation>Tipo de articulación desconocido.</translation>
+    </message>
+    <message>
+        <source>The hinge axis of %1 must be a non-zero finite direction.</source>
+        <translation>El eje de la bisagra de %1 debe ser una dirección finita no nula.</translation>
+    </message>
+    <message>
+        <source>The colour components of %1 must lie between 0 and 1.</source>
+        <translation>Las componentes del color de %1 deben estar entre 0 y 1.</translation>
+    </message>
+    <message>
+        <source>Joint %1 already plays the H-Anim joint %2.</source>
+        <translation>La articulación %1 ya hace de la articulación H-Anim %2.</translation>
+    </message>
+    <message>
+        <source>Edit joint %1</source>
+        <translation>Editar articulación %1</translation>
+    </message>
+    <message>
+        <source>The old and new values describe different joints.</source>
+        <translation>Los valores antiguos y nuevos describen articulaciones distintas.</translation>
+    </message>
+    <message>
+        <source>The joint to pose does not exist.</source>
+        <translation>La articulación que poner en pose no existe.</translation>
+    </message>
+    <message>
+        <source>The pose angles of %1 are not finite numbers.</source>
+        <translation>Los ángulos de pose de %1 no son números finitos.</translation>
+    </message>
+    <message>
+        <source>Pose %1</source>
+        <translation>Poner en pose %1</translation>
+    </message>
+    <message>
+        <source>The width of a reference image must be positive.</source>
+        <translation>El ancho de una imagen de referencia debe ser positivo.</translation>
+    </message>
+    <message>
+        <source>The opacity of a reference image must lie between 0 and 1.</source>
+        <translation>La opacidad de una imagen de referencia debe estar entre 0 y 1.</translation>
+    </message>
+    <message>
+        <source>The position of a reference image must be finite numbers.</source>
+        <translation>La posición de una imagen de referencia deben ser números finitos.</translation>
+    </message>
+    <message>
+        <source>Unknown reference view.</source>
+        <translation>Vista de referencia desconocida.</translation>
+    </message>
+    <message>
+        <source>Edit reference image %1</source>
+        <translation>Editar imagen de referencia %1</translation>
+    </message>
+    <message>
+        <source>The reference image to edit does not exist.</source>
+        <translation>La imagen de referencia que editar no existe.</translation>
+    </message>
+    <message>
+        <source>The reference image %1 is locked.</source>
+        <translation>La imagen de referencia %1 está bloqueada.</translation>
+    </message>
+    <message>
+        <source>The joint to rotate does not exist.</source>
+        <translation>La articulación que rotar no existe.</translation>
+    </message>
+    <message>
+        <source>Set rest rotation of %1</source>
+        <translation>Fijar la rotación de reposo de %1</translation>
+    </message>
+    <message>
+        <source>The rest rotation of %1 is not a finite number.</source>
+        <translation>La rotación de reposo de %1 no es un número finito.</translation>
+    </message>
+    <message>
+        <source>Weights must be numbers between 0 and 1.</source>
+        <translation>Los pesos deben ser números entre 0 y 1.</translation>
+    </message>
+    <message>
+        <source>The weights of a vertex must fill their slots in order.</source>
+        <translation>Los pesos de un vértice deben ocupar sus huecos en orden.</translation>
+    </message>
+    <message>
+        <source>A weight refers to a joint that does not exist.</source>
+        <translation>Un peso se refiere a una articulación que no existe.</translation>
+    </message>
+    <message>
+        <source>The weights of a vertex must add up to 1 (they add up to %1).</source>
+        <translation>Los pesos de un vértice deben sumar 1 (suman %1).</translation>
+    </message>
+    <message>
+        <source>Each vertex needs exactly one set of weights.</source>
+        <translation>Cada vértice necesita exactamente un conjunto de pesos.</translation>
+    </message>
+    <message>
+        <source>Vertex %1 does not exist.</source>
+        <translation>El vértice %1 no existe.</translation>
+    </message>
+    <message>
+        <source>Paint weights</source>
+        <translation>Pintar pesos</translation>
+    </message>
+    <message>
+        <source>Set weights</source>
+        <translation>Fijar pesos</translation>
+    </message>
+    <message>
+        <source>Apply H-Anim template %1</source>
+        <translation>Aplicar plantilla H-Anim %1</translation>
+    </message>
+    <message>
+        <source>The H-Anim template has no joints.</source>
+        <translation>La plantilla H-Anim no tiene articulaciones.</translation>
+    </message>
+    <message>
+        <source>Place at origin (H-Anim)</source>
+        <translation>Colocar en el origen (H-Anim)</translation>
+    </message>
+    <message>
+        <source>The mesh could not be placed.</source>
+        <translation>No se pudo colocar la malla.</translation>
+    </message>
+    <message>
+        <source>The placement transform is not finite.</source>
+        <translation>La transformación de colocación no es finita.</translation>
+    </message>
+    <message>
+        <source>The fitted rig does not belong to this document.</source>
+        <translation>El rig ajustado no pertenece a este documento.</translation>
+    </message>
+</context>
+<context>
+    <name>ViewportInput</name>
+    <message>
+        <source>%1 (%2, %3, %4)</source>
+        <translation>%1 (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>x %1, y %2</source>
+        <translation>x %1, y %2</translation>
+    </message>
+    <message>
+        <source>z %1, y %2</source>
+        <translation>z %1, y %2</translation>
+    </message>
+    <message>
+        <source>x %1, z %2</source>
+        <translation>x %1, z %2</translation>
+    </message>
+</context>
+<context>
+    <name>ViewportWidget</name>
+    <message>
+        <source>Front</source>
+        <translation>Frontal</translation>
+    </message>
+    <message>
+        <source>Side (right)</source>
+        <translation>Lateral (derecha)</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Perspective</source>
+        <translation>Perspectiva</translation>
+    </message>
+</context>
+<context>
+    <name>marionette</name>
+    <message>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>falta &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be a string</source>
+        <translation>&quot;%1&quot; debe ser una cadena</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of 3 numbers</source>
+        <translation>&quot;%1&quot; debe ser una matriz de 3 números</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of 3 finite numbers</source>
+        <translation>&quot;%1&quot; debe ser una matriz de 3 números finitos</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; value %2 is out of range (|value| &gt; %3 m)</source>
+        <translation>el valor %2 de &quot;%1&quot; está fuera de rango (|valor| &gt; %3 m)</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; must be [min, max] in degrees</source>
+        <translation>el límite &quot;%1&quot; debe ser [mín, máx] en grados</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; must hold two finite numbers</source>
+        <translation>el límite &quot;%1&quot; debe contener dos números finitos</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; is not finite</source>
+        <translation>el límite &quot;%1&quot; no es finito</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; [%2, %3] is beyond ±360 degrees</source>
+        <translation>el límite &quot;%1&quot; [%2, %3] supera ±360 grados</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot;: min %2 is greater than max %3</source>
+        <translation>límite &quot;%1&quot;: el mínimo %2 es mayor que el máximo %3</translation>
+    </message>
+    <message>
+        <source>&quot;limits_deg&quot; must be an object</source>
+        <translation>&quot;limits_deg&quot; debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>&quot;limits_deg&quot; key &quot;%1&quot; does not apply to a %2 joint</source>
+        <translation>la clave &quot;%1&quot; de &quot;limits_deg&quot; no se aplica a una articulación %2</translation>
+    </message>
+    <message>
+        <source>must be an object</source>
+        <translation>debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>&quot;name&quot; must have 1 to 64 characters</source>
+        <translation>&quot;name&quot; debe tener de 1 a 64 caracteres</translation>
+    </message>
+    <message>
+        <source>&quot;aliases&quot; must be an array of strings</source>
+        <translation>&quot;aliases&quot; debe ser una matriz de cadenas</translation>
+    </message>
+    <message>
+        <source>unknown joint type &quot;%1&quot; (expected ball, hinge or fixed)</source>
+        <translation>tipo de articulación desconocido &quot;%1&quot; (se espera ball, hinge o fixed)</translation>
+    </message>
+    <message>
+        <source>hinge &quot;axis&quot; must not be zero</source>
+        <translation>el &quot;axis&quot; de la bisagra no puede ser cero</translation>
+    </message>
+    <message>
+        <source>&quot;axis&quot; is only allowed on a hinge joint</source>
+        <translation>&quot;axis&quot; solo se permite en una articulación de bisagra</translation>
+    </message>
+    <message>
+        <source>a fixed joint cannot have limits</source>
+        <translation>una articulación fija no puede tener límites</translation>
+    </message>
+    <message>
+        <source>duplicate name (first used by joint %1)</source>
+        <translation>nombre repetido (lo usa primero la articulación %1)</translation>
+    </message>
+    <message>
+        <source>unknown parent &quot;%1&quot;</source>
+        <translation>padre desconocido &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>is its own parent</source>
+        <translation>es su propio padre</translation>
+    </message>
+    <message>
+        <source>is part of a parent cycle</source>
+        <translation>forma parte de un ciclo de padres</translation>
+    </message>
+    <message>
+        <source>a template needs exactly one root joint, found %1</source>
+        <translation>una plantilla necesita exactamente una articulación raíz; se encontraron %1</translation>
+    </message>
+    <message>
+        <source>&quot;sites&quot; must be an array</source>
+        <translation>&quot;sites&quot; debe ser una matriz</translation>
+    </message>
+    <message>
+        <source>too many sites (%1, at most %2)</source>
+        <translation>demasiados puntos (%1, como mucho %2)</translation>
+    </message>
+    <message>
+        <source>site %1: must be an object</source>
+        <translation>punto %1: debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>site %1: %2</source>
+        <translation>punto %1: %2</translation>
+    </message>
+    <message>
+        <source>site %1 (&quot;%2&quot;): unknown joint &quot;%3&quot;</source>
+        <translation>punto %1 (&quot;%2&quot;): articulación desconocida &quot;%3&quot;</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: unknown joint type</source>
+        <translation>articulación &apos;%1&apos;: tipo de articulación desconocido</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: a vector is missing or not three finite numbers</source>
+        <translation>articulación &apos;%1&apos;: falta un vector o no son tres números finitos</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: limits are not three [min, max] pairs</source>
+        <translation>articulación &apos;%1&apos;: los límites no son tres pares [mín, máx]</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: %2</source>
+        <translation>articulación &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <source>reference image &apos;%1&apos;: its placement is damaged</source>
+        <translation>imagen de referencia &apos;%1&apos;: su colocación está dañada</translation>
+    </message>
+    <message>
+        <source>reference image &apos;%1&apos; (%2 view): its image data is missing or damaged</source>
+        <translation>imagen de referencia &apos;%1&apos; (vista %2): sus datos de imagen faltan o están dañados</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n triangle(s) share edges or corners in a way a manifold mesh cannot; they were kept with their own copies of the corners</source>
+        <translation>
+            <numerusform>%n triángulo comparte aristas o esquinas de un modo que una malla variedad no admite; se conservó con sus propias copias de las esquinas</numerusform>
+            <numerusform>%n triángulos comparten aristas o esquinas de un modo que una malla variedad no admite; se conservaron con sus propias copias de las esquinas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 bytes at the end of the file were not understood and will not be saved again</source>
+        <translation>%1 bytes al final del archivo no se entendieron y no se volverán a guardar</translation>
+    </message>
+    <message>
+        <source>reference image &apos;%1&apos; (%2 view) cannot be decoded as an image; it is kept but not shown</source>
+        <translation>la imagen de referencia &apos;%1&apos; (vista %2) no se puede descodificar como imagen; se conserva pero no se muestra</translation>
+    </message>
+    <message>
+        <source>%1 vertices: MS3D holds at most %2</source>
+        <translation>%1 vértices: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 triangles: MS3D holds at most %2</source>
+        <translation>%1 triángulos: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 joints: MS3D holds at most %2</source>
+        <translation>%1 articulaciones: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 materials: MS3D holds at most %2</source>
+        <translation>%1 materiales: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 groups: MS3D holds at most %2</source>
+        <translation>%1 grupos: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; has characters MS3D cannot store (Latin-1 only)</source>
+        <translation>%1 &apos;%2&apos; tiene caracteres que MS3D no puede guardar (solo Latin-1)</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; is longer than %3 characters, the MS3D limit</source>
+        <translation>%1 &apos;%2&apos; tiene más de %3 caracteres, el límite de MS3D</translation>
+    </message>
+    <message>
+        <source>vertex %1 is weighted to a joint that does not exist</source>
+        <translation>el vértice %1 tiene peso en una articulación que no existe</translation>
+    </message>
+    <message>
+        <source>vertex %1 has weights that are not whole percents; MS3D stores whole percents (quantise the weights first)</source>
+        <translation>el vértice %1 tiene pesos que no son porcentajes enteros; MS3D guarda porcentajes enteros (cuantice los pesos antes)</translation>
+    </message>
+    <message>
+        <source>Group name</source>
+        <translation>Nombre del grupo</translation>
+    </message>
+    <message>
+        <source>group %1 has %2 triangles: MS3D holds at most %3 per group</source>
+        <translation>el grupo %1 tiene %2 triángulos: MS3D admite como mucho %3 por grupo</translation>
+    </message>
+    <message>
+        <source>Material name</source>
+        <translation>Nombre del material</translation>
+    </message>
+    <message>
+        <source>Texture path</source>
+        <translation>Ruta de la textura</translation>
+    </message>
+    <message>
+        <source>Alpha map path</source>
+        <translation>Ruta del mapa alfa</translation>
+    </message>
+    <message>
+        <source>Joint name</source>
+        <translation>Nombre de la articulación</translation>
+    </message>
+    <message>
+        <source>joint %1 has no name; MS3D refers to joints by name</source>
+        <translation>la articulación %1 no tiene nombre; MS3D se refiere a las articulaciones por su nombre</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has more than %2 keys in a channel</source>
+        <translation>la articulación &apos;%1&apos; tiene más de %2 claves en un canal</translation>
+    </message>
+    <message>
+        <source>binary data, not an OBJ text file (it starts with %1)</source>
+        <translation>datos binarios, no un archivo de texto OBJ (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>no vertices (“v” lines): this does not look like an OBJ file (it starts with %1)</source>
+        <translation>no hay vértices (líneas «v»): no parece un archivo OBJ (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>the file has no faces</source>
+        <translation>el archivo no tiene caras</translation>
+    </message>
+    <message>
+        <source>the file has no triangles</source>
+        <translation>el archivo no tiene triángulos</translation>
+    </message>
+    <message>
+        <source>triangle %1 has a coordinate that is not a finite number</source>
+        <translation>el triángulo %1 tiene una coordenada que no es un número finito</translation>
+    </message>
+    <message>
+        <source>too short for a binary STL file (%1 bytes, at least 84 needed)</source>
+        <translation>demasiado corto para un archivo STL binario (%1 bytes; se necesitan al menos 84)</translation>
+    </message>
+    <message>
+        <source>damaged binary STL file: its header declares %1 triangles (%2 bytes), but the file has %3 bytes</source>
+        <translation>archivo STL binario dañado: su cabecera declara %1 triángulos (%2 bytes), pero el archivo tiene %3 bytes</translation>
+    </message>
+    <message>
+        <source>the ASCII STL file has no facets (“outer loop” lines)</source>
+        <translation>el archivo STL ASCII no tiene facetas (líneas «outer loop»)</translation>
+    </message>
+    <message>
+        <source>not an OpenMesh file: it does not start with “OM” (it starts with %1)</source>
+        <translation>no es un archivo de OpenMesh: no empieza por «OM» (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>unknown OpenMesh mesh type %1</source>
+        <translation>tipo de malla de OpenMesh desconocido %1</translation>
+    </message>
+    <message>
+        <source>made by a newer OpenMesh (format %1.%2; this one reads up to %3.%4)</source>
+        <translation>creado por un OpenMesh más reciente (formato %1.%2; este lee hasta el %3.%4)</translation>
+    </message>
+    <message>
+        <source>the header declares %1 vertices, %2 faces and %3 edges, more than the %4 bytes of the file can hold</source>
+        <translation>la cabecera declara %1 vértices, %2 caras y %3 aristas, más de lo que caben en los %4 bytes del archivo</translation>
+    </message>
+    <message>
+        <source>cannot make a temporary copy: %1</source>
+        <translation>no se puede hacer una copia temporal: %1</translation>
+    </message>
+    <message>
+        <source>The mesh is not aligned with its coordinate axes: its principal axes were used.</source>
+        <translation>La malla no está alineada con sus ejes de coordenadas: se usaron sus ejes principales.</translation>
+    </message>
+    <message>
+        <source>Up direction from the footprint size (no clear two legs / one head).</source>
+        <translation>Dirección hacia arriba según el tamaño de la huella (no se distinguen con claridad dos piernas y una cabeza).</translation>
+    </message>
+    <message>
+        <source>No clear front from the feet: the mesh&apos;s own facing direction was kept.</source>
+        <translation>Los pies no indican con claridad el frente: se mantuvo la orientación propia de la malla.</translation>
+    </message>
+    <message>
+        <source>The mesh has no triangles.</source>
+        <translation>La malla no tiene triángulos.</translation>
+    </message>
+    <message>
+        <source>The template height must be a positive number of metres.</source>
+        <translation>La altura de la plantilla debe ser un número positivo de metros.</translation>
+    </message>
+    <message>
+        <source>The mesh has a vertex with a coordinate that is not a finite number.</source>
+        <translation>La malla tiene un vértice con una coordenada que no es un número finito.</translation>
+    </message>
+    <message>
+        <source>The mesh is flat or a single point: it has no height.</source>
+        <translation>La malla es plana o un solo punto: no tiene altura.</translation>
+    </message>
+    <message>
+        <source>Up is the mesh&apos;s %1 direction, front its %2 direction.</source>
+        <translation>Arriba es la dirección %1 de la malla y el frente su dirección %2.</translation>
+    </message>
+    <message>
+        <source>Scaled by %1 to a height of %2 m.</source>
+        <translation>Escalado por %1 hasta una altura de %2 m.</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::Autosave</name>
+    <message>
+        <source>Cannot create the recovery folder %1.</source>
+        <translation>No se puede crear la carpeta de recuperación %1.</translation>
+    </message>
+    <message>
+        <source>Cannot lock the recovery file %1.</source>
+        <translation>No se puede bloquear el archivo de recuperación %1.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::DofLimitsEditor</name>
+    <message>
+        <source>Minimum</source>
+        <translation>Mínimo</translation>
+    </message>
+    <message>
+        <source>Maximum</source>
+        <translation>Máximo</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Ángulo</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation>Libre</translation>
+    </message>
+    <message>
+        <source>No limit on this axis</source>
+        <translation>Sin límite en este eje</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::FileController</name>
+    <message>
+        <source>Untitled</source>
+        <translation>Sin título</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>Cambios sin guardar</translation>
+    </message>
+    <message>
+        <source>The project %1 has unsaved changes. Save them first?</source>
+        <translation>El proyecto %1 tiene cambios sin guardar. ¿Guardarlos antes?</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Guardar</translation>
+    </message>
+    <message>
+        <source>Discard Changes</source>
+        <translation>Descartar los cambios</translation>
+    </message>
+    <message>
+        <source>New project</source>
+        <translation>Proyecto nuevo</translation>
+    </message>
+    <message>
+        <source>Reading %1 cancelled</source>
+        <translation>Lectura de %1 cancelada</translation>
+    </message>
+    <message>
+        <source>Cannot Read File</source>
+        <translation>No se puede leer el archivo</translation>
+    </message>
+    <message>
+        <source>Marionette cannot read %1.
+
+%2</source>
+        <translation>Marionette no puede leer %1.
+
+%2</translation>
+    </message>
+    <message>
+        <source>Read with Warnings</source>
+        <translation>Leído con advertencias</translation>
+    </message>
+    <message>
+        <source>%1 was read, but:
+
+%2</source>
+        <translation>Se ha leído %1, pero:
+
+%2</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Abriendo %1…</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Abierto %1</translation>
+    </message>
+    <message>
+        <source>%1 no longer exists; it was removed from the recent files.</source>
+        <translation>%1 ya no existe; se ha quitado de los archivos recientes.</translation>
+    </message>
+    <message>
+        <source>Importing %1…</source>
+        <translation>Importando %1…</translation>
+    </message>
+    <message>
+        <source>Cannot Import Mesh</source>
+        <translation>No se puede importar la malla</translation>
+    </message>
+    <message>
+        <source>The mesh in %1 cannot be imported.
+
+%2</source>
+        <translation>La malla de %1 no se puede importar.
+
+%2</translation>
+    </message>
+    <message>
+        <source>It is empty.</source>
+        <translation>Está vacía.</translation>
+    </message>
+    <message>
+        <source>Imported %1</source>
+        <translation>Importado %1</translation>
+    </message>
+    <message>
+        <source>Cannot Import Image</source>
+        <translation>No se puede importar la imagen</translation>
+    </message>
+    <message>
+        <source>%1 is not an image Marionette can read (PNG, JPEG or BMP).</source>
+        <translation>%1 no es una imagen que Marionette pueda leer (PNG, JPEG o BMP).</translation>
+    </message>
+    <message>
+        <source>%1 cannot be added as a sketch.
+
+%2</source>
+        <translation>%1 no se puede añadir como boceto.
+
+%2</translation>
+    </message>
+    <message>
+        <source>Added sketch %1</source>
+        <translation>Boceto %1 añadido</translation>
+    </message>
+    <message>
+        <source>Reference Image</source>
+        <translation>Imagen de referencia</translation>
+    </message>
+    <message>
+        <source>Which view should %1 stand behind?</source>
+        <translation>¿Detrás de qué vista debe colocarse %1?</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Frontal</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lateral</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Cannot Import File</source>
+        <translation>No se puede importar el archivo</translation>
+    </message>
+    <message>
+        <source>%1 is neither a mesh nor an image Marionette can read.</source>
+        <translation>%1 no es ni una malla ni una imagen que Marionette pueda leer.</translation>
+    </message>
+    <message>
+        <source>Cannot Save Project</source>
+        <translation>No se puede guardar el proyecto</translation>
+    </message>
+    <message>
+        <source>Projects are saved as MilkShape 3D files (.ms3d); %1 is not one. Use File ▸ Export to write other formats.</source>
+        <translation>Los proyectos se guardan como archivos de MilkShape 3D (.ms3d); %1 no lo es. Use Archivo ▸ Exportar para escribir otros formatos.</translation>
+    </message>
+    <message>
+        <source>The project was not saved to %1.
+
+%2</source>
+        <translation>El proyecto no se ha guardado en %1.
+
+%2</translation>
+    </message>
+    <message>
+        <source>Saved with Warnings</source>
+        <translation>Guardado con advertencias</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <source>Cannot Export</source>
+        <translation>No se puede exportar</translation>
+    </message>
+    <message>
+        <source>Nothing was written to %1.
+
+%2</source>
+        <translation>No se ha escrito nada en %1.
+
+%2</translation>
+    </message>
+    <message>
+        <source>Exported with Warnings</source>
+        <translation>Exportado con advertencias</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exportado %1</translation>
+    </message>
+    <message>
+        <source>Open Project or Mesh</source>
+        <translation>Abrir proyecto o malla</translation>
+    </message>
+    <message>
+        <source>Import Mesh</source>
+        <translation>Importar malla</translation>
+    </message>
+    <message>
+        <source>Import Reference Image</source>
+        <translation>Importar imagen de referencia</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
+        <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Save Project As</source>
+        <translation>Guardar el proyecto como</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>sin-titulo</translation>
+    </message>
+    <message>
+        <source>This build of Marionette cannot write %1 files.</source>
+        <translation>Esta compilación de Marionette no puede escribir archivos %1.</translation>
+    </message>
+    <message>
+        <source>Export %1</source>
+        <translation>Exportar %1</translation>
+    </message>
+    <message>
+        <source>-posed</source>
+        <translation>-en-pose</translation>
+    </message>
+    <message>
+        <source>-compatible</source>
+        <translation>-compatible</translation>
+    </message>
+    <message>
+        <source>an untitled project</source>
+        <translation>un proyecto sin título</translation>
+    </message>
+    <message>
+        <source>Recover Unsaved Work</source>
+        <translation>Recuperar el trabajo sin guardar</translation>
+    </message>
+    <message>
+        <source>Marionette did not close properly last time. Recover the changes to %1 autosaved on %2?</source>
+        <translation>Marionette no se cerró correctamente la última vez. ¿Recuperar los cambios de %1 autoguardados el %2?</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Recuperar</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Descartar</translation>
+    </message>
+    <message>
+        <source>Recovering…</source>
+        <translation>Recuperando…</translation>
+    </message>
+    <message>
+        <source>Recovered %1</source>
+        <translation>Recuperado %1</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::HanimFitter</name>
+    <message>
+        <source>%1: no limb found, kept the scaled template position.</source>
+        <translation>%1: no se encontró la extremidad; se mantuvo la posición escalada de la plantilla.</translation>
+    </message>
+    <message>
+        <source>%1: the leg was not found in the mesh; its template pose was kept.</source>
+        <translation>%1: la pierna no se encontró en la malla; se mantuvo la pose de la plantilla.</translation>
+    </message>
+    <message>
+        <source>%1: leg spread %2° from straight down.</source>
+        <translation>%1: pierna abierta %2° respecto a la vertical.</translation>
+    </message>
+    <message>
+        <source>%1: the arm was not found in the mesh; its template pose was kept.</source>
+        <translation>%1: el brazo no se encontró en la malla; se mantuvo la pose de la plantilla.</translation>
+    </message>
+    <message>
+        <source>%1: arm raised %2° from hanging (0° = I-pose, 90° = T-pose).</source>
+        <translation>%1: brazo levantado %2° desde la posición colgante (0° = pose en I, 90° = pose en T).</translation>
+    </message>
+    <message>
+        <source>%1: the upper arm touches the trunk; the shoulder keeps its template position.</source>
+        <translation>%1: el brazo toca el tronco; el hombro mantiene la posición de la plantilla.</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::HanimTemplate</name>
+    <message>
+        <source>not valid JSON at byte %1: %2</source>
+        <translation>JSON no válido en el byte %1: %2</translation>
+    </message>
+    <message>
+        <source>the top level must be a JSON object</source>
+        <translation>el nivel superior debe ser un objeto JSON</translation>
+    </message>
+    <message>
+        <source>&quot;format&quot; must be &quot;%1&quot;</source>
+        <translation>&quot;format&quot; debe ser &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>unsupported &quot;version&quot; (this program reads version %1)</source>
+        <translation>&quot;version&quot; no admitida (este programa lee la versión %1)</translation>
+    </message>
+    <message>
+        <source>&quot;id&quot; must not be empty</source>
+        <translation>&quot;id&quot; no puede estar vacío</translation>
+    </message>
+    <message>
+        <source>&quot;loa&quot; must be an integer from 0 to 4 or null</source>
+        <translation>&quot;loa&quot; debe ser un entero de 0 a 4 o null</translation>
+    </message>
+    <message>
+        <source>&quot;height_m&quot; must be a positive number of metres</source>
+        <translation>&quot;height_m&quot; debe ser un número positivo de metros</translation>
+    </message>
+    <message>
+        <source>&quot;joints&quot; must be a non-empty array</source>
+        <translation>&quot;joints&quot; debe ser una matriz no vacía</translation>
+    </message>
+    <message>
+        <source>too many joints (%1, at most %2)</source>
+        <translation>demasiadas articulaciones (%1, como mucho %2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1: no se puede abrir: %2</translation>
+    </message>
+    <message>
+        <source>%1: file too large for a template (%2 bytes)</source>
+        <translation>%1: archivo demasiado grande para una plantilla (%2 bytes)</translation>
+    </message>
+    <message>
+        <source>unknown H-Anim template &quot;%1&quot;</source>
+        <translation>plantilla H-Anim desconocida &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>%1: &quot;id&quot; is &quot;%2&quot;, expected &quot;%3&quot;</source>
+        <translation>%1: &quot;id&quot; es &quot;%2&quot;; se esperaba &quot;%3&quot;</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::JointInspector</name>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>H-Anim name</source>
+        <translation>Nombre H-Anim</translation>
+    </message>
+    <message>
+        <source>Parent</source>
+        <translation>Padre</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Desplazamiento</translation>
+    </message>
+    <message>
+        <source>Rest rotation</source>
+        <translation>Rotación de reposo</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>Hinge axis</source>
+        <translation>Eje de la bisagra</translation>
+    </message>
+    <message>
+        <source>Limits</source>
+        <translation>Límites</translation>
+    </message>
+    <message>
+        <source>Ball (3 angles)</source>
+        <translation>Rótula (3 ángulos)</translation>
+    </message>
+    <message>
+        <source>Hinge (1 angle)</source>
+        <translation>Bisagra (1 ángulo)</translation>
+    </message>
+    <message>
+        <source>Fixed</source>
+        <translation>Fija</translation>
+    </message>
+    <message>
+        <source>Select a joint in a view or in the outliner to edit it.</source>
+        <translation>Seleccione una articulación en una vista o en el árbol del esqueleto para editarla.</translation>
+    </message>
+    <message>
+        <source>Pivot relative to the parent joint, in the parent&apos;s frame (X, Y, Z)</source>
+        <translation>Pivote relativo a la articulación padre, en el sistema de referencia del padre (X, Y, Z)</translation>
+    </message>
+    <message>
+        <source>Rest rotation in degrees about X, then Y, then Z</source>
+        <translation>Rotación de reposo en grados alrededor de X, luego Y, luego Z</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguno</translation>
+    </message>
+    <message>
+        <source>(none: a root)</source>
+        <translation>(ninguno: una raíz)</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::MainActions</name>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Nuevo</translation>
+    </message>
+    <message>
+        <source>Start an empty project</source>
+        <translation>Empezar un proyecto vacío</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Abrir…</translation>
+    </message>
+    <message>
+        <source>Open a project or a mesh</source>
+        <translation>Abrir un proyecto o una malla</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Guardar</translation>
+    </message>
+    <message>
+        <source>Save the project as MilkShape 3D (.ms3d)</source>
+        <translation>Guardar el proyecto como MilkShape 3D (.ms3d)</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Guardar &amp;como…</translation>
+    </message>
+    <message>
+        <source>&amp;Import Mesh…</source>
+        <translation>&amp;Importar malla…</translation>
+    </message>
+    <message>
+        <source>Replace the mesh with one from an OBJ, OFF, PLY, STL or MS3D file</source>
+        <translation>Reemplazar la malla por la de un archivo OBJ, OFF, PLY, STL o MS3D</translation>
+    </message>
+    <message>
+        <source>Import &amp;Reference Image…</source>
+        <translation>Importar imagen de &amp;referencia…</translation>
+    </message>
+    <message>
+        <source>Put a sketch behind the model in the front, side or top view</source>
+        <translation>Poner un boceto detrás del modelo en la vista frontal, lateral o superior</translation>
+    </message>
+    <message>
+        <source>&amp;MilkShape 3D (compatible)…</source>
+        <translation>&amp;MilkShape 3D (compatible)…</translation>
+    </message>
+    <message>
+        <source>Write an .ms3d file every MilkShape 3D reader accepts</source>
+        <translation>Escribir un archivo .ms3d que acepte cualquier lector de MilkShape 3D</translation>
+    </message>
+    <message>
+        <source>Wavefront &amp;OBJ…</source>
+        <translation>Wavefront &amp;OBJ…</translation>
+    </message>
+    <message>
+        <source>Stanford &amp;PLY…</source>
+        <translation>Stanford &amp;PLY…</translation>
+    </message>
+    <message>
+        <source>OBJ in the Current &amp;Pose…</source>
+        <translation>OBJ en la &amp;pose actual…</translation>
+    </message>
+    <message>
+        <source>PLY in the Current P&amp;ose…</source>
+        <translation>PLY en la p&amp;ose actual…</translation>
+    </message>
+    <message>
+        <source>&amp;Clear List</source>
+        <translation>&amp;Vaciar la lista</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Joint</source>
+        <translation>&amp;Eliminar articulación</translation>
+    </message>
+    <message>
+        <source>Remove the selected joints; their children move to the parent</source>
+        <translation>Eliminar las articulaciones seleccionadas; sus hijas pasan al padre</translation>
+    </message>
+    <message>
+        <source>Re&amp;name Joint</source>
+        <translation>Re&amp;nombrar articulación</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Preferencias…</translation>
+    </message>
+    <message>
+        <source>&amp;Quad View</source>
+        <translation>&amp;Cuatro vistas</translation>
+    </message>
+    <message>
+        <source>&amp;Front View</source>
+        <translation>Vista &amp;frontal</translation>
+    </message>
+    <message>
+        <source>&amp;Side View</source>
+        <translation>Vista &amp;lateral</translation>
+    </message>
+    <message>
+        <source>&amp;Top View</source>
+        <translation>Vista &amp;superior</translation>
+    </message>
+    <message>
+        <source>&amp;Perspective View</source>
+        <translation>Vista en &amp;perspectiva</translation>
+    </message>
+    <message>
+        <source>&amp;Maximise View Under Cursor</source>
+        <translation>&amp;Maximizar la vista bajo el cursor</translation>
+    </message>
+    <message>
+        <source>Frame &amp;All</source>
+        <translation>Encuadrar &amp;todo</translation>
+    </message>
+    <message>
+        <source>Frame Se&amp;lected</source>
+        <translation>Encuadrar la se&amp;lección</translation>
+    </message>
+    <message>
+        <source>Show &amp;Grid</source>
+        <translation>Mostrar la &amp;cuadrícula</translation>
+    </message>
+    <message>
+        <source>Show &amp;Bones</source>
+        <translation>Mostrar los &amp;huesos</translation>
+    </message>
+    <message>
+        <source>&amp;Solid</source>
+        <translation>&amp;Sólido</translation>
+    </message>
+    <message>
+        <source>&amp;Wireframe</source>
+        <translation>&amp;Alambre</translation>
+    </message>
+    <message>
+        <source>Solid + W&amp;ireframe</source>
+        <translation>Sólido + a&amp;lambre</translation>
+    </message>
+    <message>
+        <source>&amp;X-Ray</source>
+        <translation>&amp;Rayos X</translation>
+    </message>
+    <message>
+        <source>LOA &amp;1</source>
+        <translation>LOA &amp;1</translation>
+    </message>
+    <message>
+        <source>LOA &amp;2</source>
+        <translation>LOA &amp;2</translation>
+    </message>
+    <message>
+        <source>LOA &amp;3</source>
+        <translation>LOA &amp;3</translation>
+    </message>
+    <message>
+        <source>&amp;Paper (14 joints)</source>
+        <translation>&amp;Artículo (14 articulaciones)</translation>
+    </message>
+    <message>
+        <source>&amp;Place at Origin (H-Anim)</source>
+        <translation>&amp;Colocar en el origen (H-Anim)</translation>
+    </message>
+    <message>
+        <source>Scale and move the model and skeleton into the H-Anim frame, fitting the skeleton to the mesh</source>
+        <translation>Escalar y mover el modelo y el esqueleto al sistema de referencia H-Anim, ajustando el esqueleto a la malla</translation>
+    </message>
+    <message>
+        <source>Add &amp;Child Joint</source>
+        <translation>Añadir articulación &amp;hija</translation>
+    </message>
+    <message>
+        <source>&amp;Mirror Mode</source>
+        <translation>Modo &amp;espejo</translation>
+    </message>
+    <message>
+        <source>Edits of l_ joints also change their r_ partners, mirrored across X</source>
+        <translation>Las ediciones de las articulaciones l_ cambian también sus pares r_, reflejadas respecto a X</translation>
+    </message>
+    <message>
+        <source>&amp;About Marionette</source>
+        <translation>&amp;Acerca de Marionette</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>Atajos de &amp;teclado</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Abrir &amp;reciente</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>E&amp;xportar</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editar</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <source>S&amp;hading</source>
+        <translation>S&amp;ombreado</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Paneles</translation>
+    </message>
+    <message>
+        <source>&amp;Skeleton</source>
+        <translation>E&amp;squeleto</translation>
+    </message>
+    <message>
+        <source>&amp;Insert H-Anim Template</source>
+        <translation>&amp;Insertar plantilla H-Anim</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Herramientas</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>A&amp;yuda</translation>
+    </message>
+    <message>
+        <source>Main Toolbar</source>
+        <translation>Barra de herramientas principal</translation>
+    </message>
+    <message>
+        <source>Insert H-Anim Template</source>
+        <translation>Insertar plantilla H-Anim</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::MainWindow</name>
+    <message>
+        <source>Edit Refused</source>
+        <translation>Edición rechazada</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Falló el autoguardado: %1</translation>
+    </message>
+    <message>
+        <source>Autosave is off: %1</source>
+        <translation>El autoguardado está desactivado: %1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sin título</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Deshacer %1</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Rehacer %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>Skeleton</source>
+        <translation>Esqueleto</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Historial</translation>
+    </message>
+    <message>
+        <source>Reference Images</source>
+        <translation>Imágenes de referencia</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;abierto&gt;</translation>
+    </message>
+    <message>
+        <source>About Marionette</source>
+        <translation>Acerca de Marionette</translation>
+    </message>
+    <message>
+        <source>Marionette %1
+
+Modelling and rigging editor for H-Anim humanoid virtual agents: reference sketches, meshes, H-Anim skeletons, joint limits, MilkShape 3D projects.</source>
+        <translation>Marionette %1
+
+Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de referencia, mallas, esqueletos H-Anim, límites de las articulaciones, proyectos de MilkShape 3D.</translation>
+    </message>
+    <message>
+        <source>Frame the model in the view under the cursor</source>
+        <translation>Encuadrar el modelo en la vista bajo el cursor</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <source>Frame the selection in the view under the cursor</source>
+        <translation>Encuadrar la selección en la vista bajo el cursor</translation>
+    </message>
+    <message>
+        <source>F</source>
+        <translation>F</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>Zoom</translation>
+    </message>
+    <message>
+        <source>Mouse wheel</source>
+        <translation>Rueda del ratón</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>Desplazar</translation>
+    </message>
+    <message>
+        <source>Middle or right drag; Alt+left drag in front, side and top</source>
+        <translation>Arrastre central o derecho; Alt+arrastre izquierdo en las vistas frontal, lateral y superior</translation>
+    </message>
+    <message>
+        <source>Orbit (perspective view)</source>
+        <translation>Orbitar (vista en perspectiva)</translation>
+    </message>
+    <message>
+        <source>Left drag or Alt+left drag</source>
+        <translation>Arrastre izquierdo o Alt+arrastre izquierdo</translation>
+    </message>
+    <message>
+        <source>Add to or remove from the selection</source>
+        <translation>Añadir a la selección o quitar de ella</translation>
+    </message>
+    <message>
+        <source>Ctrl+click</source>
+        <translation>Ctrl+clic</translation>
+    </message>
+    <message>
+        <source>Move a joint without its children (Move tool)</source>
+        <translation>Mover una articulación sin sus hijas (herramienta Mover)</translation>
+    </message>
+    <message>
+        <source>Shift+drag</source>
+        <translation>Mayús+arrastre</translation>
+    </message>
+    <message>
+        <source>Cancel a drag</source>
+        <translation>Cancelar un arrastre</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::MarionetteBlock</name>
+    <message>
+        <source>the Marionette data block is damaged (no content); only the MilkShape data was read</source>
+        <translation>el bloque de datos de Marionette está dañado (sin contenido); solo se leyeron los datos de MilkShape</translation>
+    </message>
+    <message>
+        <source>the Marionette data block is damaged (%1); only the MilkShape data was read</source>
+        <translation>el bloque de datos de Marionette está dañado (%1); solo se leyeron los datos de MilkShape</translation>
+    </message>
+    <message>
+        <source>the Marionette data block has no valid version; only the MilkShape data was read</source>
+        <translation>el bloque de datos de Marionette no tiene una versión válida; solo se leyeron los datos de MilkShape</translation>
+    </message>
+    <message>
+        <source>the Marionette data block was written by a newer version (%1); what this version understands was read</source>
+        <translation>el bloque de datos de Marionette lo escribió una versión más reciente (%1); se leyó lo que esta versión entiende</translation>
+    </message>
+    <message>
+        <source>the Marionette data block has invalid units; 1 unit per metre assumed</source>
+        <translation>el bloque de datos de Marionette tiene unidades no válidas; se supone 1 unidad por metro</translation>
+    </message>
+    <message>
+        <source>Marionette data of %1 ignored</source>
+        <translation>datos de Marionette de %1 descartados</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::MoveJointTool</name>
+    <message>
+        <source>Move joint</source>
+        <translation>Mover articulación</translation>
+    </message>
+    <message>
+        <source>Drag a joint in the front, side or top view to move its pivot; Shift keeps the children in place</source>
+        <translation>Arrastre una articulación en la vista frontal, lateral o superior para mover su pivote; con Mayús las hijas se quedan en su sitio</translation>
+    </message>
+    <message>
+        <source>Moving %1 by (%2, %3, %4)</source>
+        <translation>Moviendo %1 en (%2, %3, %4)</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OpenMeshOmImporter</name>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <source>vertex %1 is out of range (the file has %2 vertices)</source>
+        <translation>el vértice %1 está fuera de rango (el archivo tiene %2 vértices)</translation>
+    </message>
+    <message>
+        <source>halfedge %1 is out of range (the file has %2 halfedges)</source>
+        <translation>la semiarista %1 está fuera de rango (el archivo tiene %2 semiaristas)</translation>
+    </message>
+    <message>
+        <source>the file holds more vertices than it declares</source>
+        <translation>el archivo contiene más vértices de los que declara</translation>
+    </message>
+    <message>
+        <source>the file holds more edges than it declares</source>
+        <translation>el archivo contiene más aristas de las que declara</translation>
+    </message>
+    <message>
+        <source>the file holds more faces than it declares</source>
+        <translation>el archivo contiene más caras de las que declara</translation>
+    </message>
+    <message>
+        <source>inconsistent topology at halfedge %1</source>
+        <translation>topología incoherente en la semiarista %1</translation>
+    </message>
+    <message>
+        <source>inconsistent topology at face %1</source>
+        <translation>topología incoherente en la cara %1</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OpenMeshPrecheck</name>
+    <message>
+        <source>the file is empty</source>
+        <translation>el archivo está vacío</translation>
+    </message>
+    <message>
+        <source>unsupported format</source>
+        <translation>formato no admitido</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OpenMeshReader</name>
+    <message>
+        <source>the file does not exist</source>
+        <translation>el archivo no existe</translation>
+    </message>
+    <message>
+        <source>this is a folder, not a file</source>
+        <translation>es una carpeta, no un archivo</translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>no se puede abrir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>el archivo está vacío</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>no se puede leer el archivo: %1</translation>
+    </message>
+    <message>
+        <source>%1 (the content looks like a %2 file; is the extension right?)</source>
+        <translation>%1 (el contenido parece de un archivo %2; ¿es correcta la extensión?)</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <source>line %1 (%2): OpenMesh cannot read this vertex, and skipping it would shift every later vertex index</source>
+        <translation>línea %1 (%2): OpenMesh no puede leer este vértice, y saltarlo desplazaría el índice de todos los vértices posteriores</translation>
+    </message>
+    <message>
+        <source>OpenMesh read %1 of the %2 vertices in the file</source>
+        <translation>OpenMesh leyó %1 de los %2 vértices del archivo</translation>
+    </message>
+    <message>
+        <source>OpenMesh read %1 of the %2 vertices and %3 of the %4 faces the header declares</source>
+        <translation>OpenMesh leyó %1 de los %2 vértices y %3 de las %4 caras que declara la cabecera</translation>
+    </message>
+    <message>
+        <source>not enough memory to read the file</source>
+        <translation>no hay memoria suficiente para leer el archivo</translation>
+    </message>
+    <message>
+        <source>OpenMesh failed: %1</source>
+        <translation>OpenMesh falló: %1</translation>
+    </message>
+    <message>
+        <source>no details</source>
+        <translation>sin detalles</translation>
+    </message>
+    <message>
+        <source>OpenMesh could not read the file as %1 (%2)</source>
+        <translation>OpenMesh no pudo leer el archivo como %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 polygons with more than three corners were split into %2 triangles</source>
+        <translation>%1 polígonos de más de tres esquinas se dividieron en %2 triángulos</translation>
+    </message>
+    <message>
+        <source>OpenMesh: %1</source>
+        <translation>OpenMesh: %1</translation>
+    </message>
+    <message>
+        <source>no destination for the content</source>
+        <translation>no hay destino para el contenido</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OpenMeshSoupBuilder</name>
+    <message>
+        <source>vertex %1 has a coordinate that is not a finite number (%2, %3, %4)</source>
+        <translation>el vértice %1 tiene una coordenada que no es un número finito (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>the file has no faces with three or more distinct corners</source>
+        <translation>el archivo no tiene caras con tres o más esquinas distintas</translation>
+    </message>
+    <message>
+        <source>the mesh has too many triangles</source>
+        <translation>la malla tiene demasiados triángulos</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OpenMeshSoupImporter</name>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <source>the file holds more vertices than it declares or than its size allows</source>
+        <translation>el archivo contiene más vértices de los que declara o de los que permite su tamaño</translation>
+    </message>
+    <message>
+        <source>unexpected halfedge data</source>
+        <translation>datos de semiaristas inesperados</translation>
+    </message>
+    <message>
+        <source>face %1 refers to vertex %2, but the file has %3 vertices</source>
+        <translation>la cara %1 se refiere al vértice %2, pero el archivo tiene %3 vértices</translation>
+    </message>
+    <message>
+        <source>the file holds more faces than it declares or than its size allows</source>
+        <translation>el archivo contiene más caras de las que declara o de las que permite su tamaño</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OpenMeshWriter</name>
+    <message>
+        <source>there is no mesh to write</source>
+        <translation>no hay ninguna malla que escribir</translation>
+    </message>
+    <message>
+        <source>cannot pose the mesh: the rig is not valid</source>
+        <translation>no se puede poner la malla en pose: el rig no es válido</translation>
+    </message>
+    <message>
+        <source>cannot write this format</source>
+        <translation>no se puede escribir este formato</translation>
+    </message>
+    <message>
+        <source>cannot create the file: %1</source>
+        <translation>no se puede crear el archivo: %1</translation>
+    </message>
+    <message>
+        <source>not enough memory to write the file</source>
+        <translation>no hay memoria suficiente para escribir el archivo</translation>
+    </message>
+    <message>
+        <source>OpenMesh could not write the mesh</source>
+        <translation>OpenMesh no pudo escribir la malla</translation>
+    </message>
+    <message>
+        <source>writing failed: %1</source>
+        <translation>falló la escritura: %1</translation>
+    </message>
+    <message>
+        <source>OpenMesh: %1</source>
+        <translation>OpenMesh: %1</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OutlinerModel</name>
+    <message>
+        <source>ball joint</source>
+        <translation>articulación de rótula</translation>
+    </message>
+    <message>
+        <source>hinge joint</source>
+        <translation>articulación de bisagra</translation>
+    </message>
+    <message>
+        <source>fixed joint</source>
+        <translation>articulación fija</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, H-Anim %3)</source>
+        <translation>%1 (%2, H-Anim %3)</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>H-Anim name</source>
+        <translation>Nombre H-Anim</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reparent %n joints</source>
+        <translation>
+            <numerusform>Cambiar el padre de %n articulación</numerusform>
+            <numerusform>Cambiar el padre de %n articulaciones</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>marionette::OutlinerPanel</name>
+    <message>
+        <source>Select &amp;Children</source>
+        <translation>Seleccionar las &amp;hijas</translation>
+    </message>
+    <message>
+        <source>Drag a joint onto another to reparent it; double-click to rename.</source>
+        <translation>Arrastre una articulación sobre otra para cambiarle el padre; doble clic para renombrarla.</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::Parser</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>joint %1: %2</source>
+        <translation>articulación %1: %2</translation>
+    </message>
+    <message>
+        <source>joint %1 (&quot;%2&quot;): %3</source>
+        <translation>articulación %1 (&quot;%2&quot;): %3</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Preferencias</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Idioma</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>El del sistema</translation>
+    </message>
+    <message>
+        <source>Autosave every</source>
+        <translation>Autoguardado cada</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Never</source>
+        <translation>Nunca</translation>
+    </message>
+    <message>
+        <source>Unsaved work is written to a recovery file this often; after a crash Marionette offers to recover it</source>
+        <translation>El trabajo sin guardar se escribe en un archivo de recuperación con esta frecuencia; tras un fallo, Marionette ofrece recuperarlo</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::ReferenceImagesPanel</name>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>Importar…</translation>
+    </message>
+    <message>
+        <source>Import a sketch (PNG, JPEG, BMP) into the front, side or top view</source>
+        <translation>Importar un boceto (PNG, JPEG, BMP) en la vista frontal, lateral o superior</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vista</translation>
+    </message>
+    <message>
+        <source>Centre</source>
+        <translation>Centro</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Ancho</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacidad</translation>
+    </message>
+    <message>
+        <source>Visible</source>
+        <translation>Visible</translation>
+    </message>
+    <message>
+        <source>Locked</source>
+        <translation>Bloqueado</translation>
+    </message>
+    <message>
+        <source>A locked sketch cannot be moved or resized</source>
+        <translation>Un boceto bloqueado no se puede mover ni cambiar de tamaño</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Frontal</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lateral</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Horizontal centre in the view&apos;s plane (X for front and top, Z for side)</source>
+        <translation>Centro horizontal en el plano de la vista (X en las vistas frontal y superior, Z en la lateral)</translation>
+    </message>
+    <message>
+        <source>Vertical centre in the view&apos;s plane (Y for front and side, Z for top)</source>
+        <translation>Centro vertical en el plano de la vista (Y en las vistas frontal y lateral, Z en la superior)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, cannot be shown)</source>
+        <translation>%1 (%2, no se puede mostrar)</translation>
+    </message>
+    <message>
+        <source>The image data of %1 cannot be decoded; it is kept in the project but not drawn.</source>
+        <translation>Los datos de imagen de %1 no se pueden descodificar; se conservan en el proyecto pero no se dibujan.</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1: %2 × %3 pixels</source>
+        <translation>%1: %2 × %3 píxeles</translation>
+    </message>
+    <message>
+        <source>This image cannot be decoded (the file was damaged or is not an image). Remove it and import the sketch again.</source>
+        <translation>Esta imagen no se puede descodificar (el archivo estaba dañado o no es una imagen). Quítela e importe el boceto de nuevo.</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::SelectTool</name>
+    <message>
+        <source>Select</source>
+        <translation>Seleccionar</translation>
+    </message>
+    <message>
+        <source>Click a joint to select it; Ctrl+click adds or removes it; click empty space to clear the selection</source>
+        <translation>Haga clic en una articulación para seleccionarla; Ctrl+clic la añade o la quita; clic en un espacio vacío vacía la selección</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Acción</translation>
+    </message>
+    <message>
+        <source>Shortcut</source>
+        <translation>Atajo</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+</context>
+<context>
+    <name>marionette::SkeletonController</name>
+    <message>
+        <source>Cannot Insert Template</source>
+        <translation>No se puede insertar la plantilla</translation>
+    </message>
+    <message>
+        <source>Replace Skeleton</source>
+        <translation>Reemplazar el esqueleto</translation>
+    </message>
+    <message numerus="yes">
+        <source>The project already has a skeleton of %n joints. Replace it with %1? The mesh loses its skin weights (Undo brings them back).</source>
+        <translation>
+            <numerusform>El proyecto ya tiene un esqueleto de %n articulación. ¿Reemplazarlo por %1? La malla pierde sus pesos (Deshacer los recupera).</numerusform>
+            <numerusform>El proyecto ya tiene un esqueleto de %n articulaciones. ¿Reemplazarlo por %1? La malla pierde sus pesos (Deshacer los recupera).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Replace</source>
+        <translation>Reemplazar</translation>
+    </message>
+    <message>
+        <source>Inserted %1</source>
+        <translation>Insertada %1</translation>
+    </message>
+    <message>
+        <source>Cannot Place at Origin</source>
+        <translation>No se puede colocar en el origen</translation>
+    </message>
+    <message>
+        <source>Placed the model at the H-Anim origin</source>
+        <translation>Modelo colocado en el origen H-Anim</translation>
+    </message>
+    <message>
+        <source>Cannot Add Joint</source>
+        <translation>No se puede añadir la articulación</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n joints</source>
+        <translation>
+            <numerusform>Eliminar %n articulación</numerusform>
+            <numerusform>Eliminar %n articulaciones</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot Delete Joint</source>
+        <translation>No se puede eliminar la articulación</translation>
+    </message>
+    <message>
+        <source>Inserted %1: %2</source>
+        <translation>Insertada %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::openmeshscan</name>
+    <message>
+        <source>not an OFF file: it does not start with “OFF” (it starts with %1)</source>
+        <translation>no es un archivo OFF: no empieza por «OFF» (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>only three-dimensional OFF files are supported</source>
+        <translation>solo se admiten archivos OFF tridimensionales</translation>
+    </message>
+    <message>
+        <source>the header has no vertex and face counts</source>
+        <translation>la cabecera no tiene el número de vértices y caras</translation>
+    </message>
+    <message>
+        <source>the header declares %1 vertices (%2 bytes), but only %3 bytes follow it (truncated?)</source>
+        <translation>la cabecera declara %1 vértices (%2 bytes), pero solo la siguen %3 bytes (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>face %1 declares %2 corners, more than the rest of the file holds</source>
+        <translation>la cara %1 declara %2 esquinas, más de las que contiene el resto del archivo</translation>
+    </message>
+    <message>
+        <source>the second line must hold the vertex, face and edge counts</source>
+        <translation>la segunda línea debe contener el número de vértices, caras y aristas</translation>
+    </message>
+    <message>
+        <source>the header declares %1 vertices and %2 faces, which need at least %3 bytes, but only %4 bytes follow it (truncated?)</source>
+        <translation>la cabecera declara %1 vértices y %2 caras, que necesitan al menos %3 bytes, pero solo la siguen %4 bytes (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>face %1: %2 is not a corner count</source>
+        <translation>cara %1: %2 no es un número de esquinas</translation>
+    </message>
+    <message>
+        <source>face %1: %2 is not a vertex index</source>
+        <translation>cara %1: %2 no es un índice de vértice</translation>
+    </message>
+    <message>
+        <source>not a PLY file: it does not start with “ply” (it starts with %1)</source>
+        <translation>no es un archivo PLY: no empieza por «ply» (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>the header has no “end_header” line (truncated?)</source>
+        <translation>la cabecera no tiene una línea «end_header» (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>unknown PLY format %1</source>
+        <translation>formato PLY desconocido %1</translation>
+    </message>
+    <message>
+        <source>bad element line %1</source>
+        <translation>línea de elemento incorrecta %1</translation>
+    </message>
+    <message>
+        <source>property before any element: %1</source>
+        <translation>propiedad antes de cualquier elemento: %1</translation>
+    </message>
+    <message>
+        <source>bad property line %1</source>
+        <translation>línea de propiedad incorrecta %1</translation>
+    </message>
+    <message>
+        <source>unexpected header line %1</source>
+        <translation>línea de cabecera inesperada %1</translation>
+    </message>
+    <message>
+        <source>the header has no “format” line</source>
+        <translation>la cabecera no tiene una línea «format»</translation>
+    </message>
+    <message>
+        <source>the header declares %1 “%2” records (%3 bytes), but only %4 bytes follow (truncated?)</source>
+        <translation>la cabecera declara %1 registros «%2» (%3 bytes), pero solo siguen %4 bytes (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>record %1 of element “%2”: a list of %3 items, more than the rest of the file holds (truncated?)</source>
+        <translation>registro %1 del elemento «%2»: una lista de %3 elementos, más de los que contiene el resto del archivo (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>record %1 of element “%2”: %3 is not a list length the file can hold</source>
+        <translation>registro %1 del elemento «%2»: %3 no es una longitud de lista que quepa en el archivo</translation>
+    </message>
+    <message>
+        <source>the file has no faces</source>
+        <translation>el archivo no tiene caras</translation>
+    </message>
+    <message>
+        <source>the file has no vertices</source>
+        <translation>el archivo no tiene vértices</translation>
+    </message>
+    <message>
+        <source>the file ends in vertex %1 of the %2 its header declares (truncated?)</source>
+        <translation>el archivo termina en el vértice %1 de los %2 que declara su cabecera (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>the file ends in face %1 of the %2 its header declares (truncated?)</source>
+        <translation>el archivo termina en la cara %1 de las %2 que declara su cabecera (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>the file ends in record %1 of the %2 its header declares (truncated?)</source>
+        <translation>el archivo termina en el registro %1 de los %2 que declara su cabecera (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>vertex %1: %2 is not a number</source>
+        <translation>vértice %1: %2 no es un número</translation>
+    </message>
+    <message>
+        <source>face %1: %2 is not a number</source>
+        <translation>cara %1: %2 no es un número</translation>
+    </message>
+    <message>
+        <source>record %1: %2 is not a number</source>
+        <translation>registro %1: %2 no es un número</translation>
+    </message>
+</context>
+</TS>
