@@ -21,7 +21,10 @@ get_filename_component(MARIONETTE_SHARED_DIR "${MARIONETTE_SHARED_DIR}" ABSOLUTE
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # ccache caches precompiled-header builds only with these sloppiness settings.
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${CCACHE_PROGRAM})
 endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -40,6 +43,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(marionette_warnings INTERFACE)
 target_compile_options(marionette_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 
+include(cmake/MarionettePch.cmake)
 include(cmake/MarionetteTesting.cmake)
 if(MARIONETTE_BUILD_TESTS)
   enable_testing()

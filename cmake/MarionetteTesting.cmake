@@ -1,10 +1,11 @@
-# marionette_add_qtest(<name> LABEL <label> SOURCES <files...> LIBS <targets...> [GUI] [TIMEOUT <s>])
+# marionette_add_qtest(<name> LABEL <label> SOURCES <files...> LIBS <targets...> [GUI] [TIMEOUT <s>]
+#                     [PCH model|editor])
 #
 # One QTest executable per unit, registered with CTest under <label>. GUI tests run under
 # `xvfb-run -a` with the OpenGL Qt3D renderer (RHI captures come back upside down) when Xvfb is
 # there; everything else runs with the offscreen platform so no display is needed.
 function(marionette_add_qtest name)
-  cmake_parse_arguments(ARG "GUI" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "GUI" "LABEL;TIMEOUT;PCH" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
@@ -14,6 +15,9 @@ function(marionette_add_qtest name)
     MARIONETTE_SHARED_DIR="${MARIONETTE_SHARED_DIR}"
     MARIONETTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MARIONETTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(ARG_PCH)
+    marionette_use_pch(${name} ${ARG_PCH} TEST)
+  endif()
   set(env "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
   if(ARG_GUI)
     find_program(XVFB_RUN xvfb-run)

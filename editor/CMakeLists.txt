@@ -11,6 +11,7 @@ if(MARIONETTE_EDITOR_SOURCES)
     PRIVATE marionette_warnings)
   target_compile_definitions(marionette_editor PRIVATE
     MARIONETTE_VERSION="${PROJECT_VERSION}")
+  marionette_use_pch(marionette_editor editor)
 
   # Translations: English is the source language; marionette_<lang>.ts are compiled to .qm at
   # build time and embedded as :/i18n/marionette_<lang>.qm. The strings users see come from the

@@ -24,6 +24,22 @@ bool CommandLine::parseView(const QString &name, std::optional<ViewKind> *view)
     return true;
 }
 
+bool CommandLine::parseShading(const QString &name, ShadingMode *mode)
+{
+    const QString n = name.toLower();
+    if (n == QLatin1String("solid"))
+        *mode = ShadingMode::Solid;
+    else if (n == QLatin1String("wireframe"))
+        *mode = ShadingMode::Wireframe;
+    else if (n == QLatin1String("solid-wireframe"))
+        *mode = ShadingMode::SolidWireframe;
+    else if (n == QLatin1String("xray"))
+        *mode = ShadingMode::XRay;
+    else
+        return false;
+    return true;
+}
+
 bool CommandLine::parseSize(const QString &text, QSize *size)
 {
     static const QRegularExpression re(QStringLiteral("^(\\d{1,5})[xX](\\d{1,5})$"));
@@ -60,6 +76,11 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
         QStringLiteral("size"),
         QCoreApplication::translate("CommandLine", "Screenshot size in pixels, e.g. 1280x800."),
         QStringLiteral("WxH"), QStringLiteral("1280x800"));
+    const QCommandLineOption shadingOption(
+        QStringLiteral("shading"),
+        QCoreApplication::translate("CommandLine",
+                                    "Shading: solid, wireframe, solid-wireframe or xray."),
+        QStringLiteral("mode"), QStringLiteral("solid"));
     const QCommandLineOption windowOption(
         QStringLiteral("window"),
         QCoreApplication::translate("CommandLine",
@@ -68,7 +89,8 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
         QStringLiteral("import"),
         QCoreApplication::translate("CommandLine", "Import the mesh <mesh> after opening."),
         QStringLiteral("mesh"));
-    parser.addOptions({screenshotOption, viewOption, sizeOption, windowOption, importOption});
+    parser.addOptions(
+        {screenshotOption, viewOption, sizeOption, shadingOption, windowOption, importOption});
     parser.addPositionalArgument(
         QStringLiteral("FILE"),
         QCoreApplication::translate("CommandLine",
@@ -116,6 +138,13 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
                        "CommandLine",
                        "Bad --size '%1' (expected WxH, each between 16 and 8192, e.g. 1280x800).")
                        .arg(parser.value(sizeOption));
+        return Outcome::UsageError;
+    }
+    if (!parseShading(parser.value(shadingOption), &options.shading)) {
+        *message = QCoreApplication::translate(
+                       "CommandLine",
+                       "Unknown shading '%1' (expected solid, wireframe, solid-wireframe or xray).")
+                       .arg(parser.value(shadingOption));
         return Outcome::UsageError;
     }
     options.wholeWindow = parser.isSet(windowOption);

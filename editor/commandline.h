@@ -24,6 +24,8 @@ struct CommandLineOptions
     QSize size{1280, 800};
     /// --window: grab the whole main window (menus, panels) instead of only the 3D views.
     bool wholeWindow = false;
+    /// --shading: how the mesh is drawn in the screenshot.
+    ShadingMode shading = ShadingMode::Solid;
 
     bool screenshot() const { return !screenshotPath.isEmpty(); }
 };
@@ -44,6 +46,8 @@ public:
 
     /// "front", "side", "top", "perspective" -> view; "quad" -> nullopt; false when unknown.
     static bool parseView(const QString &name, std::optional<ViewKind> *view);
+    /// "solid", "wireframe", "solid-wireframe", "xray" -> mode; false when unknown.
+    static bool parseShading(const QString &name, ShadingMode *mode);
     /// "WxH" with 16 <= W, H <= 8192.
     static bool parseSize(const QString &text, QSize *size);
 };

@@ -120,8 +120,11 @@ void FileController::showWarnings(const QString &path, const QStringList &warnin
 
 bool FileController::openFile(const QString &path)
 {
-    if (!maybeSave())
-        return false;
+    return maybeSave() && openAfterAsking(path);
+}
+
+bool FileController::openAfterAsking(const QString &path)
+{
     DocumentContent content;
     if (!readInto(path, tr("Opening %1…").arg(QFileInfo(path).fileName()), &content))
         return false;
@@ -303,7 +306,8 @@ bool FileController::openWithDialog()
     request.directory = lastDirectory();
     request.nameFilters = FormatRegistry::instance().nameFilters(FileFormat::Read);
     const QString path = m_prompts->chooseFile(request);
-    return !path.isEmpty() && openFile(path);
+    // Asked already (before the dialog): "Discard Changes" must not be asked twice.
+    return !path.isEmpty() && openAfterAsking(path);
 }
 
 bool FileController::importMeshWithDialog()

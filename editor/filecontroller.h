@@ -68,6 +68,8 @@ Q_SIGNALS:
     void statusMessage(const QString &message);
 
 private:
+    /// openFile once the user agreed to what happens to unsaved changes.
+    bool openAfterAsking(const QString &path);
     bool readInto(const QString &path, const QString &label, DocumentContent *out);
     bool writeProject(const QString &path);
     /// Lets the user pick the view a sketch goes to; false when cancelled.

@@ -1,10 +1,12 @@
 // marionette: the editor. `marionette [--screenshot OUT.png] [--view V] [--size WxH] [FILE]`.
 #include "application.h"
 #include "commandline.h"
+#include "editorstate.h"
 #include "languagemanager.h"
 #include "mainwindow.h"
 #include "preferences.h"
 #include "screenshotrenderer.h"
+#include "viewport/viewportwidget.h"
 
 #include <QApplication>
 #include <QTextStream>
@@ -39,6 +41,10 @@ int main(int argc, char *argv[])
         return marionette::ScreenshotRenderer::run(options);
 
     marionette::MainWindow window(&languages);
+    // --view and --shading also choose how the editor's views start.
+    if (options.view)
+        window.viewport()->maximiseView(*options.view);
+    window.editorState()->setShadingMode(options.shading);
     window.show();
     // After the window is up: the recovery offer and any error dialog have a parent to sit on.
     QTimer::singleShot(0, &window, [&window, options] {

@@ -60,7 +60,8 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
         make("actionFrameSelected", "zoom-fit-selected", QKeySequence(QStringLiteral("Shift+F")));
     showGrid = make("actionShowGrid", "view-grid", QKeySequence(QStringLiteral("Shift+G")));
     showBones = make("actionShowBones", "view-bones", QKeySequence(QStringLiteral("Shift+B")));
-    for (QAction *a : {showGrid, showBones}) {
+    bonesInFront = make("actionBonesInFront", nullptr, QKeySequence(QStringLiteral("Shift+X")));
+    for (QAction *a : {showGrid, showBones, bonesInFront}) {
         a->setCheckable(true);
         a->setChecked(true);
     }
@@ -160,7 +161,7 @@ void MainActions::buildMenus()
     shadingMenu = viewMenu->addMenu(QIcon(QStringLiteral(":/icons/shading-solid.svg")), QString());
     shadingMenu->setObjectName(QStringLiteral("menuShading"));
     shadingMenu->addActions({shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay});
-    viewMenu->addActions({showGrid, showBones});
+    viewMenu->addActions({showGrid, showBones, bonesInFront});
     viewMenu->addSeparator();
     panelsMenu = viewMenu->addMenu(QString());
     panelsMenu->setObjectName(QStringLiteral("menuPanels"));
@@ -249,6 +250,8 @@ void MainActions::retranslate()
     frameSelected->setText(tr("Frame Se&lected"));
     showGrid->setText(tr("Show &Grid"));
     showBones->setText(tr("Show &Bones"));
+    bonesInFront->setText(tr("Bones in &Front"));
+    bonesInFront->setStatusTip(tr("Draw the skeleton over the mesh in every shading mode"));
     shadingSolid->setText(tr("&Solid"));
     shadingWireframe->setText(tr("&Wireframe"));
     shadingSolidWireframe->setText(tr("Solid + W&ireframe"));

@@ -36,7 +36,7 @@ public:
     QAction *undo, *redo, *deleteJoint, *renameJoint, *preferences;
     // View
     QAction *viewQuad, *viewFront, *viewSide, *viewTop, *viewPerspective, *maximiseView;
-    QAction *frameAll, *frameSelected, *showGrid, *showBones;
+    QAction *frameAll, *frameSelected, *showGrid, *showBones, *bonesInFront;
     QAction *shadingSolid, *shadingWireframe, *shadingSolidWireframe, *shadingXRay;
     QActionGroup *viewGroup, *shadingGroup;
     // Skeleton: one insert action per template (data() = template id).

@@ -176,6 +176,7 @@ void MainWindow::connectActions()
     connect(a->frameSelected, &QAction::triggered, m_viewport, &ViewportWidget::frameSelected);
     connect(a->showGrid, &QAction::toggled, m_viewport, &ViewportWidget::setGridVisible);
     connect(a->showBones, &QAction::toggled, m_viewport, &ViewportWidget::setBonesVisible);
+    connect(a->bonesInFront, &QAction::toggled, m_viewport, &ViewportWidget::setBonesInFront);
     const std::pair<QAction *, ShadingMode> shadings[] = {
         {a->shadingSolid, ShadingMode::Solid},
         {a->shadingWireframe, ShadingMode::Wireframe},
@@ -219,6 +220,8 @@ void MainWindow::connectState()
     // Tools put what they are doing (a drag in progress, ...) in the state's status message.
     connect(m_state, &EditorState::statusMessageChanged, this, &MainWindow::updateToolText);
     connect(m_viewport, &ViewportWidget::hoverTextChanged, m_hoverLabel, &QLabel::setText);
+    // Most drops land on the 3D views (their own native window), not on the main window.
+    connect(m_viewport, &ViewportWidget::filesDropped, this, &MainWindow::importDroppedFiles);
     connect(m_files, &FileController::statusMessage, this,
             [this](const QString &message) { statusBar()->showMessage(message, 4000); });
     connect(m_skeleton, &SkeletonController::statusMessage, this,
@@ -338,8 +341,10 @@ void MainWindow::updateRecentMenu()
     const QStringList files = m_recent->files();
     for (int i = 0; i < files.size(); ++i) {
         const QString path = files.at(i);
-        QAction *action = menu->addAction(tr("&%1 %2").arg(
-            i + 1 < 10 ? QString::number(i + 1) : QString(), QFileInfo(path).fileName()));
+        const QString name = QFileInfo(path).fileName();
+        // The first nine get an accelerator digit; a stray "&" would eat the name's first letter.
+        QAction *action = menu->addAction(
+            i + 1 < 10 ? tr("&%1 %2").arg(QString::number(i + 1), name) : name);
         action->setToolTip(path);
         action->setStatusTip(path);
         action->setData(path);
@@ -446,6 +451,8 @@ void MainWindow::readSettings()
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
     m_actions->showGrid->setChecked(settings.value(QStringLiteral("view/grid"), true).toBool());
     m_actions->showBones->setChecked(settings.value(QStringLiteral("view/bones"), true).toBool());
+    m_actions->bonesInFront->setChecked(
+        settings.value(QStringLiteral("view/bonesInFront"), true).toBool());
 }
 
 void MainWindow::writeSettings()
@@ -455,6 +462,7 @@ void MainWindow::writeSettings()
     settings.setValue(QStringLiteral("mainWindow/state"), saveState());
     settings.setValue(QStringLiteral("view/grid"), m_actions->showGrid->isChecked());
     settings.setValue(QStringLiteral("view/bones"), m_actions->showBones->isChecked());
+    settings.setValue(QStringLiteral("view/bonesInFront"), m_actions->bonesInFront->isChecked());
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
@@ -491,6 +499,11 @@ void MainWindow::dropEvent(QDropEvent *event)
     if (paths.isEmpty())
         return;
     event->acceptProposedAction();
+    importDroppedFiles(paths);
+}
+
+void MainWindow::importDroppedFiles(const QStringList &paths)
+{
     // Import after the drop returns: questions and progress dialogs must not run inside the
     // platform's drag-and-drop handling.
     QTimer::singleShot(0, this, [this, paths] {

@@ -83,6 +83,10 @@ protected:
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dropEvent(QDropEvent *event) override;
 
+private Q_SLOTS:
+    /// Imports dropped files (meshes, projects, images) once the drop has returned.
+    void importDroppedFiles(const QStringList &paths);
+
 private:
     void createDocks();
     void connectActions();

@@ -89,6 +89,7 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
         window.document()->resetContent(std::move(content), options.file);
         if (!options.importMesh.isEmpty() && !window.importFile(options.importMesh))
             return 1;
+        window.editorState()->setShadingMode(options.shading);
         window.resize(options.size);
         window.show();
         if (!waitExposed(window.windowHandle(), 10000))
@@ -110,6 +111,7 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
     document.resetContent(std::move(content), options.file);
     EditorState state;
     state.setDocument(&document);
+    state.setShadingMode(options.shading);
     ViewportWidget viewport(&state);
     viewport.resize(options.size);
     viewport.show();

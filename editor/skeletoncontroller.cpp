@@ -11,6 +11,7 @@
 #include "model/document.h"
 #include "model/hanim/hanimtemplate.h"
 
+#include <QUndoCommand>
 #include <QUndoStack>
 
 namespace marionette {
@@ -108,8 +109,15 @@ bool SkeletonController::deleteSelectedJoints()
         else if (error.isEmpty())
             error = one;
     }
-    if (joints.size() > 1)
+    if (joints.size() > 1) {
         stack->endMacro();
+        // Every removal refused: the macro holds nothing. An obsolete command is deleted by
+        // undo() (QUndoStack), so neither an empty step nor an empty redo stays behind.
+        if (!any && stack->index() > 0) {
+            const_cast<QUndoCommand *>(stack->command(stack->index() - 1))->setObsolete(true);
+            stack->undo();
+        }
+    }
     if (!any)
         refused(tr("Cannot Delete Joint"), error);
     return any;

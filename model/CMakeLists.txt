@@ -10,3 +10,4 @@ target_link_libraries(marionette_model
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms and warn on -Wpedantic.
 target_compile_definitions(marionette_model PUBLIC _USE_MATH_DEFINES)
 set_target_properties(marionette_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+marionette_use_pch(marionette_model model)

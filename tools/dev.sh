@@ -2,7 +2,7 @@
 # Marionette developer entry point.
 #   tools/dev.sh run   [FILE]   install what is missing, build (release), open the editor
 #   tools/dev.sh test           install, build, run every test (ctest), exit non-zero on failure
-#   tools/dev.sh bench [ARGS]   install, build, run marionette-bench
+#   tools/dev.sh bench [ARGS]   install, build, run marionette-bench and marionette-viewport-bench
 #   tools/dev.sh deps           only install the Debian packages that are missing
 # Environment: JOBS (parallel build jobs, default: number of cores), SKIP_ASAN=1 (test: skip the
 # AddressSanitizer pass over the file readers).
@@ -91,10 +91,19 @@ case "$cmd" in
     status=0
     (cd build/release && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
     if [ "${SKIP_ASAN:-0}" != 1 ]; then
-      # The readers meet hostile files: run the model and CLI suites once more under ASan+UBSan.
-      build asan
+      # What meets hostile input (file readers, the damaged-file corpus, JSON through the CLI,
+      # caller buffers in kinematics) runs once more under AddressSanitizer + UBSan. Only these
+      # suites are built in the asan preset: the whole tree twice would not fit CI's time.
+      asan_tests=(
+        tst_ms3dreader tst_ms3dcorpus tst_ms3dformat tst_ms3dweights tst_ms3dwriter
+        tst_openmeshformat tst_openmeshhostile tst_deformedmesh tst_commandsequence
+        tst_clifk tst_clidh tst_skeletonjson tst_cli_info
+        tst_skeleton tst_doflimits tst_localtoworldjob tst_skinningjob tst_dhtable tst_ikjob
+      )
+      build asan --target marionette-cli "${asan_tests[@]}"
+      regex="^($(IFS='|'; echo "${asan_tests[*]}"))\$"
       (cd build/asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j "$jobs" \
-         -L 'model|cli|kinematics' --timeout 900) || status=1
+         -R "$regex" --timeout 900) || status=1
     fi
     if [ $status -ne 0 ]; then
       echo "dev.sh: TESTS FAILED" >&2
@@ -105,8 +114,10 @@ case "$cmd" in
     ;;
   bench)
     install_deps
-    build release --target marionette-bench
+    build release --target marionette-bench marionette-viewport-bench
     build/release/tests/bench/marionette-bench "$@"
+    # The 3D views need a display: under Xvfb unless one is there.
+    xvfb build/release/tests/bench/marionette-viewport-bench "$@"
     ;;
   *)
     echo "usage: tools/dev.sh run [FILE] | test | bench [benchmark args] | deps" >&2

@@ -291,9 +291,7 @@ void JointInspector::commitName()
     if (m_updating || !joint || m_name->text() == joint->name)
         return;
     QString error;
-    const bool ok = pushCommand(
-        std::make_unique<RenameJointCommand>(m_document, m_joint, m_name->text().trimmed()),
-        &error);
+    const bool ok = MirroredJointEdit::rename(m_state, m_joint, m_name->text().trimmed(), &error);
     report(ok, error);
 }
 
@@ -303,11 +301,8 @@ void JointInspector::commitHanimName()
     const QString text = m_hanimName->text().trimmed();
     if (m_updating || !joint || text == joint->hanimName)
         return;
-    RigJoint changed = *joint;
-    changed.hanimName = text;
     QString error;
-    const bool ok =
-        pushCommand(std::make_unique<SetJointPropertiesCommand>(m_document, changed), &error);
+    const bool ok = MirroredJointEdit::setHanimName(m_state, m_joint, text, &error);
     report(ok, error);
 }
 

@@ -3,6 +3,8 @@
 #include "editor/editorstate.h"
 #include "model/commands/documentcommand.h"
 #include "model/commands/jointmirror.h"
+#include "model/commands/renamejointcommand.h"
+#include "model/commands/setjointpropertiescommand.h"
 #include "model/document.h"
 
 #include <QCoreApplication>
@@ -36,6 +38,40 @@ bool MirroredJointEdit::push(EditorState *state, JointId joint, const CommandFac
     pushCommand(std::move(second));
     stack->endMacro();
     return ok;
+}
+
+bool MirroredJointEdit::rename(EditorState *state, JointId joint, const QString &name,
+                               QString *error)
+{
+    Document *document = state->document();
+    const QString partnerName = mirroredSideName(name);
+    return push(
+        state, joint,
+        [&](JointId target, bool mirrored) -> std::unique_ptr<DocumentCommand> {
+            if (mirrored && partnerName.isEmpty())
+                return nullptr;
+            return std::make_unique<RenameJointCommand>(document, target,
+                                                        mirrored ? partnerName : name);
+        },
+        error);
+}
+
+bool MirroredJointEdit::setHanimName(EditorState *state, JointId joint, const QString &hanimName,
+                                     QString *error)
+{
+    Document *document = state->document();
+    const QString partnerName = mirroredSideName(hanimName);
+    return push(
+        state, joint,
+        [&](JointId target, bool mirrored) -> std::unique_ptr<DocumentCommand> {
+            const RigJoint *targetJoint = document->rig().joint(target);
+            if (!targetJoint || (mirrored && partnerName.isEmpty()))
+                return nullptr;
+            RigJoint changed = *targetJoint;
+            changed.hanimName = mirrored ? partnerName : hanimName;
+            return std::make_unique<SetJointPropertiesCommand>(document, changed);
+        },
+        error);
 }
 
 Eigen::Vector3d MirroredJointEdit::mirroredRotation(const Eigen::Vector3d &euler)

@@ -33,6 +33,13 @@ public:
     /// (a refused partner edit is left out; the edit of `joint` still applies).
     static bool push(EditorState *state, JointId joint, const CommandFactory &make, QString *error);
 
+    /// Renames `joint`; in mirror mode its partner gets the other side's name ("l_wrist" ->
+    /// "r_wrist"). A name without a side prefix has no mirror image: only `joint` is renamed.
+    static bool rename(EditorState *state, JointId joint, const QString &name, QString *error);
+    /// Sets the H-Anim name the same way.
+    static bool setHanimName(EditorState *state, JointId joint, const QString &hanimName,
+                             QString *error);
+
     static Eigen::Vector3d mirroredRotation(const Eigen::Vector3d &euler);
     static Eigen::Vector3d mirroredAxis(const Eigen::Vector3d &axis);
     static DofLimits mirroredLimits(const DofLimits &limits);

@@ -1,5 +1,8 @@
 #include "outlinermodel.h"
 
+#include "mirroredjointedit.h"
+#include "editor/editorstate.h"
+
 #include "model/commands/renamejointcommand.h"
 #include "model/commands/reparentjointcommand.h"
 #include "model/commands/setjointpropertiescommand.h"
@@ -17,14 +20,14 @@ QString OutlinerModel::mimeType()
     return QStringLiteral("application/x-marionette-joints");
 }
 
-OutlinerModel::OutlinerModel(Document *document, QObject *parent)
-    : QAbstractItemModel(parent), m_document(document),
+OutlinerModel::OutlinerModel(EditorState *state, QObject *parent)
+    : QAbstractItemModel(parent), m_state(state), m_document(state->document()),
       m_ballIcon(QStringLiteral(":/icons/joint-ball.svg")),
       m_hingeIcon(QStringLiteral(":/icons/joint-hinge.svg")),
       m_fixedIcon(QStringLiteral(":/icons/joint-fixed.svg"))
 {
     rebuild();
-    connect(document, &Document::changed, this, &OutlinerModel::onDocumentChanged);
+    connect(m_document, &Document::changed, this, &OutlinerModel::onDocumentChanged);
 }
 
 void OutlinerModel::rebuild()
@@ -170,13 +173,11 @@ bool OutlinerModel::setData(const QModelIndex &index, const QVariant &value, int
     if (index.column() == NameColumn) {
         if (text == joint->name)
             return true;
-        ok = pushCommand(std::make_unique<RenameJointCommand>(m_document, joint->id, text), &error);
+        ok = MirroredJointEdit::rename(m_state, joint->id, text, &error);
     } else {
         if (text == joint->hanimName)
             return true;
-        RigJoint changed = *joint;
-        changed.hanimName = text;
-        ok = pushCommand(std::make_unique<SetJointPropertiesCommand>(m_document, changed), &error);
+        ok = MirroredJointEdit::setHanimName(m_state, joint->id, text, &error);
     }
     if (!ok && !error.isEmpty())
         Q_EMIT editRefused(error);

@@ -11,6 +11,7 @@
 namespace marionette {
 
 class Document;
+class EditorState;
 struct ChangeEvent;
 
 /// The rig as a tree (by parent) for the outliner: columns joint name and H-Anim name, an icon
@@ -27,7 +28,8 @@ public:
     /// MIME type of dragged joints: their ids, one per line.
     static QString mimeType();
 
-    explicit OutlinerModel(Document *document, QObject *parent = nullptr);
+    /// Edits go through `state` (mirror mode applies to renames).
+    explicit OutlinerModel(EditorState *state, QObject *parent = nullptr);
 
     JointId jointAt(const QModelIndex &index) const;
     QModelIndex indexOf(JointId id, int column = NameColumn) const;
@@ -64,6 +66,7 @@ private:
     void rebuild();
     static std::vector<JointId> decode(const QMimeData *data);
 
+    EditorState *m_state;
     Document *m_document;
     /// Children of each joint (key 0: the roots), and each joint's row among its siblings.
     QHash<quint32, std::vector<JointId>> m_children;

@@ -16,7 +16,7 @@
 namespace marionette {
 
 OutlinerPanel::OutlinerPanel(EditorState *state, QWidget *parent)
-    : QWidget(parent), m_state(state), m_model(new OutlinerModel(state->document(), this)),
+    : QWidget(parent), m_state(state), m_model(new OutlinerModel(state, this)),
       m_view(new QTreeView(this)), m_selectChildren(new QAction(this))
 {
     setObjectName(QStringLiteral("outlinerPanel"));

@@ -229,7 +229,8 @@ void ViewportScene::updateShading()
     m_mesh->setShading(mode);
     // The wireframe fills depth with the (invisible) surface to dim its hidden lines; the
     // skeleton must still show through it, as in X-ray.
-    m_frameGraph->setSkeletonOnTop(mode == ShadingMode::XRay || mode == ShadingMode::Wireframe);
+    m_frameGraph->setSkeletonOnTop(m_bonesInFront || mode == ShadingMode::XRay ||
+                                   mode == ShadingMode::Wireframe);
 }
 
 // --- Layout -----------------------------------------------------------------------------------
@@ -412,6 +413,12 @@ void ViewportScene::setBonesVisible(bool visible)
 {
     m_bonesVisible = visible;
     m_skeleton->setSkeletonVisible(visible);
+}
+
+void ViewportScene::setBonesInFront(bool inFront)
+{
+    m_bonesInFront = inFront;
+    updateShading();
 }
 
 void ViewportScene::setMeshVisible(bool visible)

@@ -86,6 +86,8 @@ public:
     // Display options.
     void setGridVisible(bool visible);
     void setBonesVisible(bool visible);
+    /// Skeleton drawn over the mesh in solid shading too (a rigger needs to see the joints).
+    void setBonesInFront(bool inFront);
     void setMeshVisible(bool visible);
     bool isGridVisible() const { return m_gridVisible; }
     bool areBonesVisible() const { return m_bonesVisible; }
@@ -135,6 +137,7 @@ private:
 
     bool m_gridVisible = true;
     bool m_bonesVisible = true;
+    bool m_bonesInFront = true;
     bool m_meshVisible = true;
     double m_jointRadius = 0.027;
     double m_gridUnit = 1.0;

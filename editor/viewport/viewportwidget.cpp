@@ -20,6 +20,8 @@ ViewportWidget::ViewportWidget(EditorState *state, QWidget *parent) : QWidget(pa
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(m_scene->container());
+    connect(m_scene->window(), &ViewportWindow::filesDropped, this,
+            &ViewportWidget::filesDropped);
     setMinimumSize(160, 120);
 }
 
@@ -85,6 +87,11 @@ void ViewportWidget::setGridVisible(bool visible)
 void ViewportWidget::setBonesVisible(bool visible)
 {
     m_scene->setBonesVisible(visible);
+}
+
+void ViewportWidget::setBonesInFront(bool inFront)
+{
+    m_scene->setBonesInFront(inFront);
 }
 
 void ViewportWidget::setMeshVisible(bool visible)

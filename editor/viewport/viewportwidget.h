@@ -54,6 +54,8 @@ public:
     void frameView(ViewKind view, bool selectedOnly = false);
     void setGridVisible(bool visible);
     void setBonesVisible(bool visible);
+    /// Draws the skeleton over the mesh in every shading mode (X-ray and wireframe always do).
+    void setBonesInFront(bool inFront);
     /// Shows or hides the mesh (the skeleton, grid and sketches stay).
     void setMeshVisible(bool visible);
     bool isGridVisible() const;
@@ -79,6 +81,8 @@ public:
 Q_SIGNALS:
     /// The text to show about what is under the cursor (joint name, coordinates).
     void hoverTextChanged(const QString &text);
+    /// Local files were dropped on the 3D views.
+    void filesDropped(const QStringList &paths);
 
 protected:
     void changeEvent(QEvent *event) override;

@@ -1,5 +1,9 @@
 #include "viewportwindow.h"
 
+#include <QDropEvent>
+#include <QMimeData>
+#include <QUrl>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -61,8 +65,44 @@ void ViewportWindow::resizeEvent(QResizeEvent *event)
         m_handler->resized();
 }
 
+namespace {
+
+QStringList localFiles(const QMimeData *mime)
+{
+    QStringList paths;
+    if (mime && mime->hasUrls()) {
+        for (const QUrl &url : mime->urls()) {
+            if (url.isLocalFile())
+                paths << url.toLocalFile();
+        }
+    }
+    return paths;
+}
+
+} // namespace
+
 bool ViewportWindow::event(QEvent *event)
 {
+    switch (event->type()) {
+    case QEvent::DragEnter:
+    case QEvent::DragMove: {
+        auto *drag = static_cast<QDragMoveEvent *>(event);
+        if (!localFiles(drag->mimeData()).isEmpty())
+            drag->acceptProposedAction();
+        return true;
+    }
+    case QEvent::Drop: {
+        auto *drop = static_cast<QDropEvent *>(event);
+        const QStringList paths = localFiles(drop->mimeData());
+        if (!paths.isEmpty()) {
+            drop->acceptProposedAction();
+            Q_EMIT filesDropped(paths);
+        }
+        return true;
+    }
+    default:
+        break;
+    }
     if (event->type() == QEvent::Leave && m_handler)
         m_handler->left();
     return Qt3DExtras::Qt3DWindow::event(event);

@@ -36,6 +36,11 @@ public:
     ViewportWindow();
     void setInputHandler(ViewportInputHandler *handler) { m_handler = handler; }
 
+Q_SIGNALS:
+    /// Local files dropped on the 3D views (drops land on this window, not on the widgets
+    /// around it, so the window must take them).
+    void filesDropped(const QStringList &paths);
+
 protected:
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;

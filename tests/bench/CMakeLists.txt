@@ -33,3 +33,12 @@ if(TARGET assimp::assimp)
   target_link_libraries(marionette-bench PRIVATE assimp::assimp)
   target_compile_definitions(marionette-bench PRIVATE MARIONETTE_BENCH_HAVE_ASSIMP)
 endif()
+
+# marionette-viewport-bench: the 3D views (first frame of the largest MS3D, orbiting 1M
+# triangles). Separate because it needs a display (dev.sh bench runs it under xvfb-run).
+if(TARGET marionette_editor)
+  add_executable(marionette-viewport-bench viewport/bench_viewport.cpp)
+  target_link_libraries(marionette-viewport-bench PRIVATE benchmark::benchmark marionette_editor
+                        Qt6::Test marionette_warnings)
+  set_target_properties(marionette-viewport-bench PROPERTIES AUTOMOC OFF)
+endif()

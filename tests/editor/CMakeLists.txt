@@ -3,7 +3,7 @@ file(GLOB tests CONFIGURE_DEPENDS tst_*.cpp)
 foreach(src ${tests})
   get_filename_component(name ${src} NAME_WE)
   marionette_add_qtest(${name} LABEL editor SOURCES ${src}
-                       LIBS marionette_editor GUI)
+                       LIBS marionette_editor GUI PCH editor)
   # Some tests start the real editor binary (screenshots, a crash for recovery).
   add_dependencies(${name} marionette)
 endforeach()

@@ -40,12 +40,14 @@ private Q_SLOTS:
         CommandLineOptions options;
         QString message;
         QCOMPARE(
-            parse({"--screenshot", "out.png", "--view", "side", "--size", "640x480", "body.ms3d"},
+            parse({"--screenshot", "out.png", "--view", "side", "--size", "640x480", "--shading",
+                   "xray", "body.ms3d"},
                   &options, &message),
             CommandLine::Outcome::Run);
         QCOMPARE(options.screenshotPath, QStringLiteral("out.png"));
         QCOMPARE(options.view, std::optional<ViewKind>(ViewKind::Side));
         QCOMPARE(options.size, QSize(640, 480));
+        QCOMPARE(options.shading, ShadingMode::XRay);
         QCOMPARE(options.file, QStringLiteral("body.ms3d"));
     }
 
@@ -54,6 +56,7 @@ private Q_SLOTS:
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("mentions");
         QTest::newRow("unknown view") << QStringList{"--view", "back"} << "back";
+        QTest::newRow("unknown shading") << QStringList{"--shading", "toon"} << "toon";
         QTest::newRow("size without x") << QStringList{"--size", "640"} << "640";
         QTest::newRow("size too small") << QStringList{"--size", "4x4"} << "4x4";
         QTest::newRow("size not a number") << QStringList{"--size", "wide x tall"} << "wide";

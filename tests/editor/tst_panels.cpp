@@ -131,6 +131,51 @@ private Q_SLOTS:
         QVERIFY(prompts.texts().last().contains(hipName));
     }
 
+    void mirrorModeRenamesThePartner()
+    {
+        MainWindow window;
+        PromptRecorder prompts(window.prompts());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        Document *document = window.document();
+        const JointId left = jointByHanim(*document, "l_knee");
+        const JointId right = jointByHanim(*document, "r_knee");
+        window.actions()->mirrorMode->trigger();
+        QVERIFY(window.editorState()->mirrorMode());
+        window.editorState()->selectJoint(left);
+        QUndoStack *undo = document->undoStack();
+        const int steps = undo->count();
+
+        // In the outliner (F2) ...
+        window.actions()->renameJoint->trigger();
+        auto *editor = window.outliner()->view()->viewport()->findChild<QLineEdit *>();
+        QVERIFY(editor);
+        editor->selectAll();
+        QTest::keyClicks(editor, QStringLiteral("l_knee_joint"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        QTRY_COMPARE(document->rig().joint(left)->name, QStringLiteral("l_knee_joint"));
+        QCOMPARE(document->rig().joint(right)->name, QStringLiteral("r_knee_joint"));
+        QCOMPARE(undo->count(), steps + 1); // both sides, one step
+
+        // ... and the H-Anim name in the inspector.
+        QLineEdit *hanim = window.inspector()->findChild<QLineEdit *>(QStringLiteral("jointHanimName"));
+        QVERIFY(hanim);
+        // setText: typing would open the H-Anim name completer, which takes the Return key.
+        hanim->setFocus();
+        hanim->setText(QStringLiteral("l_knee_custom"));
+        QTest::keyClick(hanim, Qt::Key_Return);
+        QCOMPARE(document->rig().joint(left)->hanimName, QStringLiteral("l_knee_custom"));
+        QCOMPARE(document->rig().joint(right)->hanimName, QStringLiteral("r_knee_custom"));
+        QCOMPARE(undo->count(), steps + 2);
+
+        // A name without a side prefix has no mirror image: only the edited joint changes.
+        QVERIFY(window.outliner()->model()->setData(window.outliner()->model()->indexOf(left),
+                                                    QStringLiteral("knee")));
+        QCOMPARE(document->rig().joint(left)->name, QStringLiteral("knee"));
+        QCOMPARE(document->rig().joint(right)->name, QStringLiteral("r_knee_joint"));
+        QVERIFY(prompts.texts(UserPrompts::Severity::Warning).isEmpty());
+    }
+
     void reparentByDragAndDrop()
     {
         // The drop goes through the model's dropMimeData with the MIME data the view would

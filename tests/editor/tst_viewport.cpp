@@ -74,6 +74,7 @@ private Q_SLOTS:
     void maximiseAndRestore();
     void wireframeFillsFewerPixels();
     void xrayShowsJointsInsideTheMesh();
+    void bonesInFrontShowsJointsOverSolid();
     void referenceImageBehindModelInItsViewOnly();
     void frameAllFitsTheModel();
     void orbitDragChangesPerspective();
@@ -102,6 +103,8 @@ void TestViewport::init()
     f.widget->setGridVisible(true);
     f.widget->setMeshVisible(true);
     f.widget->setBonesVisible(true);
+    // Bones in front is the editor's default; these cases check what each shading hides.
+    f.widget->setBonesInFront(false);
     f.widget->frameAll();
 }
 
@@ -285,6 +288,18 @@ void TestViewport::xrayShowsJointsInsideTheMesh()
     QVERIFY2(!anyPixelNear(solid, hip, 1, isBlue), "solid shading hides the hip joint");
     QVERIFY2(anyPixelNear(xray, hip, 1, isBlue), "X-ray shows the hip joint");
     QVERIFY(colorDistance(solid.pixel(hip), xray.pixel(hip)) > 40);
+}
+
+void TestViewport::bonesInFrontShowsJointsOverSolid()
+{
+    const QPoint hip = f.pixel(ViewKind::Front, f.posedPosition(f.joint("l_hip")));
+    QVERIFY2(!anyPixelNear(f.capture(), hip, 1, isBlue), "solid shading hides the hip joint");
+    f.widget->setBonesInFront(true);
+    const QImage inFront = f.capture();
+    saveFrame(inFront, QStringLiteral("bones-in-front"));
+    QVERIFY2(anyPixelNear(inFront, hip, 1, isBlue), "bones in front show the hip joint");
+    f.widget->setBonesInFront(false);
+    QVERIFY2(!anyPixelNear(f.capture(), hip, 1, isBlue), "turning it off hides the joint again");
 }
 
 void TestViewport::referenceImageBehindModelInItsViewOnly()

@@ -578,6 +578,31 @@ private Q_SLOTS:
         QCOMPARE(window.document()->undoStack()->count(), 2);
         QVERIFY(prompts.unexpected.isEmpty());
     }
+
+    void filesDroppedOnTheViewsAreImported()
+    {
+        // Over the 3D views a drop reaches their native render window, not the main window.
+        MainWindow window;
+        PromptRecorder prompts(window.prompts());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QString mesh = m_dir.filePath("dropped-on-view.obj");
+        QVERIFY(writeBoxObj(mesh, QVector3D(0, 0, 0), QVector3D(1, 2, 1)));
+
+        QWindow *views = window.viewport()->renderWindow();
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(mesh)});
+        const QPointF pos(views->width() / 2.0, views->height() / 2.0);
+        QDragEnterEvent enter(pos.toPoint(), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(views, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(pos, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(views, &drop);
+        QVERIFY(drop.isAccepted());
+        QTRY_COMPARE(int(window.document()->mesh().n_faces()), 12);
+        QCOMPARE(window.document()->undoStack()->count(), 1);
+        QVERIFY(prompts.unexpected.isEmpty());
+    }
 };
 
 QTEST_MAIN(TestWorkflow)

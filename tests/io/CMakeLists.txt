@@ -1,27 +1,28 @@
 # One QTest executable per tst_*.cpp file, label "model".
+# Assimp (libassimp-dev) is an independent MS3D/OBJ/PLY reader the tests cross-check with when it
+# is installed. The define is set for the whole directory (not per test) so all tests here share
+# one precompiled header (cmake/MarionettePch.cmake).
+find_package(assimp CONFIG QUIET)
+if(TARGET assimp::assimp)
+  add_compile_definitions(MARIONETTE_HAVE_ASSIMP)
+else()
+  add_compile_definitions(MARIONETTE_NO_ASSIMP)
+  message(STATUS "Assimp not found: the MS3D/OBJ/PLY tests run without the Assimp cross-check")
+endif()
+
 file(GLOB tests CONFIGURE_DEPENDS tst_*.cpp)
 foreach(src ${tests})
   get_filename_component(name ${src} NAME_WE)
   marionette_add_qtest(${name} LABEL model SOURCES ${src}
-                       LIBS marionette_model)
+                       LIBS marionette_model PCH model)
 endforeach()
 
-# tst_openmeshformat cross-checks its exports with Assimp when it is installed (libassimp-dev).
-find_package(assimp QUIET)
-if(TARGET tst_openmeshformat AND TARGET assimp::assimp)
-  target_link_libraries(tst_openmeshformat PRIVATE assimp::assimp)
-  target_compile_definitions(tst_openmeshformat PRIVATE MARIONETTE_HAVE_ASSIMP)
-elseif(TARGET tst_openmeshformat)
-  message(STATUS "Assimp not found: tst_openmeshformat runs without the Assimp cross-check")
-endif()
-
-# tst_ms3dassimp cross-checks the MS3D writer with Assimp (Debian libassimp-dev: target
-# assimp::assimp). Without Assimp the test still builds and skips itself.
-if(TARGET tst_ms3dassimp)
-  find_package(assimp CONFIG QUIET)
-  if(TARGET assimp::assimp)
-    target_link_libraries(tst_ms3dassimp PRIVATE assimp::assimp)
-  else()
-    target_compile_definitions(tst_ms3dassimp PRIVATE MARIONETTE_NO_ASSIMP)
-  endif()
+# tst_openmeshformat checks its exports with Assimp; tst_ms3dassimp checks the MS3D writer with
+# it (and skips itself without it).
+if(TARGET assimp::assimp)
+  foreach(name tst_openmeshformat tst_ms3dassimp)
+    if(TARGET ${name})
+      target_link_libraries(${name} PRIVATE assimp::assimp)
+    endif()
+  endforeach()
 endif()

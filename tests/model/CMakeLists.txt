@@ -3,5 +3,5 @@ file(GLOB tests CONFIGURE_DEPENDS tst_*.cpp)
 foreach(src ${tests})
   get_filename_component(name ${src} NAME_WE)
   marionette_add_qtest(${name} LABEL model SOURCES ${src}
-                       LIBS marionette_model)
+                       LIBS marionette_model PCH model)
 endforeach()

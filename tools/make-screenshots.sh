@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Renders the README's pictures with the editor's own scripted mode (marionette --screenshot),
+# from the built-in sample humanoid, into docs/images/. Needs a release build
+# (tools/dev.sh run or test first); uses Xvfb when there is no display.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bin="$here/build/release/editor/marionette"
+out="$here/docs/images"
+[ -x "$bin" ] || { echo "make-screenshots: build first (tools/dev.sh run)" >&2; exit 1; }
+mkdir -p "$out"
+export QT3D_RENDERER=opengl
+run() {
+  if [ -z "${DISPLAY:-}" ]; then
+    xvfb-run -a -s "-screen 0 1600x1000x24" "$bin" "$@"
+  else
+    "$bin" "$@"
+  fi
+}
+run --screenshot "$out/editor-window.png" --window --size 1400x880
+run --screenshot "$out/quad-xray.png" --view quad --shading xray --size 1200x760
+run --screenshot "$out/perspective-wireframe.png" --view perspective --shading solid-wireframe --size 600x760
+echo "make-screenshots: wrote $(ls "$out" | tr '\n' ' ')"
