@@ -6,9 +6,7 @@
 
 namespace marionette {
 
-EditorState::EditorState(QObject *parent) : QObject(parent)
-{
-}
+EditorState::EditorState(QObject *parent) : QObject(parent) {}
 
 void EditorState::setDocument(Document *document)
 {

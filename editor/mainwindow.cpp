@@ -343,8 +343,8 @@ void MainWindow::updateRecentMenu()
         const QString path = files.at(i);
         const QString name = QFileInfo(path).fileName();
         // The first nine get an accelerator digit; a stray "&" would eat the name's first letter.
-        QAction *action = menu->addAction(
-            i + 1 < 10 ? tr("&%1 %2").arg(QString::number(i + 1), name) : name);
+        QAction *action =
+            menu->addAction(i + 1 < 10 ? tr("&%1 %2").arg(QString::number(i + 1), name) : name);
         action->setToolTip(path);
         action->setStatusTip(path);
         action->setData(path);

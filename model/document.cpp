@@ -10,8 +10,7 @@
 
 namespace marionette {
 
-Document::Document(QObject *parent)
-    : QObject(parent), m_undoStack(std::make_unique<QUndoStack>())
+Document::Document(QObject *parent) : QObject(parent), m_undoStack(std::make_unique<QUndoStack>())
 {
     connect(m_undoStack.get(), &QUndoStack::cleanChanged, this,
             [this](bool clean) { Q_EMIT modifiedChanged(!clean); });

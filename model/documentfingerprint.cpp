@@ -36,27 +36,20 @@ public:
         return *this;
     }
     // Length + contents, so that a null and an empty string (or byte array) compare equal.
-    Dump &s(const QString &v)
-    {
-        return b(v.toUtf8());
-    }
+    Dump &s(const QString &v) { return b(v.toUtf8()); }
     Dump &b(const QByteArray &v)
     {
         m_stream << quint64(v.size());
         m_stream.writeRawData(v.constData(), static_cast<int>(v.size()));
         return *this;
     }
-    template <typename Vec>
-    Dump &vec(const Vec &v, int n)
+    template <typename Vec> Dump &vec(const Vec &v, int n)
     {
         for (int k = 0; k < n; ++k)
             d(static_cast<double>(v[k]));
         return *this;
     }
-    Dump &tag(const char *name)
-    {
-        return b(QByteArray(name));
-    }
+    Dump &tag(const char *name) { return b(QByteArray(name)); }
 
 private:
     QDataStream m_stream;
@@ -115,7 +108,11 @@ QByteArray Document::fingerprint(const DocumentContent &c)
     dumpMesh(out, c.mesh);
     out.tag("groups").i(static_cast<qint64>(c.groups.size()));
     for (const MeshGroup &g : c.groups) {
-        out.s(g.name).i(g.flags).i(g.materialIndex).s(g.comment).i(static_cast<qint64>(g.triangleOrder.size()));
+        out.s(g.name)
+            .i(g.flags)
+            .i(g.materialIndex)
+            .s(g.comment)
+            .i(static_cast<qint64>(g.triangleOrder.size()));
         for (int t : g.triangleOrder)
             out.i(t);
     }
@@ -131,18 +128,26 @@ QByteArray Document::fingerprint(const DocumentContent &c)
     for (const RigJoint &j : c.rig.joints())
         dumpJoint(out, j);
     out.tag("animation").f(c.animation.fps).f(c.animation.currentTime).i(c.animation.totalFrames);
-    std::vector<JointId> keyed = std::vector<JointId>(c.animation.keys.keyBegin(), c.animation.keys.keyEnd());
+    std::vector<JointId> keyed =
+        std::vector<JointId>(c.animation.keys.keyBegin(), c.animation.keys.keyEnd());
     std::sort(keyed.begin(), keyed.end());
     for (JointId id : keyed) {
         const JointKeys &k = c.animation.keys.value(id);
-        out.i(id.value).i(static_cast<qint64>(k.rotation.size())).i(static_cast<qint64>(k.translation.size()));
+        out.i(id.value)
+            .i(static_cast<qint64>(k.rotation.size()))
+            .i(static_cast<qint64>(k.translation.size()));
         for (const auto *channel : {&k.rotation, &k.translation})
             for (const AnimationKey &key : *channel)
                 out.f(key.time).f(key.value[0]).f(key.value[1]).f(key.value[2]);
     }
     out.tag("images").i(static_cast<qint64>(c.referenceImages.size()));
     for (const ReferenceImage &r : c.referenceImages) {
-        out.i(r.id).i(static_cast<int>(r.view)).s(r.name).b(r.bytes).d(r.centre.x()).d(r.centre.y());
+        out.i(r.id)
+            .i(static_cast<int>(r.view))
+            .s(r.name)
+            .b(r.bytes)
+            .d(r.centre.x())
+            .d(r.centre.y());
         out.d(r.width).d(r.opacity).i(r.visible).i(r.locked);
     }
     const Ms3dModelInfo &m = c.ms3d;

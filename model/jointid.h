@@ -27,8 +27,7 @@ inline size_t qHash(JointId id, size_t seed = 0) noexcept
 
 } // namespace marionette
 
-template <>
-struct std::hash<marionette::JointId>
+template <> struct std::hash<marionette::JointId>
 {
     size_t operator()(marionette::JointId id) const noexcept { return id.value; }
 };

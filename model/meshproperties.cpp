@@ -5,8 +5,7 @@
 namespace marionette::meshprops {
 namespace {
 
-template <typename Handle, typename T>
-std::span<T> mutableProperty(Mesh &mesh, const char *name)
+template <typename Handle, typename T> std::span<T> mutableProperty(Mesh &mesh, const char *name)
 {
     auto manager = OpenMesh::getOrMakeProperty<Handle, T>(mesh, name);
     auto &vector = mesh.property(manager.getRawProperty()).data_vector();

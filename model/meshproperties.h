@@ -15,12 +15,12 @@ namespace marionette {
 /// garbage_collection(), so never keep them.
 namespace meshprops {
 
-inline constexpr const char *kWeights = "marionette:weights";             // SkinInfluences / vertex
-inline constexpr const char *kSourceVertex = "marionette:source_vertex";  // int / vertex
-inline constexpr const char *kVertexFlags = "marionette:ms3d_flags";      // uint8 / vertex
-inline constexpr const char *kFaceGroup = "marionette:group";             // int / face
-inline constexpr const char *kFaceFlags = "marionette:ms3d_face_flags";   // uint16 / face
-inline constexpr const char *kSmoothingGroup = "marionette:smoothing";    // uint8 / face
+inline constexpr const char *kWeights = "marionette:weights";            // SkinInfluences / vertex
+inline constexpr const char *kSourceVertex = "marionette:source_vertex"; // int / vertex
+inline constexpr const char *kVertexFlags = "marionette:ms3d_flags";     // uint8 / vertex
+inline constexpr const char *kFaceGroup = "marionette:group";            // int / face
+inline constexpr const char *kFaceFlags = "marionette:ms3d_face_flags";  // uint16 / face
+inline constexpr const char *kSmoothingGroup = "marionette:smoothing";   // uint8 / face
 inline constexpr const char *kSourceVertexCount = "marionette:source_vertex_count"; // int / mesh
 
 std::span<SkinInfluences> weights(Mesh &mesh);

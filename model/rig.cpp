@@ -180,13 +180,15 @@ bool Rig::removeJoint(JointId id)
     const RigJoint removed = m_joints[index];
     // Children keep their rest world transform: fold the removed joint's rest local transform
     // (T·R) into each child's offset and rest rotation.
-    const Eigen::Matrix4d removedLocal = jointLocalMatrix(
-        removed.offset, removed.restRotation, JointType::Fixed, removed.axis, Eigen::Vector3d::Zero());
+    const Eigen::Matrix4d removedLocal =
+        jointLocalMatrix(removed.offset, removed.restRotation, JointType::Fixed, removed.axis,
+                         Eigen::Vector3d::Zero());
     for (RigJoint &child : m_joints) {
         if (child.parent != id)
             continue;
-        const Eigen::Matrix4d childLocal = jointLocalMatrix(
-            child.offset, child.restRotation, JointType::Fixed, child.axis, Eigen::Vector3d::Zero());
+        const Eigen::Matrix4d childLocal =
+            jointLocalMatrix(child.offset, child.restRotation, JointType::Fixed, child.axis,
+                             Eigen::Vector3d::Zero());
         const Eigen::Matrix4d combined = removedLocal * childLocal;
         child.offset = combined.topRightCorner<3, 1>();
         if (!removed.restRotation.isZero()) {
@@ -225,9 +227,8 @@ void Rig::sortParentsFirst()
                 continue;
             const JointId parent = m_joints[i].parent;
             const bool parentPlaced =
-                !parent.isValid() || std::any_of(sorted.begin(), sorted.end(), [&](const RigJoint &j) {
-                    return j.id == parent;
-                });
+                !parent.isValid() || std::any_of(sorted.begin(), sorted.end(),
+                                                 [&](const RigJoint &j) { return j.id == parent; });
             if (parentPlaced) {
                 sorted.push_back(m_joints[i]);
                 placed[i] = true;

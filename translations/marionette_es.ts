@@ -51,6 +51,14 @@
         <source>Try &apos;marionette --help&apos;.</source>
         <translation>Pruebe &apos;marionette --help&apos;.</translation>
     </message>
+    <message>
+        <source>Shading: solid, wireframe, solid-wireframe or xray.</source>
+        <translation>Sombreado: solid, wireframe, solid-wireframe o xray.</translation>
+    </message>
+    <message>
+        <source>Unknown shading &apos;%1&apos; (expected solid, wireframe, solid-wireframe or xray).</source>
+        <translation>Sombreado desconocido &apos;%1&apos; (se espera solid, wireframe, solid-wireframe o xray).</translation>
+    </message>
 </context>
 <context>
     <name>FileLoader</name>
@@ -92,6 +100,186 @@
         <source>Seed paper (14 joints)</source>
         <translation>Artículo de partida (14 articulaciones)</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>joint %1: %2</source>
+        <translation>articulación %1: %2</translation>
+    </message>
+    <message>
+        <source>joint %1 (&quot;%2&quot;): %3</source>
+        <translation>articulación %1 (&quot;%2&quot;): %3</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>falta &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be a string</source>
+        <translation>&quot;%1&quot; debe ser una cadena</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of 3 numbers</source>
+        <translation>&quot;%1&quot; debe ser una matriz de 3 números</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be an array of 3 finite numbers</source>
+        <translation>&quot;%1&quot; debe ser una matriz de 3 números finitos</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; value %2 is out of range (|value| &gt; %3 m)</source>
+        <translation>el valor %2 de &quot;%1&quot; está fuera de rango (|valor| &gt; %3 m)</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; must be [min, max] in degrees</source>
+        <translation>el límite &quot;%1&quot; debe ser [mín, máx] en grados</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; must hold two finite numbers</source>
+        <translation>el límite &quot;%1&quot; debe contener dos números finitos</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; is not finite</source>
+        <translation>el límite &quot;%1&quot; no es finito</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot; [%2, %3] is beyond ±360 degrees</source>
+        <translation>el límite &quot;%1&quot; [%2, %3] supera ±360 grados</translation>
+    </message>
+    <message>
+        <source>limit &quot;%1&quot;: min %2 is greater than max %3</source>
+        <translation>límite &quot;%1&quot;: el mínimo %2 es mayor que el máximo %3</translation>
+    </message>
+    <message>
+        <source>&quot;limits_deg&quot; must be an object</source>
+        <translation>&quot;limits_deg&quot; debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>&quot;limits_deg&quot; key &quot;%1&quot; does not apply to a %2 joint</source>
+        <translation>la clave &quot;%1&quot; de &quot;limits_deg&quot; no se aplica a una articulación %2</translation>
+    </message>
+    <message>
+        <source>must be an object</source>
+        <translation>debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>&quot;name&quot; must have 1 to 64 characters</source>
+        <translation>&quot;name&quot; debe tener de 1 a 64 caracteres</translation>
+    </message>
+    <message>
+        <source>&quot;aliases&quot; must be an array of strings</source>
+        <translation>&quot;aliases&quot; debe ser una matriz de cadenas</translation>
+    </message>
+    <message>
+        <source>unknown joint type &quot;%1&quot; (expected ball, hinge or fixed)</source>
+        <translation>tipo de articulación desconocido &quot;%1&quot; (se espera ball, hinge o fixed)</translation>
+    </message>
+    <message>
+        <source>hinge &quot;axis&quot; must not be zero</source>
+        <translation>el &quot;axis&quot; de la bisagra no puede ser cero</translation>
+    </message>
+    <message>
+        <source>&quot;axis&quot; is only allowed on a hinge joint</source>
+        <translation>&quot;axis&quot; solo se permite en una articulación de bisagra</translation>
+    </message>
+    <message>
+        <source>a fixed joint cannot have limits</source>
+        <translation>una articulación fija no puede tener límites</translation>
+    </message>
+    <message>
+        <source>duplicate name (first used by joint %1)</source>
+        <translation>nombre repetido (lo usa primero la articulación %1)</translation>
+    </message>
+    <message>
+        <source>unknown parent &quot;%1&quot;</source>
+        <translation>padre desconocido &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>is its own parent</source>
+        <translation>es su propio padre</translation>
+    </message>
+    <message>
+        <source>is part of a parent cycle</source>
+        <translation>forma parte de un ciclo de padres</translation>
+    </message>
+    <message>
+        <source>a template needs exactly one root joint, found %1</source>
+        <translation>una plantilla necesita exactamente una articulación raíz; se encontraron %1</translation>
+    </message>
+    <message>
+        <source>&quot;sites&quot; must be an array</source>
+        <translation>&quot;sites&quot; debe ser una matriz</translation>
+    </message>
+    <message>
+        <source>too many sites (%1, at most %2)</source>
+        <translation>demasiados puntos (%1, como mucho %2)</translation>
+    </message>
+    <message>
+        <source>site %1: must be an object</source>
+        <translation>punto %1: debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>site %1: %2</source>
+        <translation>punto %1: %2</translation>
+    </message>
+    <message>
+        <source>site %1 (&quot;%2&quot;): unknown joint &quot;%3&quot;</source>
+        <translation>punto %1 (&quot;%2&quot;): articulación desconocida &quot;%3&quot;</translation>
+    </message>
+    <message>
+        <source>not valid JSON at byte %1: %2</source>
+        <translation>JSON no válido en el byte %1: %2</translation>
+    </message>
+    <message>
+        <source>the top level must be a JSON object</source>
+        <translation>el nivel superior debe ser un objeto JSON</translation>
+    </message>
+    <message>
+        <source>&quot;format&quot; must be &quot;%1&quot;</source>
+        <translation>&quot;format&quot; debe ser &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>unsupported &quot;version&quot; (this program reads version %1)</source>
+        <translation>&quot;version&quot; no admitida (este programa lee la versión %1)</translation>
+    </message>
+    <message>
+        <source>&quot;id&quot; must not be empty</source>
+        <translation>&quot;id&quot; no puede estar vacío</translation>
+    </message>
+    <message>
+        <source>&quot;loa&quot; must be an integer from 0 to 4 or null</source>
+        <translation>&quot;loa&quot; debe ser un entero de 0 a 4 o null</translation>
+    </message>
+    <message>
+        <source>&quot;height_m&quot; must be a positive number of metres</source>
+        <translation>&quot;height_m&quot; debe ser un número positivo de metros</translation>
+    </message>
+    <message>
+        <source>&quot;joints&quot; must be a non-empty array</source>
+        <translation>&quot;joints&quot; debe ser una matriz no vacía</translation>
+    </message>
+    <message>
+        <source>too many joints (%1, at most %2)</source>
+        <translation>demasiadas articulaciones (%1, como mucho %2)</translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1: no se puede abrir: %2</translation>
+    </message>
+    <message>
+        <source>%1: file too large for a template (%2 bytes)</source>
+        <translation>%1: archivo demasiado grande para una plantilla (%2 bytes)</translation>
+    </message>
+    <message>
+        <source>unknown H-Anim template &quot;%1&quot;</source>
+        <translation>plantilla H-Anim desconocida &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>%1: &quot;id&quot; is &quot;%2&quot;, expected &quot;%3&quot;</source>
+        <translation>%1: &quot;id&quot; es &quot;%2&quot;; se esperaba &quot;%3&quot;</translation>
+    </message>
 </context>
 <context>
     <name>IoError</name>
@@ -105,6 +293,57 @@
     </message>
 </context>
 <context>
+    <name>MarionetteBlock</name>
+    <message>
+        <source>joint &apos;%1&apos;: unknown joint type</source>
+        <translation>articulación &apos;%1&apos;: tipo de articulación desconocido</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: a vector is missing or not three finite numbers</source>
+        <translation>articulación &apos;%1&apos;: falta un vector o no son tres números finitos</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: limits are not three [min, max] pairs</source>
+        <translation>articulación &apos;%1&apos;: los límites no son tres pares [mín, máx]</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: %2</source>
+        <translation>articulación &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <source>reference image &apos;%1&apos;: its placement is damaged</source>
+        <translation>imagen de referencia &apos;%1&apos;: su colocación está dañada</translation>
+    </message>
+    <message>
+        <source>reference image &apos;%1&apos; (%2 view): its image data is missing or damaged</source>
+        <translation>imagen de referencia &apos;%1&apos; (vista %2): sus datos de imagen faltan o están dañados</translation>
+    </message>
+    <message>
+        <source>the Marionette data block is damaged (no content); only the MilkShape data was read</source>
+        <translation>el bloque de datos de Marionette está dañado (sin contenido); solo se leyeron los datos de MilkShape</translation>
+    </message>
+    <message>
+        <source>the Marionette data block is damaged (%1); only the MilkShape data was read</source>
+        <translation>el bloque de datos de Marionette está dañado (%1); solo se leyeron los datos de MilkShape</translation>
+    </message>
+    <message>
+        <source>the Marionette data block has no valid version; only the MilkShape data was read</source>
+        <translation>el bloque de datos de Marionette no tiene una versión válida; solo se leyeron los datos de MilkShape</translation>
+    </message>
+    <message>
+        <source>the Marionette data block was written by a newer version (%1); what this version understands was read</source>
+        <translation>el bloque de datos de Marionette lo escribió una versión más reciente (%1); se leyó lo que esta versión entiende</translation>
+    </message>
+    <message>
+        <source>the Marionette data block has invalid units; 1 unit per metre assumed</source>
+        <translation>el bloque de datos de Marionette tiene unidades no válidas; se supone 1 unidad por metro</translation>
+    </message>
+    <message>
+        <source>Marionette data of %1 ignored</source>
+        <translation>datos de Marionette de %1 descartados</translation>
+    </message>
+</context>
+<context>
     <name>Ms3dFormat</name>
     <message>
         <source>MilkShape 3D</source>
@@ -113,6 +352,89 @@
     <message>
         <source>cancelled</source>
         <translation>cancelado</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n triangle(s) share edges or corners in a way a manifold mesh cannot; they were kept with their own copies of the corners</source>
+        <translation>
+            <numerusform>%n triángulo comparte aristas o esquinas de un modo que una malla variedad no admite; se conservó con sus propias copias de las esquinas</numerusform>
+            <numerusform>%n triángulos comparten aristas o esquinas de un modo que una malla variedad no admite; se conservaron con sus propias copias de las esquinas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 bytes at the end of the file were not understood and will not be saved again</source>
+        <translation>%1 bytes al final del archivo no se entendieron y no se volverán a guardar</translation>
+    </message>
+    <message>
+        <source>reference image &apos;%1&apos; (%2 view) cannot be decoded as an image; it is kept but not shown</source>
+        <translation>la imagen de referencia &apos;%1&apos; (vista %2) no se puede descodificar como imagen; se conserva pero no se muestra</translation>
+    </message>
+    <message>
+        <source>%1 vertices: MS3D holds at most %2</source>
+        <translation>%1 vértices: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 triangles: MS3D holds at most %2</source>
+        <translation>%1 triángulos: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 joints: MS3D holds at most %2</source>
+        <translation>%1 articulaciones: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 materials: MS3D holds at most %2</source>
+        <translation>%1 materiales: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 groups: MS3D holds at most %2</source>
+        <translation>%1 grupos: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; has characters MS3D cannot store (Latin-1 only)</source>
+        <translation>%1 &apos;%2&apos; tiene caracteres que MS3D no puede guardar (solo Latin-1)</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; is longer than %3 characters, the MS3D limit</source>
+        <translation>%1 &apos;%2&apos; tiene más de %3 caracteres, el límite de MS3D</translation>
+    </message>
+    <message>
+        <source>vertex %1 is weighted to a joint that does not exist</source>
+        <translation>el vértice %1 tiene peso en una articulación que no existe</translation>
+    </message>
+    <message>
+        <source>vertex %1 has weights that are not whole percents; MS3D stores whole percents (quantise the weights first)</source>
+        <translation>el vértice %1 tiene pesos que no son porcentajes enteros; MS3D guarda porcentajes enteros (cuantice los pesos antes)</translation>
+    </message>
+    <message>
+        <source>Group name</source>
+        <translation>Nombre del grupo</translation>
+    </message>
+    <message>
+        <source>group %1 has %2 triangles: MS3D holds at most %3 per group</source>
+        <translation>el grupo %1 tiene %2 triángulos: MS3D admite como mucho %3 por grupo</translation>
+    </message>
+    <message>
+        <source>Material name</source>
+        <translation>Nombre del material</translation>
+    </message>
+    <message>
+        <source>Texture path</source>
+        <translation>Ruta de la textura</translation>
+    </message>
+    <message>
+        <source>Alpha map path</source>
+        <translation>Ruta del mapa alfa</translation>
+    </message>
+    <message>
+        <source>Joint name</source>
+        <translation>Nombre de la articulación</translation>
+    </message>
+    <message>
+        <source>joint %1 has no name; MS3D refers to joints by name</source>
+        <translation>la articulación %1 no tiene nombre; MS3D se refiere a las articulaciones por su nombre</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has more than %2 keys in a channel</source>
+        <translation>la articulación &apos;%1&apos; tiene más de %2 claves en un canal</translation>
     </message>
 </context>
 <context>
@@ -604,6 +926,385 @@
             <numerusform>%n vértices tienen coordenadas de textura distintas en caras distintas; este formato guarda una por vértice (la primera)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <source>vertex %1 is out of range (the file has %2 vertices)</source>
+        <translation>el vértice %1 está fuera de rango (el archivo tiene %2 vértices)</translation>
+    </message>
+    <message>
+        <source>halfedge %1 is out of range (the file has %2 halfedges)</source>
+        <translation>la semiarista %1 está fuera de rango (el archivo tiene %2 semiaristas)</translation>
+    </message>
+    <message>
+        <source>the file holds more vertices than it declares</source>
+        <translation>el archivo contiene más vértices de los que declara</translation>
+    </message>
+    <message>
+        <source>the file holds more edges than it declares</source>
+        <translation>el archivo contiene más aristas de las que declara</translation>
+    </message>
+    <message>
+        <source>the file holds more faces than it declares</source>
+        <translation>el archivo contiene más caras de las que declara</translation>
+    </message>
+    <message>
+        <source>inconsistent topology at halfedge %1</source>
+        <translation>topología incoherente en la semiarista %1</translation>
+    </message>
+    <message>
+        <source>inconsistent topology at face %1</source>
+        <translation>topología incoherente en la cara %1</translation>
+    </message>
+    <message>
+        <source>cannot make a temporary copy: %1</source>
+        <translation>no se puede hacer una copia temporal: %1</translation>
+    </message>
+    <message>
+        <source>no destination for the content</source>
+        <translation>no hay destino para el contenido</translation>
+    </message>
+    <message>
+        <source>the file does not exist</source>
+        <translation>el archivo no existe</translation>
+    </message>
+    <message>
+        <source>this is a folder, not a file</source>
+        <translation>es una carpeta, no un archivo</translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>no se puede abrir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>el archivo está vacío</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>no se puede leer el archivo: %1</translation>
+    </message>
+    <message>
+        <source>%1 (the content looks like a %2 file; is the extension right?)</source>
+        <translation>%1 (el contenido parece de un archivo %2; ¿es correcta la extensión?)</translation>
+    </message>
+    <message>
+        <source>line %1 (%2): OpenMesh cannot read this vertex, and skipping it would shift every later vertex index</source>
+        <translation>línea %1 (%2): OpenMesh no puede leer este vértice, y saltarlo desplazaría el índice de todos los vértices posteriores</translation>
+    </message>
+    <message>
+        <source>OpenMesh read %1 of the %2 vertices in the file</source>
+        <translation>OpenMesh leyó %1 de los %2 vértices del archivo</translation>
+    </message>
+    <message>
+        <source>OpenMesh read %1 of the %2 vertices and %3 of the %4 faces the header declares</source>
+        <translation>OpenMesh leyó %1 de los %2 vértices y %3 de las %4 caras que declara la cabecera</translation>
+    </message>
+    <message>
+        <source>not enough memory to read the file</source>
+        <translation>no hay memoria suficiente para leer el archivo</translation>
+    </message>
+    <message>
+        <source>OpenMesh failed: %1</source>
+        <translation>OpenMesh falló: %1</translation>
+    </message>
+    <message>
+        <source>no details</source>
+        <translation>sin detalles</translation>
+    </message>
+    <message>
+        <source>OpenMesh could not read the file as %1 (%2)</source>
+        <translation>OpenMesh no pudo leer el archivo como %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 polygons with more than three corners were split into %2 triangles</source>
+        <translation>%1 polígonos de más de tres esquinas se dividieron en %2 triángulos</translation>
+    </message>
+    <message>
+        <source>OpenMesh: %1</source>
+        <translation>OpenMesh: %1</translation>
+    </message>
+    <message>
+        <source>vertex %1 has a coordinate that is not a finite number (%2, %3, %4)</source>
+        <translation>el vértice %1 tiene una coordenada que no es un número finito (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>the file has no faces with three or more distinct corners</source>
+        <translation>el archivo no tiene caras con tres o más esquinas distintas</translation>
+    </message>
+    <message>
+        <source>the mesh has too many triangles</source>
+        <translation>la malla tiene demasiados triángulos</translation>
+    </message>
+    <message>
+        <source>the file holds more vertices than it declares or than its size allows</source>
+        <translation>el archivo contiene más vértices de los que declara o de los que permite su tamaño</translation>
+    </message>
+    <message>
+        <source>unexpected halfedge data</source>
+        <translation>datos de semiaristas inesperados</translation>
+    </message>
+    <message>
+        <source>face %1 refers to vertex %2, but the file has %3 vertices</source>
+        <translation>la cara %1 se refiere al vértice %2, pero el archivo tiene %3 vértices</translation>
+    </message>
+    <message>
+        <source>the file holds more faces than it declares or than its size allows</source>
+        <translation>el archivo contiene más caras de las que declara o de las que permite su tamaño</translation>
+    </message>
+    <message>
+        <source>the file ends in vertex %1 of the %2 its header declares (truncated?)</source>
+        <translation>el archivo termina en el vértice %1 de los %2 que declara su cabecera (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>the file ends in face %1 of the %2 its header declares (truncated?)</source>
+        <translation>el archivo termina en la cara %1 de las %2 que declara su cabecera (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>the file ends in record %1 of the %2 its header declares (truncated?)</source>
+        <translation>el archivo termina en el registro %1 de los %2 que declara su cabecera (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>vertex %1: %2 is not a number</source>
+        <translation>vértice %1: %2 no es un número</translation>
+    </message>
+    <message>
+        <source>face %1: %2 is not a number</source>
+        <translation>cara %1: %2 no es un número</translation>
+    </message>
+    <message>
+        <source>record %1: %2 is not a number</source>
+        <translation>registro %1: %2 no es un número</translation>
+    </message>
+    <message>
+        <source>there is no mesh to write</source>
+        <translation>no hay ninguna malla que escribir</translation>
+    </message>
+    <message>
+        <source>cannot pose the mesh: the rig is not valid</source>
+        <translation>no se puede poner la malla en pose: el rig no es válido</translation>
+    </message>
+    <message>
+        <source>cannot write this format</source>
+        <translation>no se puede escribir este formato</translation>
+    </message>
+    <message>
+        <source>cannot create the file: %1</source>
+        <translation>no se puede crear el archivo: %1</translation>
+    </message>
+    <message>
+        <source>not enough memory to write the file</source>
+        <translation>no hay memoria suficiente para escribir el archivo</translation>
+    </message>
+    <message>
+        <source>OpenMesh could not write the mesh</source>
+        <translation>OpenMesh no pudo escribir la malla</translation>
+    </message>
+    <message>
+        <source>writing failed: %1</source>
+        <translation>falló la escritura: %1</translation>
+    </message>
+    <message>
+        <source>not an OFF file: it does not start with “OFF” (it starts with %1)</source>
+        <translation>no es un archivo OFF: no empieza por «OFF» (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>only three-dimensional OFF files are supported</source>
+        <translation>solo se admiten archivos OFF tridimensionales</translation>
+    </message>
+    <message>
+        <source>the header has no vertex and face counts</source>
+        <translation>la cabecera no tiene el número de vértices y caras</translation>
+    </message>
+    <message>
+        <source>the header declares %1 vertices (%2 bytes), but only %3 bytes follow it (truncated?)</source>
+        <translation>la cabecera declara %1 vértices (%2 bytes), pero solo la siguen %3 bytes (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>face %1 declares %2 corners, more than the rest of the file holds</source>
+        <translation>la cara %1 declara %2 esquinas, más de las que contiene el resto del archivo</translation>
+    </message>
+    <message>
+        <source>the second line must hold the vertex, face and edge counts</source>
+        <translation>la segunda línea debe contener el número de vértices, caras y aristas</translation>
+    </message>
+    <message>
+        <source>the header declares %1 vertices and %2 faces, which need at least %3 bytes, but only %4 bytes follow it (truncated?)</source>
+        <translation>la cabecera declara %1 vértices y %2 caras, que necesitan al menos %3 bytes, pero solo la siguen %4 bytes (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>face %1: %2 is not a corner count</source>
+        <translation>cara %1: %2 no es un número de esquinas</translation>
+    </message>
+    <message>
+        <source>face %1: %2 is not a vertex index</source>
+        <translation>cara %1: %2 no es un índice de vértice</translation>
+    </message>
+    <message>
+        <source>not a PLY file: it does not start with “ply” (it starts with %1)</source>
+        <translation>no es un archivo PLY: no empieza por «ply» (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>the header has no “end_header” line (truncated?)</source>
+        <translation>la cabecera no tiene una línea «end_header» (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>unknown PLY format %1</source>
+        <translation>formato PLY desconocido %1</translation>
+    </message>
+    <message>
+        <source>bad element line %1</source>
+        <translation>línea de elemento incorrecta %1</translation>
+    </message>
+    <message>
+        <source>property before any element: %1</source>
+        <translation>propiedad antes de cualquier elemento: %1</translation>
+    </message>
+    <message>
+        <source>bad property line %1</source>
+        <translation>línea de propiedad incorrecta %1</translation>
+    </message>
+    <message>
+        <source>unexpected header line %1</source>
+        <translation>línea de cabecera inesperada %1</translation>
+    </message>
+    <message>
+        <source>the header has no “format” line</source>
+        <translation>la cabecera no tiene una línea «format»</translation>
+    </message>
+    <message>
+        <source>the header declares %1 “%2” records (%3 bytes), but only %4 bytes follow (truncated?)</source>
+        <translation>la cabecera declara %1 registros «%2» (%3 bytes), pero solo siguen %4 bytes (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>record %1 of element “%2”: a list of %3 items, more than the rest of the file holds (truncated?)</source>
+        <translation>registro %1 del elemento «%2»: una lista de %3 elementos, más de los que contiene el resto del archivo (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>record %1 of element “%2”: %3 is not a list length the file can hold</source>
+        <translation>registro %1 del elemento «%2»: %3 no es una longitud de lista que quepa en el archivo</translation>
+    </message>
+    <message>
+        <source>the file has no faces</source>
+        <translation>el archivo no tiene caras</translation>
+    </message>
+    <message>
+        <source>the file has no vertices</source>
+        <translation>el archivo no tiene vértices</translation>
+    </message>
+    <message>
+        <source>binary data, not an OBJ text file (it starts with %1)</source>
+        <translation>datos binarios, no un archivo de texto OBJ (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>no vertices (“v” lines): this does not look like an OBJ file (it starts with %1)</source>
+        <translation>no hay vértices (líneas «v»): no parece un archivo OBJ (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>the file has no triangles</source>
+        <translation>el archivo no tiene triángulos</translation>
+    </message>
+    <message>
+        <source>triangle %1 has a coordinate that is not a finite number</source>
+        <translation>el triángulo %1 tiene una coordenada que no es un número finito</translation>
+    </message>
+    <message>
+        <source>too short for a binary STL file (%1 bytes, at least 84 needed)</source>
+        <translation>demasiado corto para un archivo STL binario (%1 bytes; se necesitan al menos 84)</translation>
+    </message>
+    <message>
+        <source>damaged binary STL file: its header declares %1 triangles (%2 bytes), but the file has %3 bytes</source>
+        <translation>archivo STL binario dañado: su cabecera declara %1 triángulos (%2 bytes), pero el archivo tiene %3 bytes</translation>
+    </message>
+    <message>
+        <source>the ASCII STL file has no facets (“outer loop” lines)</source>
+        <translation>el archivo STL ASCII no tiene facetas (líneas «outer loop»)</translation>
+    </message>
+    <message>
+        <source>not an OpenMesh file: it does not start with “OM” (it starts with %1)</source>
+        <translation>no es un archivo de OpenMesh: no empieza por «OM» (empieza por %1)</translation>
+    </message>
+    <message>
+        <source>unknown OpenMesh mesh type %1</source>
+        <translation>tipo de malla de OpenMesh desconocido %1</translation>
+    </message>
+    <message>
+        <source>made by a newer OpenMesh (format %1.%2; this one reads up to %3.%4)</source>
+        <translation>creado por un OpenMesh más reciente (formato %1.%2; este lee hasta el %3.%4)</translation>
+    </message>
+    <message>
+        <source>the header declares %1 vertices, %2 faces and %3 edges, more than the %4 bytes of the file can hold</source>
+        <translation>la cabecera declara %1 vértices, %2 caras y %3 aristas, más de lo que caben en los %4 bytes del archivo</translation>
+    </message>
+    <message>
+        <source>unsupported format</source>
+        <translation>formato no admitido</translation>
+    </message>
+</context>
+<context>
+    <name>PlaceAtOrigin</name>
+    <message>
+        <source>%1: no limb found, kept the scaled template position.</source>
+        <translation>%1: no se encontró la extremidad; se mantuvo la posición escalada de la plantilla.</translation>
+    </message>
+    <message>
+        <source>%1: the leg was not found in the mesh; its template pose was kept.</source>
+        <translation>%1: la pierna no se encontró en la malla; se mantuvo la pose de la plantilla.</translation>
+    </message>
+    <message>
+        <source>%1: leg spread %2° from straight down.</source>
+        <translation>%1: pierna abierta %2° respecto a la vertical.</translation>
+    </message>
+    <message>
+        <source>%1: the arm was not found in the mesh; its template pose was kept.</source>
+        <translation>%1: el brazo no se encontró en la malla; se mantuvo la pose de la plantilla.</translation>
+    </message>
+    <message>
+        <source>%1: arm raised %2° from hanging (0° = I-pose, 90° = T-pose).</source>
+        <translation>%1: brazo levantado %2° desde la posición colgante (0° = pose en I, 90° = pose en T).</translation>
+    </message>
+    <message>
+        <source>%1: the upper arm touches the trunk; the shoulder keeps its template position.</source>
+        <translation>%1: el brazo toca el tronco; el hombro mantiene la posición de la plantilla.</translation>
+    </message>
+    <message>
+        <source>The mesh is not aligned with its coordinate axes: its principal axes were used.</source>
+        <translation>La malla no está alineada con sus ejes de coordenadas: se usaron sus ejes principales.</translation>
+    </message>
+    <message>
+        <source>Up direction from the footprint size (no clear two legs / one head).</source>
+        <translation>Dirección hacia arriba según el tamaño de la huella (no se distinguen con claridad dos piernas y una cabeza).</translation>
+    </message>
+    <message>
+        <source>No clear front from the feet: the mesh&apos;s own facing direction was kept.</source>
+        <translation>Los pies no indican con claridad el frente: se mantuvo la orientación propia de la malla.</translation>
+    </message>
+    <message>
+        <source>The mesh has no triangles.</source>
+        <translation>La malla no tiene triángulos.</translation>
+    </message>
+    <message>
+        <source>The template height must be a positive number of metres.</source>
+        <translation>La altura de la plantilla debe ser un número positivo de metros.</translation>
+    </message>
+    <message>
+        <source>The mesh has a vertex with a coordinate that is not a finite number.</source>
+        <translation>La malla tiene un vértice con una coordenada que no es un número finito.</translation>
+    </message>
+    <message>
+        <source>The mesh is flat or a single point: it has no height.</source>
+        <translation>La malla es plana o un solo punto: no tiene altura.</translation>
+    </message>
+    <message>
+        <source>Up is the mesh&apos;s %1 direction, front its %2 direction.</source>
+        <translation>Arriba es la dirección %1 de la malla y el frente su dirección %2.</translation>
+    </message>
+    <message>
+        <source>Scaled by %1 to a height of %2 m.</source>
+        <translation>Escalado por %1 hasta una altura de %2 m.</translation>
+    </message>
 </context>
 <context>
     <name>ScreenshotRenderer</name>
@@ -946,320 +1647,6 @@
     </message>
 </context>
 <context>
-    <name>marionette</name>
-    <message>
-        <source>&quot;%1&quot; is missing</source>
-        <translation>falta &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; must be a string</source>
-        <translation>&quot;%1&quot; debe ser una cadena</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; must be an array of 3 numbers</source>
-        <translation>&quot;%1&quot; debe ser una matriz de 3 números</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; must be an array of 3 finite numbers</source>
-        <translation>&quot;%1&quot; debe ser una matriz de 3 números finitos</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; value %2 is out of range (|value| &gt; %3 m)</source>
-        <translation>el valor %2 de &quot;%1&quot; está fuera de rango (|valor| &gt; %3 m)</translation>
-    </message>
-    <message>
-        <source>limit &quot;%1&quot; must be [min, max] in degrees</source>
-        <translation>el límite &quot;%1&quot; debe ser [mín, máx] en grados</translation>
-    </message>
-    <message>
-        <source>limit &quot;%1&quot; must hold two finite numbers</source>
-        <translation>el límite &quot;%1&quot; debe contener dos números finitos</translation>
-    </message>
-    <message>
-        <source>limit &quot;%1&quot; is not finite</source>
-        <translation>el límite &quot;%1&quot; no es finito</translation>
-    </message>
-    <message>
-        <source>limit &quot;%1&quot; [%2, %3] is beyond ±360 degrees</source>
-        <translation>el límite &quot;%1&quot; [%2, %3] supera ±360 grados</translation>
-    </message>
-    <message>
-        <source>limit &quot;%1&quot;: min %2 is greater than max %3</source>
-        <translation>límite &quot;%1&quot;: el mínimo %2 es mayor que el máximo %3</translation>
-    </message>
-    <message>
-        <source>&quot;limits_deg&quot; must be an object</source>
-        <translation>&quot;limits_deg&quot; debe ser un objeto</translation>
-    </message>
-    <message>
-        <source>&quot;limits_deg&quot; key &quot;%1&quot; does not apply to a %2 joint</source>
-        <translation>la clave &quot;%1&quot; de &quot;limits_deg&quot; no se aplica a una articulación %2</translation>
-    </message>
-    <message>
-        <source>must be an object</source>
-        <translation>debe ser un objeto</translation>
-    </message>
-    <message>
-        <source>&quot;name&quot; must have 1 to 64 characters</source>
-        <translation>&quot;name&quot; debe tener de 1 a 64 caracteres</translation>
-    </message>
-    <message>
-        <source>&quot;aliases&quot; must be an array of strings</source>
-        <translation>&quot;aliases&quot; debe ser una matriz de cadenas</translation>
-    </message>
-    <message>
-        <source>unknown joint type &quot;%1&quot; (expected ball, hinge or fixed)</source>
-        <translation>tipo de articulación desconocido &quot;%1&quot; (se espera ball, hinge o fixed)</translation>
-    </message>
-    <message>
-        <source>hinge &quot;axis&quot; must not be zero</source>
-        <translation>el &quot;axis&quot; de la bisagra no puede ser cero</translation>
-    </message>
-    <message>
-        <source>&quot;axis&quot; is only allowed on a hinge joint</source>
-        <translation>&quot;axis&quot; solo se permite en una articulación de bisagra</translation>
-    </message>
-    <message>
-        <source>a fixed joint cannot have limits</source>
-        <translation>una articulación fija no puede tener límites</translation>
-    </message>
-    <message>
-        <source>duplicate name (first used by joint %1)</source>
-        <translation>nombre repetido (lo usa primero la articulación %1)</translation>
-    </message>
-    <message>
-        <source>unknown parent &quot;%1&quot;</source>
-        <translation>padre desconocido &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <source>is its own parent</source>
-        <translation>es su propio padre</translation>
-    </message>
-    <message>
-        <source>is part of a parent cycle</source>
-        <translation>forma parte de un ciclo de padres</translation>
-    </message>
-    <message>
-        <source>a template needs exactly one root joint, found %1</source>
-        <translation>una plantilla necesita exactamente una articulación raíz; se encontraron %1</translation>
-    </message>
-    <message>
-        <source>&quot;sites&quot; must be an array</source>
-        <translation>&quot;sites&quot; debe ser una matriz</translation>
-    </message>
-    <message>
-        <source>too many sites (%1, at most %2)</source>
-        <translation>demasiados puntos (%1, como mucho %2)</translation>
-    </message>
-    <message>
-        <source>site %1: must be an object</source>
-        <translation>punto %1: debe ser un objeto</translation>
-    </message>
-    <message>
-        <source>site %1: %2</source>
-        <translation>punto %1: %2</translation>
-    </message>
-    <message>
-        <source>site %1 (&quot;%2&quot;): unknown joint &quot;%3&quot;</source>
-        <translation>punto %1 (&quot;%2&quot;): articulación desconocida &quot;%3&quot;</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos;: unknown joint type</source>
-        <translation>articulación &apos;%1&apos;: tipo de articulación desconocido</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos;: a vector is missing or not three finite numbers</source>
-        <translation>articulación &apos;%1&apos;: falta un vector o no son tres números finitos</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos;: limits are not three [min, max] pairs</source>
-        <translation>articulación &apos;%1&apos;: los límites no son tres pares [mín, máx]</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos;: %2</source>
-        <translation>articulación &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <source>reference image &apos;%1&apos;: its placement is damaged</source>
-        <translation>imagen de referencia &apos;%1&apos;: su colocación está dañada</translation>
-    </message>
-    <message>
-        <source>reference image &apos;%1&apos; (%2 view): its image data is missing or damaged</source>
-        <translation>imagen de referencia &apos;%1&apos; (vista %2): sus datos de imagen faltan o están dañados</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n triangle(s) share edges or corners in a way a manifold mesh cannot; they were kept with their own copies of the corners</source>
-        <translation>
-            <numerusform>%n triángulo comparte aristas o esquinas de un modo que una malla variedad no admite; se conservó con sus propias copias de las esquinas</numerusform>
-            <numerusform>%n triángulos comparten aristas o esquinas de un modo que una malla variedad no admite; se conservaron con sus propias copias de las esquinas</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>%1 bytes at the end of the file were not understood and will not be saved again</source>
-        <translation>%1 bytes al final del archivo no se entendieron y no se volverán a guardar</translation>
-    </message>
-    <message>
-        <source>reference image &apos;%1&apos; (%2 view) cannot be decoded as an image; it is kept but not shown</source>
-        <translation>la imagen de referencia &apos;%1&apos; (vista %2) no se puede descodificar como imagen; se conserva pero no se muestra</translation>
-    </message>
-    <message>
-        <source>%1 vertices: MS3D holds at most %2</source>
-        <translation>%1 vértices: MS3D admite como mucho %2</translation>
-    </message>
-    <message>
-        <source>%1 triangles: MS3D holds at most %2</source>
-        <translation>%1 triángulos: MS3D admite como mucho %2</translation>
-    </message>
-    <message>
-        <source>%1 joints: MS3D holds at most %2</source>
-        <translation>%1 articulaciones: MS3D admite como mucho %2</translation>
-    </message>
-    <message>
-        <source>%1 materials: MS3D holds at most %2</source>
-        <translation>%1 materiales: MS3D admite como mucho %2</translation>
-    </message>
-    <message>
-        <source>%1 groups: MS3D holds at most %2</source>
-        <translation>%1 grupos: MS3D admite como mucho %2</translation>
-    </message>
-    <message>
-        <source>%1 &apos;%2&apos; has characters MS3D cannot store (Latin-1 only)</source>
-        <translation>%1 &apos;%2&apos; tiene caracteres que MS3D no puede guardar (solo Latin-1)</translation>
-    </message>
-    <message>
-        <source>%1 &apos;%2&apos; is longer than %3 characters, the MS3D limit</source>
-        <translation>%1 &apos;%2&apos; tiene más de %3 caracteres, el límite de MS3D</translation>
-    </message>
-    <message>
-        <source>vertex %1 is weighted to a joint that does not exist</source>
-        <translation>el vértice %1 tiene peso en una articulación que no existe</translation>
-    </message>
-    <message>
-        <source>vertex %1 has weights that are not whole percents; MS3D stores whole percents (quantise the weights first)</source>
-        <translation>el vértice %1 tiene pesos que no son porcentajes enteros; MS3D guarda porcentajes enteros (cuantice los pesos antes)</translation>
-    </message>
-    <message>
-        <source>Group name</source>
-        <translation>Nombre del grupo</translation>
-    </message>
-    <message>
-        <source>group %1 has %2 triangles: MS3D holds at most %3 per group</source>
-        <translation>el grupo %1 tiene %2 triángulos: MS3D admite como mucho %3 por grupo</translation>
-    </message>
-    <message>
-        <source>Material name</source>
-        <translation>Nombre del material</translation>
-    </message>
-    <message>
-        <source>Texture path</source>
-        <translation>Ruta de la textura</translation>
-    </message>
-    <message>
-        <source>Alpha map path</source>
-        <translation>Ruta del mapa alfa</translation>
-    </message>
-    <message>
-        <source>Joint name</source>
-        <translation>Nombre de la articulación</translation>
-    </message>
-    <message>
-        <source>joint %1 has no name; MS3D refers to joints by name</source>
-        <translation>la articulación %1 no tiene nombre; MS3D se refiere a las articulaciones por su nombre</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos; has more than %2 keys in a channel</source>
-        <translation>la articulación &apos;%1&apos; tiene más de %2 claves en un canal</translation>
-    </message>
-    <message>
-        <source>binary data, not an OBJ text file (it starts with %1)</source>
-        <translation>datos binarios, no un archivo de texto OBJ (empieza por %1)</translation>
-    </message>
-    <message>
-        <source>no vertices (“v” lines): this does not look like an OBJ file (it starts with %1)</source>
-        <translation>no hay vértices (líneas «v»): no parece un archivo OBJ (empieza por %1)</translation>
-    </message>
-    <message>
-        <source>the file has no faces</source>
-        <translation>el archivo no tiene caras</translation>
-    </message>
-    <message>
-        <source>the file has no triangles</source>
-        <translation>el archivo no tiene triángulos</translation>
-    </message>
-    <message>
-        <source>triangle %1 has a coordinate that is not a finite number</source>
-        <translation>el triángulo %1 tiene una coordenada que no es un número finito</translation>
-    </message>
-    <message>
-        <source>too short for a binary STL file (%1 bytes, at least 84 needed)</source>
-        <translation>demasiado corto para un archivo STL binario (%1 bytes; se necesitan al menos 84)</translation>
-    </message>
-    <message>
-        <source>damaged binary STL file: its header declares %1 triangles (%2 bytes), but the file has %3 bytes</source>
-        <translation>archivo STL binario dañado: su cabecera declara %1 triángulos (%2 bytes), pero el archivo tiene %3 bytes</translation>
-    </message>
-    <message>
-        <source>the ASCII STL file has no facets (“outer loop” lines)</source>
-        <translation>el archivo STL ASCII no tiene facetas (líneas «outer loop»)</translation>
-    </message>
-    <message>
-        <source>not an OpenMesh file: it does not start with “OM” (it starts with %1)</source>
-        <translation>no es un archivo de OpenMesh: no empieza por «OM» (empieza por %1)</translation>
-    </message>
-    <message>
-        <source>unknown OpenMesh mesh type %1</source>
-        <translation>tipo de malla de OpenMesh desconocido %1</translation>
-    </message>
-    <message>
-        <source>made by a newer OpenMesh (format %1.%2; this one reads up to %3.%4)</source>
-        <translation>creado por un OpenMesh más reciente (formato %1.%2; este lee hasta el %3.%4)</translation>
-    </message>
-    <message>
-        <source>the header declares %1 vertices, %2 faces and %3 edges, more than the %4 bytes of the file can hold</source>
-        <translation>la cabecera declara %1 vértices, %2 caras y %3 aristas, más de lo que caben en los %4 bytes del archivo</translation>
-    </message>
-    <message>
-        <source>cannot make a temporary copy: %1</source>
-        <translation>no se puede hacer una copia temporal: %1</translation>
-    </message>
-    <message>
-        <source>The mesh is not aligned with its coordinate axes: its principal axes were used.</source>
-        <translation>La malla no está alineada con sus ejes de coordenadas: se usaron sus ejes principales.</translation>
-    </message>
-    <message>
-        <source>Up direction from the footprint size (no clear two legs / one head).</source>
-        <translation>Dirección hacia arriba según el tamaño de la huella (no se distinguen con claridad dos piernas y una cabeza).</translation>
-    </message>
-    <message>
-        <source>No clear front from the feet: the mesh&apos;s own facing direction was kept.</source>
-        <translation>Los pies no indican con claridad el frente: se mantuvo la orientación propia de la malla.</translation>
-    </message>
-    <message>
-        <source>The mesh has no triangles.</source>
-        <translation>La malla no tiene triángulos.</translation>
-    </message>
-    <message>
-        <source>The template height must be a positive number of metres.</source>
-        <translation>La altura de la plantilla debe ser un número positivo de metros.</translation>
-    </message>
-    <message>
-        <source>The mesh has a vertex with a coordinate that is not a finite number.</source>
-        <translation>La malla tiene un vértice con una coordenada que no es un número finito.</translation>
-    </message>
-    <message>
-        <source>The mesh is flat or a single point: it has no height.</source>
-        <translation>La malla es plana o un solo punto: no tiene altura.</translation>
-    </message>
-    <message>
-        <source>Up is the mesh&apos;s %1 direction, front its %2 direction.</source>
-        <translation>Arriba es la dirección %1 de la malla y el frente su dirección %2.</translation>
-    </message>
-    <message>
-        <source>Scaled by %1 to a height of %2 m.</source>
-        <translation>Escalado por %1 hasta una altura de %2 m.</translation>
-    </message>
-</context>
-<context>
     <name>marionette::Autosave</name>
     <message>
         <source>Cannot create the recovery folder %1.</source>
@@ -1562,88 +1949,6 @@
     <message>
         <source>Recovered %1</source>
         <translation>Recuperado %1</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::HanimFitter</name>
-    <message>
-        <source>%1: no limb found, kept the scaled template position.</source>
-        <translation>%1: no se encontró la extremidad; se mantuvo la posición escalada de la plantilla.</translation>
-    </message>
-    <message>
-        <source>%1: the leg was not found in the mesh; its template pose was kept.</source>
-        <translation>%1: la pierna no se encontró en la malla; se mantuvo la pose de la plantilla.</translation>
-    </message>
-    <message>
-        <source>%1: leg spread %2° from straight down.</source>
-        <translation>%1: pierna abierta %2° respecto a la vertical.</translation>
-    </message>
-    <message>
-        <source>%1: the arm was not found in the mesh; its template pose was kept.</source>
-        <translation>%1: el brazo no se encontró en la malla; se mantuvo la pose de la plantilla.</translation>
-    </message>
-    <message>
-        <source>%1: arm raised %2° from hanging (0° = I-pose, 90° = T-pose).</source>
-        <translation>%1: brazo levantado %2° desde la posición colgante (0° = pose en I, 90° = pose en T).</translation>
-    </message>
-    <message>
-        <source>%1: the upper arm touches the trunk; the shoulder keeps its template position.</source>
-        <translation>%1: el brazo toca el tronco; el hombro mantiene la posición de la plantilla.</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::HanimTemplate</name>
-    <message>
-        <source>not valid JSON at byte %1: %2</source>
-        <translation>JSON no válido en el byte %1: %2</translation>
-    </message>
-    <message>
-        <source>the top level must be a JSON object</source>
-        <translation>el nivel superior debe ser un objeto JSON</translation>
-    </message>
-    <message>
-        <source>&quot;format&quot; must be &quot;%1&quot;</source>
-        <translation>&quot;format&quot; debe ser &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <source>unsupported &quot;version&quot; (this program reads version %1)</source>
-        <translation>&quot;version&quot; no admitida (este programa lee la versión %1)</translation>
-    </message>
-    <message>
-        <source>&quot;id&quot; must not be empty</source>
-        <translation>&quot;id&quot; no puede estar vacío</translation>
-    </message>
-    <message>
-        <source>&quot;loa&quot; must be an integer from 0 to 4 or null</source>
-        <translation>&quot;loa&quot; debe ser un entero de 0 a 4 o null</translation>
-    </message>
-    <message>
-        <source>&quot;height_m&quot; must be a positive number of metres</source>
-        <translation>&quot;height_m&quot; debe ser un número positivo de metros</translation>
-    </message>
-    <message>
-        <source>&quot;joints&quot; must be a non-empty array</source>
-        <translation>&quot;joints&quot; debe ser una matriz no vacía</translation>
-    </message>
-    <message>
-        <source>too many joints (%1, at most %2)</source>
-        <translation>demasiadas articulaciones (%1, como mucho %2)</translation>
-    </message>
-    <message>
-        <source>%1: cannot open: %2</source>
-        <translation>%1: no se puede abrir: %2</translation>
-    </message>
-    <message>
-        <source>%1: file too large for a template (%2 bytes)</source>
-        <translation>%1: archivo demasiado grande para una plantilla (%2 bytes)</translation>
-    </message>
-    <message>
-        <source>unknown H-Anim template &quot;%1&quot;</source>
-        <translation>plantilla H-Anim desconocida &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <source>%1: &quot;id&quot; is &quot;%2&quot;, expected &quot;%3&quot;</source>
-        <translation>%1: &quot;id&quot; es &quot;%2&quot;; se esperaba &quot;%3&quot;</translation>
     </message>
 </context>
 <context>
@@ -1971,6 +2276,14 @@
         <source>Insert H-Anim Template</source>
         <translation>Insertar plantilla H-Anim</translation>
     </message>
+    <message>
+        <source>Bones in &amp;Front</source>
+        <translation>Huesos &amp;delante</translation>
+    </message>
+    <message>
+        <source>Draw the skeleton over the mesh in every shading mode</source>
+        <translation>Dibujar el esqueleto sobre la malla en todos los modos de sombreado</translation>
+    </message>
 </context>
 <context>
     <name>marionette::MainWindow</name>
@@ -2108,33 +2421,6 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     </message>
 </context>
 <context>
-    <name>marionette::MarionetteBlock</name>
-    <message>
-        <source>the Marionette data block is damaged (no content); only the MilkShape data was read</source>
-        <translation>el bloque de datos de Marionette está dañado (sin contenido); solo se leyeron los datos de MilkShape</translation>
-    </message>
-    <message>
-        <source>the Marionette data block is damaged (%1); only the MilkShape data was read</source>
-        <translation>el bloque de datos de Marionette está dañado (%1); solo se leyeron los datos de MilkShape</translation>
-    </message>
-    <message>
-        <source>the Marionette data block has no valid version; only the MilkShape data was read</source>
-        <translation>el bloque de datos de Marionette no tiene una versión válida; solo se leyeron los datos de MilkShape</translation>
-    </message>
-    <message>
-        <source>the Marionette data block was written by a newer version (%1); what this version understands was read</source>
-        <translation>el bloque de datos de Marionette lo escribió una versión más reciente (%1); se leyó lo que esta versión entiende</translation>
-    </message>
-    <message>
-        <source>the Marionette data block has invalid units; 1 unit per metre assumed</source>
-        <translation>el bloque de datos de Marionette tiene unidades no válidas; se supone 1 unidad por metro</translation>
-    </message>
-    <message>
-        <source>Marionette data of %1 ignored</source>
-        <translation>datos de Marionette de %1 descartados</translation>
-    </message>
-</context>
-<context>
     <name>marionette::MoveJointTool</name>
     <message>
         <source>Move joint</source>
@@ -2147,200 +2433,6 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     <message>
         <source>Moving %1 by (%2, %3, %4)</source>
         <translation>Moviendo %1 en (%2, %3, %4)</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::OpenMeshOmImporter</name>
-    <message>
-        <source>cancelled</source>
-        <translation>cancelado</translation>
-    </message>
-    <message>
-        <source>vertex %1 is out of range (the file has %2 vertices)</source>
-        <translation>el vértice %1 está fuera de rango (el archivo tiene %2 vértices)</translation>
-    </message>
-    <message>
-        <source>halfedge %1 is out of range (the file has %2 halfedges)</source>
-        <translation>la semiarista %1 está fuera de rango (el archivo tiene %2 semiaristas)</translation>
-    </message>
-    <message>
-        <source>the file holds more vertices than it declares</source>
-        <translation>el archivo contiene más vértices de los que declara</translation>
-    </message>
-    <message>
-        <source>the file holds more edges than it declares</source>
-        <translation>el archivo contiene más aristas de las que declara</translation>
-    </message>
-    <message>
-        <source>the file holds more faces than it declares</source>
-        <translation>el archivo contiene más caras de las que declara</translation>
-    </message>
-    <message>
-        <source>inconsistent topology at halfedge %1</source>
-        <translation>topología incoherente en la semiarista %1</translation>
-    </message>
-    <message>
-        <source>inconsistent topology at face %1</source>
-        <translation>topología incoherente en la cara %1</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::OpenMeshPrecheck</name>
-    <message>
-        <source>the file is empty</source>
-        <translation>el archivo está vacío</translation>
-    </message>
-    <message>
-        <source>unsupported format</source>
-        <translation>formato no admitido</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::OpenMeshReader</name>
-    <message>
-        <source>the file does not exist</source>
-        <translation>el archivo no existe</translation>
-    </message>
-    <message>
-        <source>this is a folder, not a file</source>
-        <translation>es una carpeta, no un archivo</translation>
-    </message>
-    <message>
-        <source>cannot open the file: %1</source>
-        <translation>no se puede abrir el archivo: %1</translation>
-    </message>
-    <message>
-        <source>the file is empty</source>
-        <translation>el archivo está vacío</translation>
-    </message>
-    <message>
-        <source>cannot read the file: %1</source>
-        <translation>no se puede leer el archivo: %1</translation>
-    </message>
-    <message>
-        <source>%1 (the content looks like a %2 file; is the extension right?)</source>
-        <translation>%1 (el contenido parece de un archivo %2; ¿es correcta la extensión?)</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>cancelado</translation>
-    </message>
-    <message>
-        <source>line %1 (%2): OpenMesh cannot read this vertex, and skipping it would shift every later vertex index</source>
-        <translation>línea %1 (%2): OpenMesh no puede leer este vértice, y saltarlo desplazaría el índice de todos los vértices posteriores</translation>
-    </message>
-    <message>
-        <source>OpenMesh read %1 of the %2 vertices in the file</source>
-        <translation>OpenMesh leyó %1 de los %2 vértices del archivo</translation>
-    </message>
-    <message>
-        <source>OpenMesh read %1 of the %2 vertices and %3 of the %4 faces the header declares</source>
-        <translation>OpenMesh leyó %1 de los %2 vértices y %3 de las %4 caras que declara la cabecera</translation>
-    </message>
-    <message>
-        <source>not enough memory to read the file</source>
-        <translation>no hay memoria suficiente para leer el archivo</translation>
-    </message>
-    <message>
-        <source>OpenMesh failed: %1</source>
-        <translation>OpenMesh falló: %1</translation>
-    </message>
-    <message>
-        <source>no details</source>
-        <translation>sin detalles</translation>
-    </message>
-    <message>
-        <source>OpenMesh could not read the file as %1 (%2)</source>
-        <translation>OpenMesh no pudo leer el archivo como %1 (%2)</translation>
-    </message>
-    <message>
-        <source>%1 polygons with more than three corners were split into %2 triangles</source>
-        <translation>%1 polígonos de más de tres esquinas se dividieron en %2 triángulos</translation>
-    </message>
-    <message>
-        <source>OpenMesh: %1</source>
-        <translation>OpenMesh: %1</translation>
-    </message>
-    <message>
-        <source>no destination for the content</source>
-        <translation>no hay destino para el contenido</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::OpenMeshSoupBuilder</name>
-    <message>
-        <source>vertex %1 has a coordinate that is not a finite number (%2, %3, %4)</source>
-        <translation>el vértice %1 tiene una coordenada que no es un número finito (%2, %3, %4)</translation>
-    </message>
-    <message>
-        <source>the file has no faces with three or more distinct corners</source>
-        <translation>el archivo no tiene caras con tres o más esquinas distintas</translation>
-    </message>
-    <message>
-        <source>the mesh has too many triangles</source>
-        <translation>la malla tiene demasiados triángulos</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>cancelado</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::OpenMeshSoupImporter</name>
-    <message>
-        <source>cancelled</source>
-        <translation>cancelado</translation>
-    </message>
-    <message>
-        <source>the file holds more vertices than it declares or than its size allows</source>
-        <translation>el archivo contiene más vértices de los que declara o de los que permite su tamaño</translation>
-    </message>
-    <message>
-        <source>unexpected halfedge data</source>
-        <translation>datos de semiaristas inesperados</translation>
-    </message>
-    <message>
-        <source>face %1 refers to vertex %2, but the file has %3 vertices</source>
-        <translation>la cara %1 se refiere al vértice %2, pero el archivo tiene %3 vértices</translation>
-    </message>
-    <message>
-        <source>the file holds more faces than it declares or than its size allows</source>
-        <translation>el archivo contiene más caras de las que declara o de las que permite su tamaño</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::OpenMeshWriter</name>
-    <message>
-        <source>there is no mesh to write</source>
-        <translation>no hay ninguna malla que escribir</translation>
-    </message>
-    <message>
-        <source>cannot pose the mesh: the rig is not valid</source>
-        <translation>no se puede poner la malla en pose: el rig no es válido</translation>
-    </message>
-    <message>
-        <source>cannot write this format</source>
-        <translation>no se puede escribir este formato</translation>
-    </message>
-    <message>
-        <source>cannot create the file: %1</source>
-        <translation>no se puede crear el archivo: %1</translation>
-    </message>
-    <message>
-        <source>not enough memory to write the file</source>
-        <translation>no hay memoria suficiente para escribir el archivo</translation>
-    </message>
-    <message>
-        <source>OpenMesh could not write the mesh</source>
-        <translation>OpenMesh no pudo escribir la malla</translation>
-    </message>
-    <message>
-        <source>writing failed: %1</source>
-        <translation>falló la escritura: %1</translation>
-    </message>
-    <message>
-        <source>OpenMesh: %1</source>
-        <translation>OpenMesh: %1</translation>
     </message>
 </context>
 <context>
@@ -2390,21 +2482,6 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     <message>
         <source>Drag a joint onto another to reparent it; double-click to rename.</source>
         <translation>Arrastre una articulación sobre otra para cambiarle el padre; doble clic para renombrarla.</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::Parser</name>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>joint %1: %2</source>
-        <translation>articulación %1: %2</translation>
-    </message>
-    <message>
-        <source>joint %1 (&quot;%2&quot;): %3</source>
-        <translation>articulación %1 (&quot;%2&quot;): %3</translation>
     </message>
 </context>
 <context>
@@ -2606,121 +2683,6 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     <message>
         <source>Inserted %1: %2</source>
         <translation>Insertada %1: %2</translation>
-    </message>
-</context>
-<context>
-    <name>marionette::openmeshscan</name>
-    <message>
-        <source>not an OFF file: it does not start with “OFF” (it starts with %1)</source>
-        <translation>no es un archivo OFF: no empieza por «OFF» (empieza por %1)</translation>
-    </message>
-    <message>
-        <source>only three-dimensional OFF files are supported</source>
-        <translation>solo se admiten archivos OFF tridimensionales</translation>
-    </message>
-    <message>
-        <source>the header has no vertex and face counts</source>
-        <translation>la cabecera no tiene el número de vértices y caras</translation>
-    </message>
-    <message>
-        <source>the header declares %1 vertices (%2 bytes), but only %3 bytes follow it (truncated?)</source>
-        <translation>la cabecera declara %1 vértices (%2 bytes), pero solo la siguen %3 bytes (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>face %1 declares %2 corners, more than the rest of the file holds</source>
-        <translation>la cara %1 declara %2 esquinas, más de las que contiene el resto del archivo</translation>
-    </message>
-    <message>
-        <source>the second line must hold the vertex, face and edge counts</source>
-        <translation>la segunda línea debe contener el número de vértices, caras y aristas</translation>
-    </message>
-    <message>
-        <source>the header declares %1 vertices and %2 faces, which need at least %3 bytes, but only %4 bytes follow it (truncated?)</source>
-        <translation>la cabecera declara %1 vértices y %2 caras, que necesitan al menos %3 bytes, pero solo la siguen %4 bytes (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>face %1: %2 is not a corner count</source>
-        <translation>cara %1: %2 no es un número de esquinas</translation>
-    </message>
-    <message>
-        <source>face %1: %2 is not a vertex index</source>
-        <translation>cara %1: %2 no es un índice de vértice</translation>
-    </message>
-    <message>
-        <source>not a PLY file: it does not start with “ply” (it starts with %1)</source>
-        <translation>no es un archivo PLY: no empieza por «ply» (empieza por %1)</translation>
-    </message>
-    <message>
-        <source>the header has no “end_header” line (truncated?)</source>
-        <translation>la cabecera no tiene una línea «end_header» (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>unknown PLY format %1</source>
-        <translation>formato PLY desconocido %1</translation>
-    </message>
-    <message>
-        <source>bad element line %1</source>
-        <translation>línea de elemento incorrecta %1</translation>
-    </message>
-    <message>
-        <source>property before any element: %1</source>
-        <translation>propiedad antes de cualquier elemento: %1</translation>
-    </message>
-    <message>
-        <source>bad property line %1</source>
-        <translation>línea de propiedad incorrecta %1</translation>
-    </message>
-    <message>
-        <source>unexpected header line %1</source>
-        <translation>línea de cabecera inesperada %1</translation>
-    </message>
-    <message>
-        <source>the header has no “format” line</source>
-        <translation>la cabecera no tiene una línea «format»</translation>
-    </message>
-    <message>
-        <source>the header declares %1 “%2” records (%3 bytes), but only %4 bytes follow (truncated?)</source>
-        <translation>la cabecera declara %1 registros «%2» (%3 bytes), pero solo siguen %4 bytes (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>record %1 of element “%2”: a list of %3 items, more than the rest of the file holds (truncated?)</source>
-        <translation>registro %1 del elemento «%2»: una lista de %3 elementos, más de los que contiene el resto del archivo (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>record %1 of element “%2”: %3 is not a list length the file can hold</source>
-        <translation>registro %1 del elemento «%2»: %3 no es una longitud de lista que quepa en el archivo</translation>
-    </message>
-    <message>
-        <source>the file has no faces</source>
-        <translation>el archivo no tiene caras</translation>
-    </message>
-    <message>
-        <source>the file has no vertices</source>
-        <translation>el archivo no tiene vértices</translation>
-    </message>
-    <message>
-        <source>the file ends in vertex %1 of the %2 its header declares (truncated?)</source>
-        <translation>el archivo termina en el vértice %1 de los %2 que declara su cabecera (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>the file ends in face %1 of the %2 its header declares (truncated?)</source>
-        <translation>el archivo termina en la cara %1 de las %2 que declara su cabecera (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>the file ends in record %1 of the %2 its header declares (truncated?)</source>
-        <translation>el archivo termina en el registro %1 de los %2 que declara su cabecera (¿truncado?)</translation>
-    </message>
-    <message>
-        <source>vertex %1: %2 is not a number</source>
-        <translation>vértice %1: %2 no es un número</translation>
-    </message>
-    <message>
-        <source>face %1: %2 is not a number</source>
-        <translation>cara %1: %2 no es un número</translation>
-    </message>
-    <message>
-        <source>record %1: %2 is not a number</source>
-        <translation>registro %1: %2 no es un número</translation>
     </message>
 </context>
 </TS>

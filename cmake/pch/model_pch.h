@@ -1,10 +1,10 @@
 // Precompiled for marionette_model and every test that links it (see cmake/MarionettePch.cmake):
 // the heavy headers nearly every model TU pulls in (OpenMesh's mesh kernel, Eigen, Qt Core/Gui).
 // Only system/third-party headers here: a change to our own headers never rebuilds the PCH.
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <QByteArray>
 #include <QCoreApplication>
 #include <QHash>

@@ -1,7 +1,7 @@
 #include "outlinermodel.h"
 
-#include "mirroredjointedit.h"
 #include "editor/editorstate.h"
+#include "mirroredjointedit.h"
 
 #include "model/commands/renamejointcommand.h"
 #include "model/commands/reparentjointcommand.h"

@@ -4,9 +4,7 @@
 
 namespace marionette {
 
-AbstractTool::AbstractTool(EditorState *state, QObject *parent) : QObject(parent), m_state(state)
-{
-}
+AbstractTool::AbstractTool(EditorState *state, QObject *parent) : QObject(parent), m_state(state) {}
 
 QKeySequence AbstractTool::shortcut() const
 {

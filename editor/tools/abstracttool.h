@@ -33,7 +33,11 @@ public:
     virtual void mouseMoved(const ToolEvent &event) { Q_UNUSED(event); }
     virtual void mouseReleased(const ToolEvent &event) { Q_UNUSED(event); }
     /// Returns true when the tool used the key.
-    virtual bool keyPressed(const ToolEvent &event) { Q_UNUSED(event); return false; }
+    virtual bool keyPressed(const ToolEvent &event)
+    {
+        Q_UNUSED(event);
+        return false;
+    }
 
 protected:
     EditorState *state() const { return m_state; }

@@ -11,9 +11,7 @@
 
 namespace marionette {
 
-MoveJointTool::MoveJointTool(EditorState *state, QObject *parent) : AbstractTool(state, parent)
-{
-}
+MoveJointTool::MoveJointTool(EditorState *state, QObject *parent) : AbstractTool(state, parent) {}
 
 MoveJointTool::~MoveJointTool() = default;
 
@@ -54,8 +52,7 @@ void MoveJointTool::mousePressed(const ToolEvent &event)
     if (!document)
         return;
     const bool toggle = event.modifiers.testFlag(Qt::ControlModifier);
-    const JointId hit =
-        pickJoint(document->rig(), event, jointDisplayRadius(document->content()));
+    const JointId hit = pickJoint(document->rig(), event, jointDisplayRadius(document->content()));
     // Only the orthographic views fix a drag plane; elsewhere (and for Ctrl) a press selects.
     if (!hit.isValid() || toggle || !event.orthographic) {
         SelectTool::clickSelect(state(), event);
@@ -101,9 +98,8 @@ std::vector<JointMove> MoveJointTool::movesFor(const ToolEvent &event) const
         const size_t own = moves.size();
         for (size_t i = 0; i < own; ++i) {
             const JointId partner = mirrorPartner(m_original, moves[i].joint);
-            const bool listed = std::any_of(moves.begin(), moves.end(), [&](const JointMove &m) {
-                return m.joint == partner;
-            });
+            const bool listed = std::any_of(moves.begin(), moves.end(),
+                                            [&](const JointMove &m) { return m.joint == partner; });
             if (partner.isValid() && !listed)
                 moves.push_back(JointMove{partner, mirroredAcrossX(moves[i].worldPosition)});
         }

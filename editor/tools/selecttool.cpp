@@ -7,9 +7,7 @@
 
 namespace marionette {
 
-SelectTool::SelectTool(EditorState *state, QObject *parent) : AbstractTool(state, parent)
-{
-}
+SelectTool::SelectTool(EditorState *state, QObject *parent) : AbstractTool(state, parent) {}
 
 QString SelectTool::name() const
 {

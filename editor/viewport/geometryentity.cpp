@@ -45,8 +45,8 @@ std::uint32_t packColor(float r, float g, float b, float a)
 
 namespace {
 
-QAttribute *attribute(Qt3DCore::QGeometry *geometry, Qt3DCore::QBuffer *buffer,
-                      const QString &name, QAttribute::VertexBaseType type, uint size)
+QAttribute *attribute(Qt3DCore::QGeometry *geometry, Qt3DCore::QBuffer *buffer, const QString &name,
+                      QAttribute::VertexBaseType type, uint size)
 {
     auto *a = new QAttribute(geometry);
     a->setName(name);
@@ -75,8 +75,9 @@ GeometryEntity::GeometryEntity(Qt3DRender::QGeometryRenderer::PrimitiveType prim
                          QAttribute::Float, 3);
     m_color = attribute(m_geometry, m_vertexBuffer, QAttribute::defaultColorAttributeName(),
                         QAttribute::UnsignedByte, 4);
-    m_texCoord = attribute(m_geometry, m_vertexBuffer,
-                           QAttribute::defaultTextureCoordinateAttributeName(), QAttribute::Float, 2);
+    m_texCoord =
+        attribute(m_geometry, m_vertexBuffer, QAttribute::defaultTextureCoordinateAttributeName(),
+                  QAttribute::Float, 2);
     m_index = new QAttribute(m_geometry);
     m_index->setAttributeType(QAttribute::IndexAttribute);
     m_index->setVertexBaseType(QAttribute::UnsignedInt);
@@ -99,7 +100,8 @@ void GeometryEntity::setData(const GeometryData &data)
     const size_t normalBytes = positionBytes;
     const size_t colorBytes = size_t(n) * sizeof(std::uint32_t);
     const size_t texBytes = size_t(n) * 2 * sizeof(float);
-    QByteArray bytes(qsizetype(positionBytes + normalBytes + colorBytes + texBytes), Qt::Uninitialized);
+    QByteArray bytes(qsizetype(positionBytes + normalBytes + colorBytes + texBytes),
+                     Qt::Uninitialized);
     char *out = bytes.data();
     std::memcpy(out, data.positions.data(), positionBytes);
     out += positionBytes;

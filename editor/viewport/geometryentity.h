@@ -20,10 +20,10 @@ namespace marionette {
 /// indices. Empty arrays are simply not used.
 struct GeometryData
 {
-    std::vector<float> positions; // 3 per vertex
-    std::vector<float> normals;   // 3 per vertex, or empty
+    std::vector<float> positions;       // 3 per vertex
+    std::vector<float> normals;         // 3 per vertex, or empty
     std::vector<std::uint32_t> colors;  // 1 per vertex, or empty (white)
-    std::vector<float> texCoords; // 2 per vertex, or empty
+    std::vector<float> texCoords;       // 2 per vertex, or empty
     std::vector<std::uint32_t> indices; // or empty (non-indexed)
 
     int vertexCount() const { return static_cast<int>(positions.size() / 3); }

@@ -42,8 +42,8 @@ void planeAxes(ViewKind view, int *h, int *v)
 
 // Lines of constant coordinate `axis` = i·step for i in [first, last], spanning [lo, hi] along
 // `along`; every tenth brighter, the one through 0 in the colour of the axis it runs along.
-void addLines(GeometryData &out, int axis, int along, long first, long last, double step,
-              double lo, double hi)
+void addLines(GeometryData &out, int axis, int along, long first, long last, double step, double lo,
+              double hi)
 {
     const QColor minor(255, 255, 255);
     for (long i = first; i <= last; ++i) {
@@ -93,8 +93,8 @@ GeometryData backgroundQuad(const QColor &top, const QColor &bottom)
 GridEntity::GridEntity(ViewKind view, Qt3DCore::QNode *parent)
     : GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, parent), m_view(view)
 {
-    auto *material = viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay,
-                                                   Qt::white, this);
+    auto *material =
+        viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay, Qt::white, this);
     addComponent(material);
     if (view == ViewKind::Perspective)
         m_fade = viewportmaterials::parameter(material, "fadeRadius");
@@ -130,10 +130,8 @@ void GridEntity::update(const ViewCamera &camera, double aspect, double viewHeig
     // The top view shows −Z up, which only flips the range, not the set of lines.
     const double vLo = target[v] - halfV * 1.05, vHi = target[v] + halfV * 1.05;
     // Lines of constant h (vertical on screen), then of constant v (horizontal on screen).
-    addLines(data, h, v, long(std::floor(hLo / step)), long(std::ceil(hHi / step)), step, vLo,
-             vHi);
-    addLines(data, v, h, long(std::floor(vLo / step)), long(std::ceil(vHi / step)), step, hLo,
-             hHi);
+    addLines(data, h, v, long(std::floor(hLo / step)), long(std::ceil(hHi / step)), step, vLo, vHi);
+    addLines(data, v, h, long(std::floor(vLo / step)), long(std::ceil(vHi / step)), step, hLo, hHi);
     setData(data);
 }
 

@@ -48,8 +48,7 @@ QAttribute *indexAttribute(Qt3DCore::QGeometry *geometry, Qt3DCore::QBuffer *buf
     return a;
 }
 
-template <typename T>
-QByteArray bytesOf(const T *data, std::size_t count)
+template <typename T> QByteArray bytesOf(const T *data, std::size_t count)
 {
     return QByteArray(reinterpret_cast<const char *>(data), qsizetype(count * sizeof(T)));
 }
@@ -307,8 +306,8 @@ void MeshEntity::setMeshVisible(bool visible)
 void MeshEntity::applyVisibility()
 {
     const bool any = m_visible && m_triangleCount > 0;
-    const bool wire = any && (m_shading == ShadingMode::Wireframe ||
-                              m_shading == ShadingMode::SolidWireframe);
+    const bool wire =
+        any && (m_shading == ShadingMode::Wireframe || m_shading == ShadingMode::SolidWireframe);
     // Wireframe alone still draws the surface, into depth only, so the hidden lines can be
     // told apart from the visible ones.
     Qt3DRender::QMaterial *surface = m_shading == ShadingMode::XRay        ? m_xrayMaterial
@@ -316,8 +315,7 @@ void MeshEntity::applyVisibility()
                                                                            : m_solidMaterial;
     useMaterial(m_solid, surface, {m_solidMaterial, m_xrayMaterial, m_depthMaterial});
     useMaterial(m_proxy, surface, {m_solidMaterial, m_xrayMaterial, m_depthMaterial});
-    useMaterial(m_wire,
-                m_shading == ShadingMode::Wireframe ? m_hiddenWireMaterial : m_wireMaterial,
+    useMaterial(m_wire, m_shading == ShadingMode::Wireframe ? m_hiddenWireMaterial : m_wireMaterial,
                 {m_wireMaterial, m_hiddenWireMaterial});
     if (wire)
         ensureWireframe();

@@ -116,7 +116,7 @@ private:
     std::size_t m_proxyTriangleCount = 0;
     std::size_t m_vertexCount = 0;
     std::size_t m_triangleCount = 0;
-    std::vector<std::uint32_t> m_triangles;   // copy of the topology (soup gathers, edges)
+    std::vector<std::uint32_t> m_triangles;    // copy of the topology (soup gathers, edges)
     std::vector<std::uint32_t> m_vertexColors; // per mesh vertex, empty = white
     std::vector<float> m_scratch;              // soup gather buffer, reused
     Eigen::AlignedBox3d m_bounds;

@@ -32,8 +32,8 @@ std::vector<std::uint32_t> cluster(std::span<const float> positions,
     for (std::size_t v = 0; v < vertices; ++v) {
         std::uint64_t key = 0;
         for (int k = 0; k < 3; ++k) {
-            const auto c = std::uint64_t(std::clamp(
-                int((positions[3 * v + k] - lo[k]) / cell), 0, resolution));
+            const auto c = std::uint64_t(
+                std::clamp(int((positions[3 * v + k] - lo[k]) / cell), 0, resolution));
             key = key * std::uint64_t(resolution + 1) + c;
         }
         rep[v] = representative.try_emplace(key, std::uint32_t(v)).first->second;

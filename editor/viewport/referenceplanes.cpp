@@ -12,8 +12,7 @@ namespace marionette {
 ReferencePlanes::ReferencePlanes(const std::array<Qt3DRender::QLayer *, 3> &layers,
                                  Qt3DCore::QNode *parent)
     : Qt3DCore::QEntity(parent), m_layers(layers)
-{
-}
+{}
 
 void ReferencePlanes::sync(const std::vector<ReferenceImage> &images)
 {
@@ -34,8 +33,8 @@ void ReferencePlanes::sync(const std::vector<ReferenceImage> &images)
             plane.image = image.decode();
             plane.quad->setImage(plane.image);
         }
-        if (plane.view != image.view || !plane.quad->components().contains(
-                                            m_layers[static_cast<int>(image.view)])) {
+        if (plane.view != image.view ||
+            !plane.quad->components().contains(m_layers[static_cast<int>(image.view)])) {
             plane.quad->removeComponent(m_layers[static_cast<int>(plane.view)]);
             plane.view = image.view;
             plane.quad->addComponent(m_layers[static_cast<int>(image.view)]);

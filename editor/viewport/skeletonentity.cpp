@@ -5,8 +5,8 @@
 
 #include "model/rig.h"
 
-#include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QLayer>
+#include <Qt3DRender/QMaterial>
 
 #include <Eigen/Geometry>
 
@@ -39,8 +39,7 @@ void addVertex(GeometryData &out, const Eigen::Vector3d &p, const Eigen::Vector3
 
 // A UV sphere of 16 segments × 10 rings: round at the sizes joints are drawn (a few to a few
 // dozen pixels) and ~300 triangles, so 146 joints stay a small buffer.
-void addSphere(GeometryData &out, const Eigen::Vector3d &centre, double radius,
-               std::uint32_t color)
+void addSphere(GeometryData &out, const Eigen::Vector3d &centre, double radius, std::uint32_t color)
 {
     constexpr int kSegments = 16;
     constexpr int kRings = 10;
@@ -110,8 +109,8 @@ SkeletonEntity::SkeletonEntity(Qt3DRender::QLayer *layer, Qt3DCore::QNode *paren
     m_geometry->addComponent(layer);
 }
 
-void SkeletonEntity::update(const Rig &rig, const std::vector<JointId> &selection,
-                            JointId hovered, double jointRadius)
+void SkeletonEntity::update(const Rig &rig, const std::vector<JointId> &selection, JointId hovered,
+                            double jointRadius)
 {
     GeometryData data;
     const std::vector<RigJoint> &joints = rig.joints();
@@ -124,9 +123,9 @@ void SkeletonEntity::update(const Rig &rig, const std::vector<JointId> &selectio
     };
     for (int i = 0; i < int(joints.size()) && i < int(world.size()); ++i) {
         const RigJoint &joint = joints[i];
-        QColor jointColor = joint.hasColor ? QColor::fromRgbF(joint.color[0], joint.color[1],
-                                                               joint.color[2])
-                                           : defaultJointColor();
+        QColor jointColor = joint.hasColor
+                                ? QColor::fromRgbF(joint.color[0], joint.color[1], joint.color[2])
+                                : defaultJointColor();
         if (isSelected(joint.id))
             jointColor = selectionColor();
         if (joint.id == hovered)

@@ -15,9 +15,7 @@ constexpr double kFrameMargin = 1.12;
 
 } // namespace
 
-ViewCamera::ViewCamera(ViewKind kind) : m_kind(kind)
-{
-}
+ViewCamera::ViewCamera(ViewKind kind) : m_kind(kind) {}
 
 Eigen::Vector3d ViewCamera::forward() const
 {
@@ -143,8 +141,7 @@ void ViewCamera::zoom(double factor, const Eigen::Vector2d &cursorNdc, double as
     if (isOrthographic()) {
         // Keep the point under the cursor where it is: it sits at target + ndc·half-extent.
         const double oldHalf = m_halfHeight;
-        m_halfHeight = std::clamp(m_halfHeight * factor, 1e-4 * m_sceneRadius,
-                                  1e3 * m_sceneRadius);
+        m_halfHeight = std::clamp(m_halfHeight * factor, 1e-4 * m_sceneRadius, 1e3 * m_sceneRadius);
         const double change = oldHalf - m_halfHeight;
         m_target += change * (cursorNdc.x() * aspect * right() + cursorNdc.y() * up());
         return;

@@ -61,11 +61,11 @@ public:
 private:
     ViewKind m_kind;
     Eigen::Vector3d m_target = Eigen::Vector3d(0.0, 0.9, 0.0);
-    double m_halfHeight = 1.1;  // orthographic zoom: half the visible height
-    double m_distance = 5.0;    // perspective: eye to target
-    double m_yaw = 0.55;        // perspective: around +Y, 0 = looking at the face (from +Z)
-    double m_pitch = 0.22;      // perspective: above the horizon
-    double m_fovY = 0.61;       // 35 degrees
+    double m_halfHeight = 1.1; // orthographic zoom: half the visible height
+    double m_distance = 5.0;   // perspective: eye to target
+    double m_yaw = 0.55;       // perspective: around +Y, 0 = looking at the face (from +Z)
+    double m_pitch = 0.22;     // perspective: above the horizon
+    double m_fovY = 0.61;      // 35 degrees
     double m_sceneRadius = 2.0;
 };
 

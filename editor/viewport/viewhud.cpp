@@ -6,8 +6,8 @@
 #include "viewcamera.h"
 #include "viewportmaterials.h"
 
-#include <Qt3DRender/QMaterial>
 #include <QColor>
+#include <Qt3DRender/QMaterial>
 
 namespace marionette {
 
@@ -31,8 +31,8 @@ ViewHud::ViewHud(const QString &title, Qt3DCore::QNode *parent)
       m_axes(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this)),
       m_hover(new TexturedQuad(false, this))
 {
-    m_axes->addComponent(viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay,
-                                                       Qt::white, m_axes));
+    m_axes->addComponent(
+        viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay, Qt::white, m_axes));
     const char *letters[3] = {"X", "Y", "Z"};
     for (int axis = 0; axis < 3; ++axis) {
         m_axisLetters[axis] = new TexturedQuad(false, this);

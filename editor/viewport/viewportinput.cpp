@@ -31,10 +31,8 @@ QString coordinate(double value)
 } // namespace
 
 ViewportInput::ViewportInput(ViewportScene *scene, ViewportWidget *widget)
-    : m_scene(scene), m_widget(widget),
-      m_fallbackTool(std::make_unique<SelectTool>(scene->state()))
-{
-}
+    : m_scene(scene), m_widget(widget), m_fallbackTool(std::make_unique<SelectTool>(scene->state()))
+{}
 
 ViewportInput::~ViewportInput() = default;
 
@@ -169,8 +167,8 @@ void ViewportInput::mouseReleased(QMouseEvent *event)
         tool()->mouseReleased(mouseToolEvent(m_gestureView, event));
     } else if (gesture == Gesture::Sketch) {
         Document *document = m_scene->state()->document();
-        const ReferenceImage *now = document && m_sketch ? document->referenceImage(m_sketch->id)
-                                                         : nullptr;
+        const ReferenceImage *now =
+            document && m_sketch ? document->referenceImage(m_sketch->id) : nullptr;
         if (now && !(*now == *m_sketch))
             pushCommand(std::make_unique<SetReferenceImageCommand>(document, *m_sketch, *now));
         m_sketch.reset();
@@ -296,7 +294,8 @@ bool ViewportInput::beginSketchDrag(ViewKind view, const QPointF &windowPos)
             continue;
         const double w = it->width;
         const double h = it->heightFor(it->decode());
-        if (std::abs(at.x() - it->centre.x()) <= w / 2 && std::abs(at.y() - it->centre.y()) <= h / 2) {
+        if (std::abs(at.x() - it->centre.x()) <= w / 2 &&
+            std::abs(at.y() - it->centre.y()) <= h / 2) {
             m_sketch = *it;
             m_sketchPress = at;
             return true;

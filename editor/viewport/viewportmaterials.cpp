@@ -241,25 +241,25 @@ QMaterial *createLit(LitStyle style, const QColor &baseColor, float alpha, Qt3DC
         noColour->setGreenMasked(false);
         noColour->setBlueMasked(false);
         noColour->setAlphaMasked(false);
-        return material({pass(kLitVertex, kLitFragment, {depthTest(QDepthTest::Less),
-                                                         cull(QCullFace::NoCulling), offset,
-                                                         noColour})},
-                        {colour, opacity}, parent);
+        return material(
+            {pass(kLitVertex, kLitFragment,
+                  {depthTest(QDepthTest::Less), cull(QCullFace::NoCulling), offset, noColour})},
+            {colour, opacity}, parent);
     }
     case LitStyle::Opaque:
         break;
     }
-    return material({pass(kLitVertex, kLitFragment,
-                          {depthTest(QDepthTest::Less), cull(QCullFace::Back)})},
-                    {colour, opacity}, parent);
+    return material(
+        {pass(kLitVertex, kLitFragment, {depthTest(QDepthTest::Less), cull(QCullFace::Back)})},
+        {colour, opacity}, parent);
 }
 
 QMaterial *createFlat(FlatStyle style, const QColor &baseColor, Qt3DCore::QNode *parent)
 {
     auto *colour = new QParameter(QStringLiteral("baseColor"), toVector(baseColor));
     auto *fade = new QParameter(QStringLiteral("fadeRadius"), 0.0f);
-    auto *clip = new QParameter(QStringLiteral("clipSpace"),
-                                style == FlatStyle::ClipSpace ? 1.0f : 0.0f);
+    auto *clip =
+        new QParameter(QStringLiteral("clipSpace"), style == FlatStyle::ClipSpace ? 1.0f : 0.0f);
     std::vector<QRenderState *> states = alphaBlend();
     states.push_back(cull(QCullFace::NoCulling));
     if (style == FlatStyle::DepthTested) {
@@ -284,11 +284,12 @@ QMaterial *createHiddenLineWire(const QColor &front, const QColor &hidden, Qt3DC
         p->addParameter(new QParameter(QStringLiteral("baseColor"), toVector(color)));
         return p;
     };
-    return material({linePass(front, QDepthTest::LessOrEqual), linePass(hidden, QDepthTest::Greater)},
-                    {new QParameter(QStringLiteral("fadeRadius"), 0.0f),
-                     new QParameter(QStringLiteral("clipSpace"), 0.0f),
-                     new QParameter(QStringLiteral("useVertexColor"), 0.0f)},
-                    parent);
+    return material(
+        {linePass(front, QDepthTest::LessOrEqual), linePass(hidden, QDepthTest::Greater)},
+        {new QParameter(QStringLiteral("fadeRadius"), 0.0f),
+         new QParameter(QStringLiteral("clipSpace"), 0.0f),
+         new QParameter(QStringLiteral("useVertexColor"), 0.0f)},
+        parent);
 }
 
 QMaterial *createTextured(QAbstractTexture *texture, float opacity, Qt3DCore::QNode *parent)

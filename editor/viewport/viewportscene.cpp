@@ -15,9 +15,9 @@
 #include "model/document.h"
 
 #include <Qt3DCore/QEntity>
-#include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QLayer>
+#include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 
@@ -67,16 +67,14 @@ QVector3D toQt(const Eigen::Vector3d &v)
     return {float(v.x()), float(v.y()), float(v.z())};
 }
 
-constexpr std::array<ViewKind, kViewCount> kViews = {ViewKind::Front, ViewKind::Side,
-                                                     ViewKind::Top, ViewKind::Perspective};
+constexpr std::array<ViewKind, kViewCount> kViews = {ViewKind::Front, ViewKind::Side, ViewKind::Top,
+                                                     ViewKind::Perspective};
 
 } // namespace
 
 ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
-    : m_state(state), m_cameras{ViewCamera(ViewKind::Front),
-                                                 ViewCamera(ViewKind::Side),
-                                                 ViewCamera(ViewKind::Top),
-                                                 ViewCamera(ViewKind::Perspective)}
+    : m_state(state), m_cameras{ViewCamera(ViewKind::Front), ViewCamera(ViewKind::Side),
+                                ViewCamera(ViewKind::Top), ViewCamera(ViewKind::Perspective)}
 {
     m_window = new ViewportWindow;
     m_container = QWidget::createWindowContainer(m_window, widget);
@@ -150,8 +148,8 @@ void ViewportScene::setDocument(Document *document)
     disconnect(m_documentConnection);
     m_document = document;
     if (document) {
-        m_documentConnection = connect(document, &Document::changed, this,
-                                       &ViewportScene::documentChanged);
+        m_documentConnection =
+            connect(document, &Document::changed, this, &ViewportScene::documentChanged);
     }
     ChangeEvent everything;
     everything.parts = ChangeEvent::Everything;

@@ -20,8 +20,7 @@ ViewportWidget::ViewportWidget(EditorState *state, QWidget *parent) : QWidget(pa
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(m_scene->container());
-    connect(m_scene->window(), &ViewportWindow::filesDropped, this,
-            &ViewportWidget::filesDropped);
+    connect(m_scene->window(), &ViewportWindow::filesDropped, this, &ViewportWidget::filesDropped);
     setMinimumSize(160, 120);
 }
 

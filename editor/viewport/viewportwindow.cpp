@@ -10,9 +10,7 @@
 
 namespace marionette {
 
-ViewportWindow::ViewportWindow() : Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL)
-{
-}
+ViewportWindow::ViewportWindow() : Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL) {}
 
 void ViewportWindow::mousePressEvent(QMouseEvent *event)
 {

@@ -16,11 +16,6 @@ namespace {
 using Eigen::Vector2f;
 using Eigen::Vector3d;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("PlaceAtOrigin", text);
-}
-
 int dominantAxis(const Vector3d &d)
 {
     int a = 0;
@@ -334,8 +329,9 @@ bool HanimFitter::settle(int axis, Vector3d *p, Mode u, Mode v, double maxShift)
 
 void HanimFitter::noteKept(int joint)
 {
-    m_notes
-        << tr("%1: no limb found, kept the scaled template position.").arg(m_joints[joint].name);
+    m_notes << QCoreApplication::translate("PlaceAtOrigin",
+                                           "%1: no limb found, kept the scaled template position.")
+                   .arg(m_joints[joint].name);
 }
 
 void HanimFitter::fitMidline()
@@ -377,11 +373,15 @@ void HanimFitter::fitLeg(int side)
             chain.push_back(ankle);
         const double angle = poseLimb(hip, chain, side, -10.0, 45.0, 0.2 * k, false);
         if (std::isnan(angle))
-            m_notes << tr("%1: the leg was not found in the mesh; its template pose was kept.")
+            m_notes << QCoreApplication::translate(
+                           "PlaceAtOrigin",
+                           "%1: the leg was not found in the mesh; its template pose was kept.")
                            .arg(m_joints[hip].name);
         else if (std::abs(angle) >= 10.0)
-            m_notes
-                << tr("%1: leg spread %2° from straight down.").arg(m_joints[hip].name).arg(angle);
+            m_notes << QCoreApplication::translate("PlaceAtOrigin",
+                                                   "%1: leg spread %2° from straight down.")
+                           .arg(m_joints[hip].name)
+                           .arg(angle);
     }
     if (hip >= 0 && knee >= 0) {
         // The hip is hidden in the pelvis: follow the thigh from just below the crotch (where the
@@ -484,12 +484,16 @@ void HanimFitter::fitArm(int side)
             chain.push_back(wrist);
         const double angle = poseLimb(shoulder, chain, side, 0.0, 100.0, 0.18 * k, true);
         if (std::isnan(angle)) {
-            m_notes << tr("%1: the arm was not found in the mesh; its template pose was kept.")
+            m_notes << QCoreApplication::translate(
+                           "PlaceAtOrigin",
+                           "%1: the arm was not found in the mesh; its template pose was kept.")
                            .arg(m_joints[shoulder].name);
         } else {
             m_armAngle[sideIndex] = angle;
             if (angle != 0.0)
-                m_notes << tr("%1: arm raised %2° from hanging (0° = I-pose, 90° = T-pose).")
+                m_notes << QCoreApplication::translate(
+                               "PlaceAtOrigin",
+                               "%1: arm raised %2° from hanging (0° = I-pose, 90° = T-pose).")
                                .arg(m_joints[shoulder].name)
                                .arg(angle);
         }
@@ -520,8 +524,10 @@ void HanimFitter::fitArm(int side)
                     fitted = back;
             }
         } else {
-            m_notes << tr("%1: the upper arm touches the trunk; the shoulder keeps its template "
-                          "position.")
+            m_notes << QCoreApplication::translate(
+                           "PlaceAtOrigin",
+                           "%1: the upper arm touches the trunk; the shoulder keeps its template "
+                           "position.")
                            .arg(m_joints[shoulder].name);
         }
         m_joints[shoulder].position = fitted;

@@ -33,11 +33,6 @@ constexpr double kMaxCoordinate = 1.0e4;
 constexpr int kMaxJoints = 1024;
 constexpr int kMaxSites = 4096;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("HanimTemplate", text);
-}
-
 void ensureResources()
 {
     static std::once_flag once;
@@ -53,15 +48,18 @@ struct Parser
     bool fail(const QString &what)
     {
         if (error.isEmpty())
-            error = tr("%1: %2").arg(fileName, what);
+            error = QCoreApplication::translate("HanimTemplate", "%1: %2").arg(fileName, what);
         return false;
     }
     /// Message about one joint: "joint 3 ("l_knee"): ...".
     bool failJoint(int index, const QString &name, const QString &what)
     {
         if (name.isEmpty())
-            return fail(tr("joint %1: %2").arg(index).arg(what));
-        return fail(tr("joint %1 (\"%2\"): %3").arg(index).arg(name, what));
+            return fail(
+                QCoreApplication::translate("HanimTemplate", "joint %1: %2").arg(index).arg(what));
+        return fail(QCoreApplication::translate("HanimTemplate", "joint %1 (\"%2\"): %3")
+                        .arg(index)
+                        .arg(name, what));
     }
 };
 
@@ -71,14 +69,16 @@ bool readString(const QJsonObject &o, const char *key, bool required, QString *o
     const QJsonValue v = o.value(QLatin1String(key));
     if (v.isUndefined() || v.isNull()) {
         if (required) {
-            *problem = tr("\"%1\" is missing").arg(QLatin1String(key));
+            *problem = QCoreApplication::translate("HanimTemplate", "\"%1\" is missing")
+                           .arg(QLatin1String(key));
             return false;
         }
         out->clear();
         return true;
     }
     if (!v.isString()) {
-        *problem = tr("\"%1\" must be a string").arg(QLatin1String(key));
+        *problem = QCoreApplication::translate("HanimTemplate", "\"%1\" must be a string")
+                       .arg(QLatin1String(key));
         return false;
     }
     *out = v.toString();
@@ -100,18 +100,23 @@ bool readVector(const QJsonObject &o, const char *key, Eigen::Vector3d *out, QSt
 {
     const QJsonValue v = o.value(QLatin1String(key));
     if (!v.isArray() || v.toArray().size() != 3) {
-        *problem = tr("\"%1\" must be an array of 3 numbers").arg(QLatin1String(key));
+        *problem =
+            QCoreApplication::translate("HanimTemplate", "\"%1\" must be an array of 3 numbers")
+                .arg(QLatin1String(key));
         return false;
     }
     const QJsonArray a = v.toArray();
     for (int i = 0; i < 3; ++i) {
         double d = 0.0;
         if (!readNumber(a.at(i), &d)) {
-            *problem = tr("\"%1\" must be an array of 3 finite numbers").arg(QLatin1String(key));
+            *problem = QCoreApplication::translate("HanimTemplate",
+                                                   "\"%1\" must be an array of 3 finite numbers")
+                           .arg(QLatin1String(key));
             return false;
         }
         if (std::abs(d) > kMaxCoordinate) {
-            *problem = tr("\"%1\" value %2 is out of range (|value| > %3 m)")
+            *problem = QCoreApplication::translate(
+                           "HanimTemplate", "\"%1\" value %2 is out of range (|value| > %3 m)")
                            .arg(QLatin1String(key))
                            .arg(d)
                            .arg(kMaxCoordinate);
@@ -125,26 +130,39 @@ bool readVector(const QJsonObject &o, const char *key, Eigen::Vector3d *out, QSt
 bool readLimit(const QJsonValue &v, const QString &key, AxisLimit *out, QString *problem)
 {
     if (!v.isArray() || v.toArray().size() != 2) {
-        *problem = tr("limit \"%1\" must be [min, max] in degrees").arg(key);
+        *problem = QCoreApplication::translate("HanimTemplate",
+                                               "limit \"%1\" must be [min, max] in degrees")
+                       .arg(key);
         return false;
     }
     double lo = 0.0;
     double hi = 0.0;
     if (!readNumber(v.toArray().at(0), &lo) || !readNumber(v.toArray().at(1), &hi)) {
-        *problem = tr("limit \"%1\" must hold two finite numbers").arg(key);
+        *problem = QCoreApplication::translate("HanimTemplate",
+                                               "limit \"%1\" must hold two finite numbers")
+                       .arg(key);
         return false;
     }
     switch (AxisLimit::checkDegrees(lo, hi)) {
     case LimitIssue::None:
         break;
     case LimitIssue::NotFinite:
-        *problem = tr("limit \"%1\" is not finite").arg(key);
+        *problem =
+            QCoreApplication::translate("HanimTemplate", "limit \"%1\" is not finite").arg(key);
         return false;
     case LimitIssue::BeyondFullTurn:
-        *problem = tr("limit \"%1\" [%2, %3] is beyond ±360 degrees").arg(key).arg(lo).arg(hi);
+        *problem = QCoreApplication::translate("HanimTemplate",
+                                               "limit \"%1\" [%2, %3] is beyond ±360 degrees")
+                       .arg(key)
+                       .arg(lo)
+                       .arg(hi);
         return false;
     case LimitIssue::MinGreaterThanMax:
-        *problem = tr("limit \"%1\": min %2 is greater than max %3").arg(key).arg(lo).arg(hi);
+        *problem = QCoreApplication::translate("HanimTemplate",
+                                               "limit \"%1\": min %2 is greater than max %3")
+                       .arg(key)
+                       .arg(lo)
+                       .arg(hi);
         return false;
     }
     out->min = degreesToRadians(lo);
@@ -158,7 +176,7 @@ bool readLimits(const QJsonObject &o, JointType type, DofLimits *out, QString *p
     if (v.isUndefined() || v.isNull())
         return true; // free
     if (!v.isObject()) {
-        *problem = tr("\"limits_deg\" must be an object");
+        *problem = QCoreApplication::translate("HanimTemplate", "\"limits_deg\" must be an object");
         return false;
     }
     const QJsonObject limits = v.toObject();
@@ -170,9 +188,11 @@ bool readLimits(const QJsonObject &o, JointType type, DofLimits *out, QString *p
         else if (type == JointType::Hinge && key == QLatin1String("angle"))
             axis = 0;
         if (axis < 0) {
-            *problem = tr("\"limits_deg\" key \"%1\" does not apply to a %2 joint")
-                           .arg(key, QString::fromLatin1(jointTypeName(type).data(),
-                                                         jointTypeName(type).size()));
+            *problem =
+                QCoreApplication::translate(
+                    "HanimTemplate", "\"limits_deg\" key \"%1\" does not apply to a %2 joint")
+                    .arg(key, QString::fromLatin1(jointTypeName(type).data(),
+                                                  jointTypeName(type).size()));
             return false;
         }
         if (!readLimit(it.value(), key, &out->axis[axis], problem))
@@ -184,13 +204,16 @@ bool readLimits(const QJsonObject &o, JointType type, DofLimits *out, QString *p
 bool parseJoint(const QJsonValue &value, int index, Parser &p, HanimTemplateJoint *joint)
 {
     if (!value.isObject())
-        return p.failJoint(index, QString(), tr("must be an object"));
+        return p.failJoint(index, QString(),
+                           QCoreApplication::translate("HanimTemplate", "must be an object"));
     const QJsonObject o = value.toObject();
     QString problem;
     if (!readString(o, "name", true, &joint->name, &problem))
         return p.failJoint(index, QString(), problem);
     if (joint->name.isEmpty() || joint->name.size() > 64)
-        return p.failJoint(index, QString(), tr("\"name\" must have 1 to 64 characters"));
+        return p.failJoint(
+            index, QString(),
+            QCoreApplication::translate("HanimTemplate", "\"name\" must have 1 to 64 characters"));
     const QString &name = joint->name;
     if (!readString(o, "hanim1_name", false, &joint->hanim1Name, &problem) ||
         !readString(o, "parent", false, &joint->parent, &problem) ||
@@ -201,10 +224,14 @@ bool parseJoint(const QJsonValue &value, int index, Parser &p, HanimTemplateJoin
     const QJsonValue aliases = o.value(QLatin1String("aliases"));
     if (!aliases.isUndefined() && !aliases.isNull()) {
         if (!aliases.isArray())
-            return p.failJoint(index, name, tr("\"aliases\" must be an array of strings"));
+            return p.failJoint(index, name,
+                               QCoreApplication::translate(
+                                   "HanimTemplate", "\"aliases\" must be an array of strings"));
         for (const QJsonValue &a : aliases.toArray()) {
             if (!a.isString())
-                return p.failJoint(index, name, tr("\"aliases\" must be an array of strings"));
+                return p.failJoint(index, name,
+                                   QCoreApplication::translate(
+                                       "HanimTemplate", "\"aliases\" must be an array of strings"));
             joint->aliases.append(a.toString());
         }
     }
@@ -217,22 +244,30 @@ bool parseJoint(const QJsonValue &value, int index, Parser &p, HanimTemplateJoin
     if (!type)
         return p.failJoint(
             index, name,
-            tr("unknown joint type \"%1\" (expected ball, hinge or fixed)").arg(typeName));
+            QCoreApplication::translate("HanimTemplate",
+                                        "unknown joint type \"%1\" (expected ball, hinge or fixed)")
+                .arg(typeName));
     joint->type = *type;
     if (joint->type == JointType::Hinge) {
         if (!readVector(o, "axis", &joint->axis, &problem))
             return p.failJoint(index, name, problem);
         const double norm = joint->axis.norm();
         if (!(norm > 1e-9))
-            return p.failJoint(index, name, tr("hinge \"axis\" must not be zero"));
+            return p.failJoint(
+                index, name,
+                QCoreApplication::translate("HanimTemplate", "hinge \"axis\" must not be zero"));
         joint->axis /= norm;
     } else if (o.contains(QLatin1String("axis"))) {
-        return p.failJoint(index, name, tr("\"axis\" is only allowed on a hinge joint"));
+        return p.failJoint(index, name,
+                           QCoreApplication::translate(
+                               "HanimTemplate", "\"axis\" is only allowed on a hinge joint"));
     }
     if (joint->type == JointType::Fixed) {
         const QJsonValue limits = o.value(QLatin1String("limits_deg"));
         if (limits.isObject() && !limits.toObject().isEmpty())
-            return p.failJoint(index, name, tr("a fixed joint cannot have limits"));
+            return p.failJoint(
+                index, name,
+                QCoreApplication::translate("HanimTemplate", "a fixed joint cannot have limits"));
         return true;
     }
     if (!readLimits(o, joint->type, &joint->limits, &problem))
@@ -247,9 +282,10 @@ bool buildHierarchy(Parser &p, std::vector<HanimTemplateJoint> &joints)
     QHash<QString, int> byName;
     for (int i = 0; i < int(joints.size()); ++i) {
         if (byName.contains(joints[i].name))
-            return p.failJoint(
-                i, joints[i].name,
-                tr("duplicate name (first used by joint %1)").arg(byName.value(joints[i].name)));
+            return p.failJoint(i, joints[i].name,
+                               QCoreApplication::translate(
+                                   "HanimTemplate", "duplicate name (first used by joint %1)")
+                                   .arg(byName.value(joints[i].name)));
         byName.insert(joints[i].name, i);
     }
     std::vector<int> parent(joints.size(), -1);
@@ -262,21 +298,28 @@ bool buildHierarchy(Parser &p, std::vector<HanimTemplateJoint> &joints)
         }
         const auto it = byName.constFind(pn);
         if (it == byName.cend())
-            return p.failJoint(i, joints[i].name, tr("unknown parent \"%1\"").arg(pn));
+            return p.failJoint(
+                i, joints[i].name,
+                QCoreApplication::translate("HanimTemplate", "unknown parent \"%1\"").arg(pn));
         if (*it == i)
-            return p.failJoint(i, joints[i].name, tr("is its own parent"));
+            return p.failJoint(i, joints[i].name,
+                               QCoreApplication::translate("HanimTemplate", "is its own parent"));
         parent[i] = *it;
     }
     for (int i = 0; i < int(joints.size()); ++i) {
         int j = i;
         for (int steps = 0; j >= 0; ++steps) {
             if (steps > int(joints.size()))
-                return p.failJoint(i, joints[i].name, tr("is part of a parent cycle"));
+                return p.failJoint(
+                    i, joints[i].name,
+                    QCoreApplication::translate("HanimTemplate", "is part of a parent cycle"));
             j = parent[j];
         }
     }
     if (roots != 1)
-        return p.fail(tr("a template needs exactly one root joint, found %1").arg(roots));
+        return p.fail(QCoreApplication::translate(
+                          "HanimTemplate", "a template needs exactly one root joint, found %1")
+                          .arg(roots));
     std::vector<int> order;
     std::vector<bool> placed(joints.size(), false);
     order.reserve(joints.size());
@@ -308,13 +351,17 @@ bool parseSites(const QJsonObject &root, Parser &p, const std::vector<HanimTempl
     if (v.isUndefined() || v.isNull())
         return true;
     if (!v.isArray())
-        return p.fail(tr("\"sites\" must be an array"));
+        return p.fail(QCoreApplication::translate("HanimTemplate", "\"sites\" must be an array"));
     const QJsonArray array = v.toArray();
     if (array.size() > kMaxSites)
-        return p.fail(tr("too many sites (%1, at most %2)").arg(array.size()).arg(kMaxSites));
+        return p.fail(
+            QCoreApplication::translate("HanimTemplate", "too many sites (%1, at most %2)")
+                .arg(array.size())
+                .arg(kMaxSites));
     for (int i = 0; i < array.size(); ++i) {
         if (!array.at(i).isObject())
-            return p.fail(tr("site %1: must be an object").arg(i));
+            return p.fail(
+                QCoreApplication::translate("HanimTemplate", "site %1: must be an object").arg(i));
         const QJsonObject o = array.at(i).toObject();
         HanimTemplateSite site;
         QString problem;
@@ -322,12 +369,15 @@ bool parseSites(const QJsonObject &root, Parser &p, const std::vector<HanimTempl
             !readString(o, "hanim1_name", false, &site.hanim1Name, &problem) ||
             !readString(o, "joint", false, &site.joint, &problem) ||
             !readVector(o, "position", &site.position, &problem))
-            return p.fail(tr("site %1: %2").arg(i).arg(problem));
+            return p.fail(
+                QCoreApplication::translate("HanimTemplate", "site %1: %2").arg(i).arg(problem));
         if (!site.joint.isEmpty() &&
             std::none_of(joints.begin(), joints.end(),
                          [&](const HanimTemplateJoint &j) { return j.name == site.joint; }))
-            return p.fail(
-                tr("site %1 (\"%2\"): unknown joint \"%3\"").arg(i).arg(site.name, site.joint));
+            return p.fail(QCoreApplication::translate("HanimTemplate",
+                                                      "site %1 (\"%2\"): unknown joint \"%3\"")
+                              .arg(i)
+                              .arg(site.name, site.joint));
         sites->push_back(std::move(site));
     }
     return true;
@@ -348,7 +398,7 @@ QString builtInDisplayName(const QString &id)
     };
     for (const auto &n : names) {
         if (id == QLatin1String(n.id))
-            return tr(n.text);
+            return QCoreApplication::translate("HanimTemplate", n.text);
     }
     return QString();
 }
@@ -373,18 +423,24 @@ bool HanimTemplate::parse(const QByteArray &json, const QString &fileName, Hanim
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
-        return finish(p.fail(tr("not valid JSON at byte %1: %2")
-                                 .arg(parseError.offset)
-                                 .arg(parseError.errorString())));
+        return finish(
+            p.fail(QCoreApplication::translate("HanimTemplate", "not valid JSON at byte %1: %2")
+                       .arg(parseError.offset)
+                       .arg(parseError.errorString())));
     if (!doc.isObject())
-        return finish(p.fail(tr("the top level must be a JSON object")));
+        return finish(p.fail(
+            QCoreApplication::translate("HanimTemplate", "the top level must be a JSON object")));
     const QJsonObject root = doc.object();
     if (root.value(QLatin1String("format")).toString() != QLatin1String(kFormat))
-        return finish(p.fail(tr("\"format\" must be \"%1\"").arg(QLatin1String(kFormat))));
+        return finish(
+            p.fail(QCoreApplication::translate("HanimTemplate", "\"format\" must be \"%1\"")
+                       .arg(QLatin1String(kFormat))));
     const QJsonValue version = root.value(QLatin1String("version"));
     if (!version.isDouble() || version.toDouble() != kFormatVersion)
-        return finish(p.fail(
-            tr("unsupported \"version\" (this program reads version %1)").arg(kFormatVersion)));
+        return finish(
+            p.fail(QCoreApplication::translate(
+                       "HanimTemplate", "unsupported \"version\" (this program reads version %1)")
+                       .arg(kFormatVersion)));
 
     HanimTemplate t;
     QString problem;
@@ -393,27 +449,34 @@ bool HanimTemplate::parse(const QByteArray &json, const QString &fileName, Hanim
         !readString(root, "display_name", false, &displayName, &problem))
         return finish(p.fail(problem));
     if (t.id.isEmpty())
-        return finish(p.fail(tr("\"id\" must not be empty")));
+        return finish(
+            p.fail(QCoreApplication::translate("HanimTemplate", "\"id\" must not be empty")));
     const QJsonValue loa = root.value(QLatin1String("loa"));
     if (loa.isDouble()) {
         const double l = loa.toDouble();
         if (l != std::floor(l) || l < 0 || l > 4)
-            return finish(p.fail(tr("\"loa\" must be an integer from 0 to 4 or null")));
+            return finish(p.fail(QCoreApplication::translate(
+                "HanimTemplate", "\"loa\" must be an integer from 0 to 4 or null")));
         t.loa = int(l);
     } else if (!loa.isUndefined() && !loa.isNull()) {
-        return finish(p.fail(tr("\"loa\" must be an integer from 0 to 4 or null")));
+        return finish(p.fail(QCoreApplication::translate(
+            "HanimTemplate", "\"loa\" must be an integer from 0 to 4 or null")));
     }
     if (!readNumber(root.value(QLatin1String("height_m")), &t.height) || t.height <= 0.0 ||
         t.height > kMaxCoordinate)
-        return finish(p.fail(tr("\"height_m\" must be a positive number of metres")));
+        return finish(p.fail(QCoreApplication::translate(
+            "HanimTemplate", "\"height_m\" must be a positive number of metres")));
 
     const QJsonValue jointsValue = root.value(QLatin1String("joints"));
     if (!jointsValue.isArray() || jointsValue.toArray().isEmpty())
-        return finish(p.fail(tr("\"joints\" must be a non-empty array")));
+        return finish(p.fail(
+            QCoreApplication::translate("HanimTemplate", "\"joints\" must be a non-empty array")));
     const QJsonArray joints = jointsValue.toArray();
     if (joints.size() > kMaxJoints)
         return finish(
-            p.fail(tr("too many joints (%1, at most %2)").arg(joints.size()).arg(kMaxJoints)));
+            p.fail(QCoreApplication::translate("HanimTemplate", "too many joints (%1, at most %2)")
+                       .arg(joints.size())
+                       .arg(kMaxJoints)));
     t.joints.resize(joints.size());
     for (int i = 0; i < joints.size(); ++i) {
         if (!parseJoint(joints.at(i), i, p, &t.joints[i]))
@@ -434,14 +497,18 @@ bool HanimTemplate::loadFromFile(const QString &path, HanimTemplate *out, QStrin
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         if (error)
-            *error = tr("%1: cannot open: %2").arg(path, file.errorString());
+            *error = QCoreApplication::translate("HanimTemplate", "%1: cannot open: %2")
+                         .arg(path, file.errorString());
         return false;
     }
     // A template is a few tens of kilobytes; refuse anything absurd before reading it.
     constexpr qint64 kMaxBytes = 16 * 1024 * 1024;
     if (file.size() > kMaxBytes) {
         if (error)
-            *error = tr("%1: file too large for a template (%2 bytes)").arg(path).arg(file.size());
+            *error = QCoreApplication::translate("HanimTemplate",
+                                                 "%1: file too large for a template (%2 bytes)")
+                         .arg(path)
+                         .arg(file.size());
         return false;
     }
     return parse(file.readAll(), path, out, error);
@@ -452,7 +519,8 @@ bool HanimTemplate::load(const QString &id, HanimTemplate *out, QString *error)
     ensureResources();
     if (!availableIds().contains(id)) {
         if (error)
-            *error = tr("unknown H-Anim template \"%1\"").arg(id);
+            *error = QCoreApplication::translate("HanimTemplate", "unknown H-Anim template \"%1\"")
+                         .arg(id);
         return false;
     }
     const QString path = QStringLiteral(":/hanim/%1.json").arg(id);
@@ -461,7 +529,9 @@ bool HanimTemplate::load(const QString &id, HanimTemplate *out, QString *error)
         return false;
     if (t.id != id) {
         if (error)
-            *error = tr("%1: \"id\" is \"%2\", expected \"%3\"").arg(path, t.id, id);
+            *error = QCoreApplication::translate("HanimTemplate",
+                                                 "%1: \"id\" is \"%2\", expected \"%3\"")
+                         .arg(path, t.id, id);
         return false;
     }
     *out = std::move(t);

@@ -17,11 +17,6 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("PlaceAtOrigin", text);
-}
-
 /// "+Y", "−Z" for a coordinate axis, "(x, y, z)" otherwise.
 QString axisLabel(const Vector3d &v)
 {
@@ -144,8 +139,10 @@ Orientation findOrientation(MeshSlicer &mesh)
         side = sideSnapped;
     } else {
         side = (side - side.dot(up) * up).normalized();
-        o.notes << tr("The mesh is not aligned with its coordinate axes: its principal axes were "
-                      "used.");
+        o.notes << QCoreApplication::translate(
+            "PlaceAtOrigin",
+            "The mesh is not aligned with its coordinate axes: its principal axes were "
+            "used.");
     }
     Matrix3d r;
     r.row(0) = side.transpose();
@@ -178,7 +175,9 @@ Orientation findOrientation(MeshSlicer &mesh)
         };
         const double lb = length(sectionAt(0.03)), lt = length(sectionAt(0.97));
         flip = lt > 1.2 * lb;
-        o.notes << tr("Up direction from the footprint size (no clear two legs / one head).");
+        o.notes << QCoreApplication::translate(
+            "PlaceAtOrigin",
+            "Up direction from the footprint size (no clear two legs / one head).");
     }
     if (flip) {
         const Matrix3d f = Eigen::Vector3d(-1, -1, 1).asDiagonal();
@@ -203,7 +202,9 @@ Orientation findOrientation(MeshSlicer &mesh)
             turn = Eigen::Vector3d(-1, 1, -1).asDiagonal();
         o.frontFromFeet = true;
     } else {
-        o.notes << tr("No clear front from the feet: the mesh's own facing direction was kept.");
+        o.notes << QCoreApplication::translate(
+            "PlaceAtOrigin",
+            "No clear front from the feet: the mesh's own facing direction was kept.");
     }
     if (!turn.isIdentity()) {
         mesh.transform(turn.cast<float>(), Eigen::Vector3f::Zero());
@@ -227,16 +228,19 @@ PlaceAtOriginResult placeAtOrigin(const Mesh &mesh, const Rig &rig, double rigHe
                                   const PlaceAtOriginOptions &options)
 {
     if (mesh.n_faces() == 0)
-        return fail(tr("The mesh has no triangles."));
+        return fail(QCoreApplication::translate("PlaceAtOrigin", "The mesh has no triangles."));
     if (!(rigHeight > 0.0) || !std::isfinite(rigHeight))
-        return fail(tr("The template height must be a positive number of metres."));
+        return fail(QCoreApplication::translate(
+            "PlaceAtOrigin", "The template height must be a positive number of metres."));
 
     std::vector<Eigen::Vector3f> points(mesh.n_vertices());
     for (size_t i = 0; i < points.size(); ++i) {
         const auto &p = mesh.point(OpenMesh::VertexHandle(int(i)));
         points[i] = Eigen::Vector3f(p[0], p[1], p[2]);
         if (!points[i].allFinite())
-            return fail(tr("The mesh has a vertex with a coordinate that is not a finite number."));
+            return fail(QCoreApplication::translate(
+                "PlaceAtOrigin",
+                "The mesh has a vertex with a coordinate that is not a finite number."));
     }
     std::vector<std::array<int, 3>> triangles;
     triangles.reserve(mesh.n_faces());
@@ -254,7 +258,8 @@ PlaceAtOriginResult placeAtOrigin(const Mesh &mesh, const Rig &rig, double rigHe
     MeshSlicer slicer(std::move(points), std::move(triangles));
     const double extent = slicer.bounds().sizes().maxCoeff();
     if (!(extent > 0.0))
-        return fail(tr("The mesh is flat or a single point: it has no height."));
+        return fail(QCoreApplication::translate(
+            "PlaceAtOrigin", "The mesh is flat or a single point: it has no height."));
 
     PlaceAtOriginResult result;
     const Orientation orientation = findOrientation(slicer);
@@ -262,7 +267,8 @@ PlaceAtOriginResult placeAtOrigin(const Mesh &mesh, const Rig &rig, double rigHe
     result.frontFromFeet = orientation.frontFromFeet;
     result.meshUp = orientation.rotation.row(1).transpose();
     result.meshFront = orientation.rotation.row(2).transpose();
-    result.notes << tr("Up is the mesh's %1 direction, front its %2 direction.")
+    result.notes << QCoreApplication::translate(
+                        "PlaceAtOrigin", "Up is the mesh's %1 direction, front its %2 direction.")
                         .arg(axisLabel(result.meshUp), axisLabel(result.meshFront));
 
     // Feet on y = 0, centred between the feet (the two largest pieces of a section just above
@@ -282,7 +288,10 @@ PlaceAtOriginResult placeAtOrigin(const Mesh &mesh, const Rig &rig, double rigHe
         const double target =
             options.targetHeightMetres > 0.0 ? options.targetHeightMetres : rigHeight;
         scale = target / height;
-        result.notes << tr("Scaled by %1 to a height of %2 m.").arg(scale, 0, 'g', 6).arg(target);
+        result.notes << QCoreApplication::translate("PlaceAtOrigin",
+                                                    "Scaled by %1 to a height of %2 m.")
+                            .arg(scale, 0, 'g', 6)
+                            .arg(target);
     }
     result.scale = scale;
     result.height = scale * height;

@@ -60,7 +60,8 @@ public:
                       QStringList *warnings, const ReadOptions &options = {}) const = 0;
     /// Writes `content` to `path` atomically (QSaveFile): on failure the old file is intact.
     virtual bool write(const QString &path, const DocumentContent &content,
-                       const WriteOptions &options, IoError *error, QStringList *warnings) const = 0;
+                       const WriteOptions &options, IoError *error,
+                       QStringList *warnings) const = 0;
 
     /// "MilkShape 3D (*.ms3d)" for QFileDialog.
     QString nameFilter() const;

@@ -69,9 +69,10 @@ bool FormatRegistry::readFile(const QString &path, DocumentContent *out, IoError
     const FileFormat *format = instance().formatForPath(path, FileFormat::Read);
     if (!format) {
         if (error)
-            *error = {path, {}, -1,
-                      QCoreApplication::translate("FormatRegistry",
-                                                  "unsupported file type '.%1'")
+            *error = {path,
+                      {},
+                      -1,
+                      QCoreApplication::translate("FormatRegistry", "unsupported file type '.%1'")
                           .arg(QFileInfo(path).suffix())};
         return false;
     }
@@ -84,10 +85,12 @@ bool FormatRegistry::writeFile(const QString &path, const DocumentContent &conte
     const FileFormat *format = instance().formatForPath(path, FileFormat::Write);
     if (!format) {
         if (error)
-            *error = {path, {}, -1,
-                      QCoreApplication::translate("FormatRegistry",
-                                                  "cannot write files of type '.%1'")
-                          .arg(QFileInfo(path).suffix())};
+            *error = {
+                path,
+                {},
+                -1,
+                QCoreApplication::translate("FormatRegistry", "cannot write files of type '.%1'")
+                    .arg(QFileInfo(path).suffix())};
         return false;
     }
     return format->write(path, content, options, error, warnings);

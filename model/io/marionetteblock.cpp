@@ -16,11 +16,6 @@ constexpr char kBegin[] = "-----BEGIN MARIONETTE PROJECT DATA v";
 constexpr char kBeginEnd[] = "-----";
 constexpr char kEnd[] = "-----END MARIONETTE PROJECT DATA-----";
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("MarionetteBlock", text);
-}
-
 QJsonArray vec(const Eigen::Vector3d &v)
 {
     return {v.x(), v.y(), v.z()};
@@ -63,7 +58,8 @@ bool decodeJoint(const QJsonObject &o, MarionetteJointData *j, QString *problem)
     j->hanimName = o.value(QStringLiteral("hanim")).toString();
     const auto type = jointTypeFromName(o.value(QStringLiteral("type")).toString().toStdString());
     if (!type) {
-        *problem = tr("joint '%1': unknown joint type").arg(j->name);
+        *problem = QCoreApplication::translate("MarionetteBlock", "joint '%1': unknown joint type")
+                       .arg(j->name);
         return false;
     }
     j->type = *type;
@@ -71,12 +67,17 @@ bool decodeJoint(const QJsonObject &o, MarionetteJointData *j, QString *problem)
         !readVec(o.value(QStringLiteral("pose_rad")), &j->pose) ||
         !readVec(o.value(QStringLiteral("offset")), &j->offset) ||
         !readVec(o.value(QStringLiteral("rest_rotation_rad")), &j->restRotation)) {
-        *problem = tr("joint '%1': a vector is missing or not three finite numbers").arg(j->name);
+        *problem =
+            QCoreApplication::translate(
+                "MarionetteBlock", "joint '%1': a vector is missing or not three finite numbers")
+                .arg(j->name);
         return false;
     }
     const QJsonArray limits = o.value(QStringLiteral("limits_rad")).toArray();
     if (limits.size() != 3) {
-        *problem = tr("joint '%1': limits are not three [min, max] pairs").arg(j->name);
+        *problem = QCoreApplication::translate("MarionetteBlock",
+                                               "joint '%1': limits are not three [min, max] pairs")
+                       .arg(j->name);
         return false;
     }
     for (int axis = 0; axis < 3; ++axis) {
@@ -88,7 +89,8 @@ bool decodeJoint(const QJsonObject &o, MarionetteJointData *j, QString *problem)
     }
     std::string why;
     if (!j->limits.validate(&why)) {
-        *problem = tr("joint '%1': %2").arg(j->name, QString::fromStdString(why));
+        *problem = QCoreApplication::translate("MarionetteBlock", "joint '%1': %2")
+                       .arg(j->name, QString::fromStdString(why));
         return false;
     }
     return true;
@@ -120,22 +122,29 @@ bool decodeImage(const QJsonObject &o, ReferenceImage *r, QString *problem)
     if (!view || centre.size() != 2 || !centre[0].isDouble() || !centre[1].isDouble() ||
         !(id >= 1 && id < 4294967296.0) || !std::isfinite(r->width) || r->width <= 0 ||
         !(r->opacity >= 0 && r->opacity <= 1)) {
-        *problem = tr("reference image '%1': its placement is damaged").arg(r->name);
+        *problem = QCoreApplication::translate("MarionetteBlock",
+                                               "reference image '%1': its placement is damaged")
+                       .arg(r->name);
         return false;
     }
     r->id = static_cast<std::uint32_t>(id);
     r->view = *view;
     r->centre = QPointF(centre[0].toDouble(), centre[1].toDouble());
     if (!std::isfinite(r->centre.x()) || !std::isfinite(r->centre.y())) {
-        *problem = tr("reference image '%1': its placement is damaged").arg(r->name);
+        *problem = QCoreApplication::translate("MarionetteBlock",
+                                               "reference image '%1': its placement is damaged")
+                       .arg(r->name);
         return false;
     }
     r->visible = o.value(QStringLiteral("visible")).toBool(true);
     r->locked = o.value(QStringLiteral("locked")).toBool(false);
-    const auto decoded = QByteArray::fromBase64Encoding(
-        o.value(QStringLiteral("data")).toString().toLatin1(), QByteArray::AbortOnBase64DecodingErrors);
+    const auto decoded =
+        QByteArray::fromBase64Encoding(o.value(QStringLiteral("data")).toString().toLatin1(),
+                                       QByteArray::AbortOnBase64DecodingErrors);
     if (!decoded || decoded.decoded.isEmpty()) {
-        *problem = tr("reference image '%1' (%2 view): its image data is missing or damaged")
+        *problem = QCoreApplication::translate(
+                       "MarionetteBlock",
+                       "reference image '%1' (%2 view): its image data is missing or damaged")
                        .arg(r->name, referenceViewName(r->view));
         return false;
     }
@@ -199,31 +208,42 @@ bool MarionetteBlock::extract(const QByteArray &comment, QByteArray *userText,
     };
     const qsizetype jsonStart = comment.indexOf('\n', begin);
     if (jsonStart < 0 || jsonStart > end) {
-        warn(tr("the Marionette data block is damaged (no content); only the MilkShape data was read"));
+        warn(QCoreApplication::translate(
+            "MarionetteBlock",
+            "the Marionette data block is damaged (no content); only the MilkShape data was read"));
         return true;
     }
     QJsonParseError parseError;
     const QJsonDocument json =
         QJsonDocument::fromJson(comment.mid(jsonStart + 1, end - jsonStart - 1), &parseError);
     if (json.isNull() || !json.isObject()) {
-        warn(tr("the Marionette data block is damaged (%1); only the MilkShape data was read")
+        warn(QCoreApplication::translate(
+                 "MarionetteBlock",
+                 "the Marionette data block is damaged (%1); only the MilkShape data was read")
                  .arg(parseError.errorString()));
         return true;
     }
     const QJsonObject root = json.object();
     const int version = root.value(QStringLiteral("version")).toInt(0);
     if (version < 1) {
-        warn(tr("the Marionette data block has no valid version; only the MilkShape data was read"));
+        warn(QCoreApplication::translate(
+            "MarionetteBlock",
+            "the Marionette data block has no valid version; only the MilkShape data was read"));
         return true;
     }
     if (version > kVersion)
-        warn(tr("the Marionette data block was written by a newer version (%1); what this "
-                "version understands was read").arg(version));
+        warn(QCoreApplication::translate(
+                 "MarionetteBlock",
+                 "the Marionette data block was written by a newer version (%1); what this "
+                 "version understands was read")
+                 .arg(version));
     block->hanimTemplate = root.value(QStringLiteral("template")).toString();
     block->inHanimFrame = root.value(QStringLiteral("hanim_frame")).toBool(false);
     block->unitsPerMetre = root.value(QStringLiteral("units_per_metre")).toDouble(1.0);
     if (!std::isfinite(block->unitsPerMetre) || block->unitsPerMetre <= 0) {
-        warn(tr("the Marionette data block has invalid units; 1 unit per metre assumed"));
+        warn(QCoreApplication::translate(
+            "MarionetteBlock",
+            "the Marionette data block has invalid units; 1 unit per metre assumed"));
         block->unitsPerMetre = 1.0;
     }
     for (const QJsonValue &value : root.value(QStringLiteral("joints")).toArray()) {
@@ -232,7 +252,8 @@ bool MarionetteBlock::extract(const QByteArray &comment, QByteArray *userText,
         if (decodeJoint(value.toObject(), &joint, &problem))
             block->joints.push_back(joint);
         else
-            warn(tr("Marionette data of %1 ignored").arg(problem));
+            warn(QCoreApplication::translate("MarionetteBlock", "Marionette data of %1 ignored")
+                     .arg(problem));
     }
     for (const QJsonValue &value : root.value(QStringLiteral("reference_images")).toArray()) {
         ReferenceImage image;

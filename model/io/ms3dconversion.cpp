@@ -17,11 +17,6 @@
 namespace marionette {
 namespace {
 
-QString tr(const char *text, const char *disambiguation = nullptr, int n = -1)
-{
-    return QCoreApplication::translate("Ms3dFormat", text, disambiguation, n);
-}
-
 // MS3D text is Windows-ANSI; Latin-1 keeps every byte, so names and comments round-trip exactly.
 QString text(const QByteArray &bytes)
 {
@@ -70,7 +65,8 @@ QList<Ms3dKey> keys(const std::vector<AnimationKey> &in)
 /// A warning about duplicated corners goes to position `warningAt` of `warnings`.
 void buildMesh(const Ms3dFile &file, Mesh *out, QStringList *warnings, qsizetype warningAt)
 {
-    MeshBuilder builder(static_cast<int>(file.vertices.size()), static_cast<int>(file.triangles.size()));
+    MeshBuilder builder(static_cast<int>(file.vertices.size()),
+                        static_cast<int>(file.triangles.size()));
     for (const Ms3dVertex &v : file.vertices)
         builder.addVertex({v.position[0], v.position[1], v.position[2]});
     for (const Ms3dTriangle &t : file.triangles) {
@@ -80,12 +76,16 @@ void buildMesh(const Ms3dFile &file, Mesh *out, QStringList *warnings, qsizetype
             normals[k] = {t.normals[k][0], t.normals[k][1], t.normals[k][2]};
             uvs[k] = {t.s[k], t.t[k]};
         }
-        builder.addTriangle(t.vertexIndices[0], t.vertexIndices[1], t.vertexIndices[2], &normals, &uvs);
+        builder.addTriangle(t.vertexIndices[0], t.vertexIndices[1], t.vertexIndices[2], &normals,
+                            &uvs);
     }
     if (builder.duplicatedTriangles() > 0 && warnings)
-        warnings->insert(warningAt, tr("%n triangle(s) share edges or corners in a way a manifold mesh cannot; "
-                            "they were kept with their own copies of the corners",
-                            nullptr, builder.duplicatedTriangles()));
+        warnings->insert(
+            warningAt, QCoreApplication::translate(
+                           "Ms3dFormat",
+                           "%n triangle(s) share edges or corners in a way a manifold mesh cannot; "
+                           "they were kept with their own copies of the corners",
+                           nullptr, builder.duplicatedTriangles()));
     builder.finish(out);
     Mesh &mesh = *out;
     auto vflags = meshprops::vertexFlags(mesh);
@@ -136,8 +136,11 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
     // keeps its place first in the list.
     const qsizetype meshWarningAt = warnings ? warnings->size() : 0;
     if (!file.unparsedTail.isEmpty() && warnings)
-        warnings->append(tr("%1 bytes at the end of the file were not understood and will not "
-                            "be saved again").arg(file.unparsedTail.size()));
+        warnings->append(QCoreApplication::translate(
+                             "Ms3dFormat",
+                             "%1 bytes at the end of the file were not understood and will not "
+                             "be saved again")
+                             .arg(file.unparsedTail.size()));
 
     // Materials and groups, with their comments.
     for (const Ms3dMaterial &m : file.materials) {
@@ -170,8 +173,9 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
     // Marionette's own data, if the model comment carries it.
     MarionetteBlock block;
     QByteArray userComment = file.comments.modelComment;
-    const bool hasBlock = file.comments.hasModelComment &&
-                          MarionetteBlock::extract(file.comments.modelComment, &userComment, &block, warnings);
+    const bool hasBlock =
+        file.comments.hasModelComment &&
+        MarionetteBlock::extract(file.comments.modelComment, &userComment, &block, warnings);
     QHash<QString, const MarionetteJointData *> jointData;
     for (const MarionetteJointData &j : block.joints)
         jointData.insert(j.name, &j);
@@ -242,9 +246,12 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         content.unitsPerMetre = block.unitsPerMetre;
         for (const ReferenceImage &image : block.referenceImages) {
             if (image.decode().isNull() && warnings)
-                warnings->append(tr("reference image '%1' (%2 view) cannot be decoded as an image; "
-                                    "it is kept but not shown")
-                                     .arg(image.name, referenceViewName(image.view)));
+                warnings->append(
+                    QCoreApplication::translate(
+                        "Ms3dFormat",
+                        "reference image '%1' (%2 view) cannot be decoded as an image; "
+                        "it is kept but not shown")
+                        .arg(image.name, referenceViewName(image.view)));
             content.referenceImages.push_back(image);
         }
     }
@@ -283,7 +290,8 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
                 slot.key = key;
                 slot.value = SkinInfluences();
                 for (int k = 0; k < influences.count; ++k) {
-                    slot.value.joints[k] = JointId{static_cast<std::uint32_t>(influences.items[k].joint + 1)};
+                    slot.value.joints[k] =
+                        JointId{static_cast<std::uint32_t>(influences.items[k].joint + 1)};
                     slot.value.weights[k] = influences.items[k].weight;
                 }
             }
@@ -308,25 +316,41 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
     const Rig &rig = content.rig;
     const int vertexCount = meshprops::sourceVertexCount(mesh);
     if (vertexCount > Ms3dLimits::MaxVertices)
-        return fail(tr("%1 vertices: MS3D holds at most %2").arg(vertexCount).arg(Ms3dLimits::MaxVertices));
+        return fail(QCoreApplication::translate("Ms3dFormat", "%1 vertices: MS3D holds at most %2")
+                        .arg(vertexCount)
+                        .arg(Ms3dLimits::MaxVertices));
     if (static_cast<int>(mesh.n_faces()) > Ms3dLimits::MaxTriangles)
-        return fail(tr("%1 triangles: MS3D holds at most %2").arg(mesh.n_faces()).arg(Ms3dLimits::MaxTriangles));
+        return fail(QCoreApplication::translate("Ms3dFormat", "%1 triangles: MS3D holds at most %2")
+                        .arg(mesh.n_faces())
+                        .arg(Ms3dLimits::MaxTriangles));
     if (rig.jointCount() > Ms3dLimits::MaxJoints)
-        return fail(tr("%1 joints: MS3D holds at most %2").arg(rig.jointCount()).arg(Ms3dLimits::MaxJoints));
+        return fail(QCoreApplication::translate("Ms3dFormat", "%1 joints: MS3D holds at most %2")
+                        .arg(rig.jointCount())
+                        .arg(Ms3dLimits::MaxJoints));
     if (static_cast<int>(content.materials.size()) > Ms3dLimits::MaxMaterials)
-        return fail(tr("%1 materials: MS3D holds at most %2").arg(content.materials.size()).arg(Ms3dLimits::MaxMaterials));
+        return fail(QCoreApplication::translate("Ms3dFormat", "%1 materials: MS3D holds at most %2")
+                        .arg(content.materials.size())
+                        .arg(Ms3dLimits::MaxMaterials));
     const int groupCount = std::max<int>(1, static_cast<int>(content.groups.size()));
     if (groupCount > Ms3dLimits::MaxGroups)
-        return fail(tr("%1 groups: MS3D holds at most %2").arg(groupCount).arg(Ms3dLimits::MaxGroups));
+        return fail(QCoreApplication::translate("Ms3dFormat", "%1 groups: MS3D holds at most %2")
+                        .arg(groupCount)
+                        .arg(Ms3dLimits::MaxGroups));
 
     auto latin1 = [&](const QString &s, int maxLength, const QString &what, QByteArray *bytes) {
         for (QChar c : s) {
             if (c.unicode() > 0xff || c.unicode() == 0)
-                return fail(tr("%1 '%2' has characters MS3D cannot store (Latin-1 only)").arg(what, s));
+                return fail(
+                    QCoreApplication::translate(
+                        "Ms3dFormat", "%1 '%2' has characters MS3D cannot store (Latin-1 only)")
+                        .arg(what, s));
         }
         *bytes = s.toLatin1();
         if (bytes->size() > maxLength)
-            return fail(tr("%1 '%2' is longer than %3 characters, the MS3D limit").arg(what, s).arg(maxLength));
+            return fail(QCoreApplication::translate(
+                            "Ms3dFormat", "%1 '%2' is longer than %3 characters, the MS3D limit")
+                            .arg(what, s)
+                            .arg(maxLength));
         return true;
     };
 
@@ -366,7 +390,10 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
             const std::uint32_t id = w.joints[k].value;
             const int index = id < jointIndex.size() ? jointIndex[id] : -1;
             if (index < 0)
-                return fail(tr("vertex %1 is weighted to a joint that does not exist").arg(v));
+                return fail(
+                    QCoreApplication::translate(
+                        "Ms3dFormat", "vertex %1 is weighted to a joint that does not exist")
+                        .arg(v));
             influences[k] = {index, w.weights[k]};
         }
         if (notWholePercent < 0 && !w.isQuantisedToPercent())
@@ -378,8 +405,11 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
         std::copy_n(encoded.weights, 3, extra.weights);
     }
     if (notWholePercent >= 0)
-        return fail(tr("vertex %1 has weights that are not whole percents; MS3D stores whole "
-                       "percents (quantise the weights first)").arg(notWholePercent));
+        return fail(QCoreApplication::translate(
+                        "Ms3dFormat",
+                        "vertex %1 has weights that are not whole percents; MS3D stores whole "
+                        "percents (quantise the weights first)")
+                        .arg(notWholePercent));
 
     // Triangles, corners in file order (fv_range order), per-corner normals and UVs.
     const auto fflags = meshprops::faceFlags(mesh);
@@ -418,14 +448,18 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
         facesOfGroup[file.triangles[t].groupIndex].push_back(static_cast<int>(t));
     for (int g = 0; g < groupCount; ++g) {
         Ms3dGroup group;
-        const MeshGroup *mg = g < static_cast<int>(content.groups.size()) ? &content.groups[g] : nullptr;
+        const MeshGroup *mg =
+            g < static_cast<int>(content.groups.size()) ? &content.groups[g] : nullptr;
         if (mg) {
-            if (!latin1(mg->name, Ms3dLimits::MaxNameLength, tr("Group name"), &group.name))
+            if (!latin1(mg->name, Ms3dLimits::MaxNameLength,
+                        QCoreApplication::translate("Ms3dFormat", "Group name"), &group.name))
                 return false;
             group.flags = mg->flags;
             group.materialIndex = static_cast<qint8>(
-                mg->materialIndex >= 0 && mg->materialIndex < static_cast<int>(content.materials.size())
-                    ? mg->materialIndex : -1);
+                mg->materialIndex >= 0 &&
+                        mg->materialIndex < static_cast<int>(content.materials.size())
+                    ? mg->materialIndex
+                    : -1);
         } else {
             group.name = "mesh";
         }
@@ -435,8 +469,12 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
         if (sortedListed != facesOfGroup[g])
             listed = facesOfGroup[g];
         if (listed.size() > static_cast<size_t>(Ms3dLimits::MaxGroupTriangles))
-            return fail(tr("group %1 has %2 triangles: MS3D holds at most %3 per group")
-                            .arg(g).arg(listed.size()).arg(Ms3dLimits::MaxGroupTriangles));
+            return fail(
+                QCoreApplication::translate(
+                    "Ms3dFormat", "group %1 has %2 triangles: MS3D holds at most %3 per group")
+                    .arg(g)
+                    .arg(listed.size())
+                    .arg(Ms3dLimits::MaxGroupTriangles));
         for (int t : listed)
             group.triangleIndices.push_back(static_cast<quint16>(t));
         if (mg && !mg->comment.isEmpty())
@@ -447,9 +485,12 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
     for (int m = 0; m < static_cast<int>(content.materials.size()); ++m) {
         const Material &mat = content.materials[m];
         Ms3dMaterial fm;
-        if (!latin1(mat.name, Ms3dLimits::MaxNameLength, tr("Material name"), &fm.name) ||
-            !latin1(mat.texture, Ms3dLimits::MaxPathLength, tr("Texture path"), &fm.texture) ||
-            !latin1(mat.alphaMap, Ms3dLimits::MaxPathLength, tr("Alpha map path"), &fm.alphaMap))
+        if (!latin1(mat.name, Ms3dLimits::MaxNameLength,
+                    QCoreApplication::translate("Ms3dFormat", "Material name"), &fm.name) ||
+            !latin1(mat.texture, Ms3dLimits::MaxPathLength,
+                    QCoreApplication::translate("Ms3dFormat", "Texture path"), &fm.texture) ||
+            !latin1(mat.alphaMap, Ms3dLimits::MaxPathLength,
+                    QCoreApplication::translate("Ms3dFormat", "Alpha map path"), &fm.alphaMap))
             return false;
         std::copy(mat.ambient.begin(), mat.ambient.end(), fm.ambient);
         std::copy(mat.diffuse.begin(), mat.diffuse.end(), fm.diffuse);
@@ -477,10 +518,13 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
     for (int i = 0; i < rig.jointCount(); ++i) {
         const RigJoint &j = rig.joints()[i];
         Ms3dJoint fj;
-        if (!latin1(j.name, Ms3dLimits::MaxNameLength, tr("Joint name"), &fj.name))
+        if (!latin1(j.name, Ms3dLimits::MaxNameLength,
+                    QCoreApplication::translate("Ms3dFormat", "Joint name"), &fj.name))
             return false;
         if (fj.name.isEmpty())
-            return fail(tr("joint %1 has no name; MS3D refers to joints by name").arg(i));
+            return fail(QCoreApplication::translate(
+                            "Ms3dFormat", "joint %1 has no name; MS3D refers to joints by name")
+                            .arg(i));
         if (const RigJoint *parent = rig.joint(j.parent))
             fj.parentName = parent->name.toLatin1();
         else
@@ -488,10 +532,14 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
         fj.flags = j.ms3dFlags;
         toFloats(j.offset, fj.position);
         toFloats(j.restRotation, fj.rotation);
-        if (const auto it = content.animation.keys.constFind(j.id); it != content.animation.keys.cend()) {
+        if (const auto it = content.animation.keys.constFind(j.id);
+            it != content.animation.keys.cend()) {
             if (it->rotation.size() > Ms3dLimits::MaxKeysPerChannel ||
                 it->translation.size() > Ms3dLimits::MaxKeysPerChannel)
-                return fail(tr("joint '%1' has more than %2 keys in a channel").arg(j.name).arg(Ms3dLimits::MaxKeysPerChannel));
+                return fail(QCoreApplication::translate(
+                                "Ms3dFormat", "joint '%1' has more than %2 keys in a channel")
+                                .arg(j.name)
+                                .arg(Ms3dLimits::MaxKeysPerChannel));
             fj.rotationKeys = keys(it->rotation);
             fj.translationKeys = keys(it->translation);
         }
@@ -499,8 +547,8 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
             file.comments.jointComments.push_back({i, j.comment.toLatin1()});
         file.jointExtra.colors.push_back(j.hasColor ? j.color : RigJoint::kDefaultColor);
         file.joints.push_back(fj);
-        block.joints.push_back({j.name, j.hanimName, j.type, j.axis, j.limits, j.pose, j.offset,
-                                j.restRotation});
+        block.joints.push_back(
+            {j.name, j.hanimName, j.type, j.axis, j.limits, j.pose, j.offset, j.restRotation});
     }
 
     const Ms3dModelInfo &info = content.ms3d;

@@ -1,5 +1,7 @@
 #include "openmeshtextscanner.h"
 
+#include <QCoreApplication>
+
 #include <cstring>
 #include <limits>
 #include <string>
@@ -91,11 +93,15 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
             ++i;
     }
     if (header.substr(i, 3) != "OFF")
-        return fail(tr("not an OFF file: it does not start with “OFF” (it starts with %1)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "not an OFF file: it does not start with “OFF” (it starts with %1)")
                         .arg(OpenMeshPrecheck::describeStart(data, size)),
                     0);
     if (higherDimension)
-        return fail(tr("only three-dimensional OFF files are supported"), 0);
+        return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                "only three-dimensional OFF files are supported"),
+                    0);
     const bool binary = header.size() >= i + 10 && header.substr(i + 4, 6) == "BINARY";
     info->binary = binary;
 
@@ -103,7 +109,9 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
     const quint64 maxCount = std::numeric_limits<quint32>::max();
     if (binary) {
         if (s.remaining() < 12)
-            return fail(tr("the header has no vertex and face counts"), s.offset());
+            return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                    "the header has no vertex and face counts"),
+                        s.offset());
         quint32 counts[3];
         std::memcpy(counts, s.p, 12);
         nV = counts[0];
@@ -112,8 +120,10 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         s.p += 12;
         const qint64 record = 12 + (normals ? 12 : 0) + (colors ? 12 : 0) + (texcoords ? 8 : 0);
         if (static_cast<qint64>(nV) > s.remaining() / record)
-            return fail(tr("the header declares %1 vertices (%2 bytes), but only %3 bytes "
-                           "follow it (truncated?)")
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat",
+                            "the header declares %1 vertices (%2 bytes), but only %3 bytes "
+                            "follow it (truncated?)")
                             .arg(nV)
                             .arg(static_cast<qint64>(nV) * record)
                             .arg(s.remaining()),
@@ -127,8 +137,10 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
             std::memcpy(&n, s.p, 4);
             s.p += 4;
             if (static_cast<qint64>(n) > s.remaining() / 4)
-                return fail(tr("face %1 declares %2 corners, more than the rest of the file "
-                               "holds")
+                return fail(QCoreApplication::translate(
+                                "OpenMeshFormat",
+                                "face %1 declares %2 corners, more than the rest of the file "
+                                "holds")
                                 .arg(f)
                                 .arg(n),
                             s.offset() - 4);
@@ -145,13 +157,18 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
     if (!s.next(&token) || !parseUnsigned(token, &nV, maxCount) || !s.next(&token) ||
         !parseUnsigned(token, &nF, maxCount) || !s.next(&token) ||
         !parseUnsigned(token, &nE, maxCount))
-        return fail(tr("the second line must hold the vertex, face and edge counts"), s.offset());
+        return fail(
+            QCoreApplication::translate(
+                "OpenMeshFormat", "the second line must hold the vertex, face and edge counts"),
+            s.offset());
     // Cheapest possible records: "0 0 0\n" per vertex, "3 0 1 2\n" per face.
     const qint64 minimum =
         static_cast<qint64>(nV) * (normals ? 12 : 6) + static_cast<qint64>(nF) * 8;
     if (minimum > s.remaining())
-        return fail(tr("the header declares %1 vertices and %2 faces, which need at least %3 "
-                       "bytes, but only %4 bytes follow it (truncated?)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "the header declares %1 vertices and %2 faces, which need at least %3 "
+                        "bytes, but only %4 bytes follow it (truncated?)")
                         .arg(nV)
                         .arg(nF)
                         .arg(minimum)
@@ -174,10 +191,15 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         if (!s.next(&token))
             return fail(endsEarly(Record::Face, f, nF), s.offset());
         if (!parseUnsigned(token, &n, maxCount))
-            return fail(tr("face %1: %2 is not a corner count").arg(f).arg(quoted(token)),
-                        s.offset() - static_cast<qint64>(token.size()));
+            return fail(
+                QCoreApplication::translate("OpenMeshFormat", "face %1: %2 is not a corner count")
+                    .arg(f)
+                    .arg(quoted(token)),
+                s.offset() - static_cast<qint64>(token.size()));
         if (static_cast<qint64>(n) > (s.remaining() + 1) / 2)
-            return fail(tr("face %1 declares %2 corners, more than the rest of the file holds")
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat",
+                            "face %1 declares %2 corners, more than the rest of the file holds")
                             .arg(f)
                             .arg(n),
                         s.offset() - static_cast<qint64>(token.size()));
@@ -186,7 +208,10 @@ bool checkOff(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
             if (!s.next(&token))
                 return fail(endsEarly(Record::Face, f, nF), s.offset());
             if (!parseUnsigned(token, &index, maxCount))
-                return fail(tr("face %1: %2 is not a vertex index").arg(f).arg(quoted(token)),
+                return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                        "face %1: %2 is not a vertex index")
+                                .arg(f)
+                                .arg(quoted(token)),
                             s.offset() - static_cast<qint64>(token.size()));
         }
         if (colors)
@@ -204,13 +229,17 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
     Scanner s{data, data, data + size};
     std::string_view line = s.line();
     if (line != "ply")
-        return fail(tr("not a PLY file: it does not start with “ply” (it starts with %1)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "not a PLY file: it does not start with “ply” (it starts with %1)")
                         .arg(OpenMeshPrecheck::describeStart(data, size)),
                     0);
     // A header cut short would otherwise be reported as whatever half line it ends with.
     const QByteArray bytes = QByteArray::fromRawData(data, static_cast<qsizetype>(size));
     if (bytes.indexOf("end_header") < 0)
-        return fail(tr("the header has no “end_header” line (truncated?)"), size);
+        return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                "the header has no “end_header” line (truncated?)"),
+                    size);
     enum class Format { None, Ascii, Little, Big } format = Format::None;
     std::vector<PlyElement> elements;
     bool ended = false;
@@ -235,18 +264,25 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
             else if (kind == "binary_big_endian")
                 format = Format::Big;
             else
-                return fail(tr("unknown PLY format %1").arg(quoted(kind)), lineOffset);
+                return fail(QCoreApplication::translate("OpenMeshFormat", "unknown PLY format %1")
+                                .arg(quoted(kind)),
+                            lineOffset);
         } else if (keyword == "element") {
             std::string_view name, count;
             PlyElement element;
             if (!words.next(&name) || !words.next(&count) ||
                 !parseUnsigned(count, &element.count, std::numeric_limits<quint32>::max()))
-                return fail(tr("bad element line %1").arg(quoted(line)), lineOffset);
+                return fail(QCoreApplication::translate("OpenMeshFormat", "bad element line %1")
+                                .arg(quoted(line)),
+                            lineOffset);
             element.name = std::string(name);
             elements.push_back(std::move(element));
         } else if (keyword == "property") {
             if (elements.empty())
-                return fail(tr("property before any element: %1").arg(quoted(line)), lineOffset);
+                return fail(
+                    QCoreApplication::translate("OpenMeshFormat", "property before any element: %1")
+                        .arg(quoted(line)),
+                    lineOffset);
             std::string_view type, a, b;
             PlyProperty property;
             words.next(&type);
@@ -256,24 +292,35 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                 property.countSize = plyTypeSize(a, &property.signedCount);
                 property.size = plyTypeSize(b, nullptr);
                 if (property.countSize == 0 || property.size == 0 || property.countSize > 4)
-                    return fail(tr("bad property line %1").arg(quoted(line)), lineOffset);
+                    return fail(
+                        QCoreApplication::translate("OpenMeshFormat", "bad property line %1")
+                            .arg(quoted(line)),
+                        lineOffset);
             } else {
                 property.size = plyTypeSize(type, nullptr);
                 if (property.size == 0)
-                    return fail(tr("bad property line %1").arg(quoted(line)), lineOffset);
+                    return fail(
+                        QCoreApplication::translate("OpenMeshFormat", "bad property line %1")
+                            .arg(quoted(line)),
+                        lineOffset);
             }
             std::string_view name;
             words.next(&name);
             property.name = std::string(name);
             elements.back().properties.push_back(std::move(property));
         } else {
-            return fail(tr("unexpected header line %1").arg(quoted(line)), lineOffset);
+            return fail(QCoreApplication::translate("OpenMeshFormat", "unexpected header line %1")
+                            .arg(quoted(line)),
+                        lineOffset);
         }
     }
     if (!ended)
-        return fail(tr("the header has no “end_header” line (truncated?)"), s.offset());
+        return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                "the header has no “end_header” line (truncated?)"),
+                    s.offset());
     if (format == Format::None)
-        return fail(tr("the header has no “format” line"), 0);
+        return fail(
+            QCoreApplication::translate("OpenMeshFormat", "the header has no “format” line"), 0);
     info->binary = format != Format::Ascii;
 
     qint64 corners = 0;
@@ -294,8 +341,10 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         }
         if (info->binary && !hasList) {
             if (fixedRecord > 0 && static_cast<qint64>(element.count) > s.remaining() / fixedRecord)
-                return fail(tr("the header declares %1 “%2” records (%3 bytes), but only %4 "
-                               "bytes follow (truncated?)")
+                return fail(QCoreApplication::translate(
+                                "OpenMeshFormat",
+                                "the header declares %1 “%2” records (%3 bytes), but only %4 "
+                                "bytes follow (truncated?)")
                                 .arg(element.count)
                                 .arg(QString::fromStdString(element.name))
                                 .arg(static_cast<qint64>(element.count) * fixedRecord)
@@ -322,8 +371,10 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                                             format == Format::Big, &negative);
                         s.p += property.countSize;
                         if (negative || static_cast<qint64>(n) > s.remaining() / property.size)
-                            return fail(tr("record %1 of element “%2”: a list of %3 items, "
-                                           "more than the rest of the file holds (truncated?)")
+                            return fail(QCoreApplication::translate(
+                                            "OpenMeshFormat",
+                                            "record %1 of element “%2”: a list of %3 items, "
+                                            "more than the rest of the file holds (truncated?)")
                                             .arg(r)
                                             .arg(QString::fromStdString(element.name))
                                             .arg(negative ? -1 : static_cast<qint64>(n)),
@@ -346,8 +397,10 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                     quint64 n = 0;
                     if (!parseUnsigned(token, &n, std::numeric_limits<quint32>::max()) ||
                         static_cast<qint64>(n) > (s.remaining() + 1) / 2)
-                        return fail(tr("record %1 of element “%2”: %3 is not a list length "
-                                       "the file can hold")
+                        return fail(QCoreApplication::translate(
+                                        "OpenMeshFormat",
+                                        "record %1 of element “%2”: %3 is not a list length "
+                                        "the file can hold")
                                         .arg(r)
                                         .arg(QString::fromStdString(element.name))
                                         .arg(quoted(token)),
@@ -370,9 +423,9 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         }
     }
     if (!sawFace || info->faces == 0)
-        return fail(tr("the file has no faces"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file has no faces"));
     if (info->vertices == 0)
-        return fail(tr("the file has no vertices"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file has no vertices"));
     info->corners = corners;
     return true;
 }

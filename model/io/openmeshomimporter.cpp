@@ -12,14 +12,7 @@
 #include <limits>
 
 namespace marionette {
-namespace {
-
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("OpenMeshFormat", text);
-}
-
-} // namespace
+namespace {} // namespace
 
 OpenMeshOmImporter::OpenMeshOmImporter(OpenMeshOmMesh &mesh, const Limits &limits,
                                        const std::atomic<bool> *cancel)
@@ -29,30 +22,35 @@ OpenMeshOmImporter::OpenMeshOmImporter(OpenMeshOmMesh &mesh, const Limits &limit
 void OpenMeshOmImporter::tick()
 {
     if (++m_elements % 8192 == 0 && m_cancel && m_cancel->load(std::memory_order_relaxed))
-        throw OpenMeshImportAbort{tr("cancelled")};
+        throw OpenMeshImportAbort{QCoreApplication::translate("OpenMeshFormat", "cancelled")};
 }
 
 void OpenMeshOmImporter::checkVertex(OpenMesh::VertexHandle vh) const
 {
     if (vh.idx() < 0 || vh.idx() >= static_cast<int>(m_mesh.n_vertices()))
-        throw OpenMeshImportAbort{tr("vertex %1 is out of range (the file has %2 vertices)")
-                                      .arg(vh.idx())
-                                      .arg(m_mesh.n_vertices())};
+        throw OpenMeshImportAbort{
+            QCoreApplication::translate("OpenMeshFormat",
+                                        "vertex %1 is out of range (the file has %2 vertices)")
+                .arg(vh.idx())
+                .arg(m_mesh.n_vertices())};
 }
 
 void OpenMeshOmImporter::checkHalfedge(OpenMesh::HalfedgeHandle heh) const
 {
     if (heh.idx() < 0 || heh.idx() >= static_cast<int>(m_mesh.n_halfedges()))
-        throw OpenMeshImportAbort{tr("halfedge %1 is out of range (the file has %2 halfedges)")
-                                      .arg(heh.idx())
-                                      .arg(m_mesh.n_halfedges())};
+        throw OpenMeshImportAbort{
+            QCoreApplication::translate("OpenMeshFormat",
+                                        "halfedge %1 is out of range (the file has %2 halfedges)")
+                .arg(heh.idx())
+                .arg(m_mesh.n_halfedges())};
 }
 
 OpenMesh::VertexHandle OpenMeshOmImporter::add_vertex(const OpenMesh::Vec3f &point)
 {
     tick();
     if (static_cast<qint64>(m_mesh.n_vertices()) >= m_limits.maxVertices)
-        throw OpenMeshImportAbort{tr("the file holds more vertices than it declares")};
+        throw OpenMeshImportAbort{QCoreApplication::translate(
+            "OpenMeshFormat", "the file holds more vertices than it declares")};
     return ImporterT::add_vertex(point);
 }
 
@@ -71,7 +69,8 @@ OpenMesh::HalfedgeHandle OpenMeshOmImporter::add_edge(OpenMesh::VertexHandle v0,
 {
     tick();
     if (static_cast<qint64>(m_mesh.n_edges()) >= m_limits.maxEdges)
-        throw OpenMeshImportAbort{tr("the file holds more edges than it declares")};
+        throw OpenMeshImportAbort{QCoreApplication::translate(
+            "OpenMeshFormat", "the file holds more edges than it declares")};
     // new_edge() only stores the handles; toSoup() checks them once everything is read.
     return ImporterT::add_edge(v0, v1);
 }
@@ -80,7 +79,8 @@ OpenMesh::FaceHandle OpenMeshOmImporter::add_face(const VHandles &indices)
 {
     tick();
     if (static_cast<qint64>(m_listStart.size()) > m_limits.maxFaces)
-        throw OpenMeshImportAbort{tr("the file holds more faces than it declares")};
+        throw OpenMeshImportAbort{QCoreApplication::translate(
+            "OpenMeshFormat", "the file holds more faces than it declares")};
     for (OpenMesh::VertexHandle vh : indices)
         checkVertex(vh);
     for (OpenMesh::VertexHandle vh : indices)
@@ -93,7 +93,8 @@ OpenMesh::FaceHandle OpenMeshOmImporter::add_face(OpenMesh::HalfedgeHandle heh)
 {
     tick();
     if (static_cast<qint64>(m_mesh.n_faces()) >= m_limits.maxFaces)
-        throw OpenMeshImportAbort{tr("the file holds more faces than it declares")};
+        throw OpenMeshImportAbort{QCoreApplication::translate(
+            "OpenMeshFormat", "the file holds more faces than it declares")};
     return ImporterT::add_face(heh);
 }
 
@@ -166,7 +167,9 @@ bool OpenMeshOmImporter::toSoup(OpenMeshPolygonSoup &soup, qint64 *degenerateFac
         const int next = m_mesh.next_halfedge_handle(heh).idx();
         const int face = m_mesh.face_handle(heh).idx();
         if (to < 0 || to >= nV || next < 0 || next >= nH || face < -1 || face >= nF)
-            return fail(tr("inconsistent topology at halfedge %1").arg(h));
+            return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                    "inconsistent topology at halfedge %1")
+                            .arg(h));
     }
     std::vector<std::vector<int>> polygons;
     std::vector<std::vector<OpenMesh::Vec2f>> polygonUvs;
@@ -175,14 +178,18 @@ bool OpenMeshOmImporter::toSoup(OpenMeshPolygonSoup &soup, qint64 *degenerateFac
         const OpenMesh::FaceHandle fh(f);
         const int start = m_mesh.halfedge_handle(fh).idx();
         if (start < 0 || start >= nH)
-            return fail(tr("inconsistent topology at face %1").arg(f));
+            return fail(
+                QCoreApplication::translate("OpenMeshFormat", "inconsistent topology at face %1")
+                    .arg(f));
         std::vector<int> corners;
         std::vector<OpenMesh::Vec2f> uvs;
         int h = start;
         do {
             const OpenMesh::HalfedgeHandle heh(h);
             if (m_mesh.face_handle(heh).idx() != f || static_cast<int>(corners.size()) > nH)
-                return fail(tr("inconsistent topology at face %1").arg(f));
+                return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                        "inconsistent topology at face %1")
+                                .arg(f));
             corners.push_back(m_mesh.to_vertex_handle(heh).idx());
             if (m_sawHalfedgeUvs)
                 uvs.push_back(m_mesh.texcoord2D(heh));

@@ -28,7 +28,8 @@ bool checkObj(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
 {
     const qint64 probe = std::min<qint64>(size, 4096);
     if (std::memchr(data, '\0', static_cast<size_t>(probe)))
-        return fail(tr("binary data, not an OBJ text file (it starts with %1)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat", "binary data, not an OBJ text file (it starts with %1)")
                         .arg(OpenMeshPrecheck::describeStart(data, size)),
                     0);
     qint64 vertices = 0, faces = 0;
@@ -47,8 +48,10 @@ bool checkObj(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         p = nl ? static_cast<const char *>(nl) + 1 : end;
     }
     if (vertices == 0)
-        return fail(tr("no vertices (“v” lines): this does not look like an OBJ file (it starts "
-                       "with %1)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "no vertices (“v” lines): this does not look like an OBJ file (it starts "
+                        "with %1)")
                         .arg(OpenMeshPrecheck::describeStart(data, size)));
     if (faces == 0)
         return fail(QCoreApplication::translate(
@@ -69,15 +72,18 @@ bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         std::memcpy(&n, data + 80, 4);
         if (84 + 50 * static_cast<qint64>(n) == size) {
             if (n == 0)
-                return fail(tr("the file has no triangles"));
+                return fail(
+                    QCoreApplication::translate("OpenMeshFormat", "the file has no triangles"));
             // OpenMesh merges corners by position in a std::map; a NaN breaks its ordering.
             for (quint32 t = 0; t < n; ++t) {
                 float v[9];
                 std::memcpy(v, data + 84 + 50 * static_cast<qint64>(t) + 12, sizeof v);
                 for (float x : v) {
                     if (!std::isfinite(x))
-                        return fail(tr("triangle %1 has a coordinate that is not a finite "
-                                       "number")
+                        return fail(QCoreApplication::translate(
+                                        "OpenMeshFormat",
+                                        "triangle %1 has a coordinate that is not a finite "
+                                        "number")
                                         .arg(t),
                                     84 + 50 * static_cast<qint64>(t) + 12);
                 }
@@ -98,12 +104,17 @@ bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                       data + size - p >= 5 && std::strncmp(p, "solid", 5) == 0;
     if (!text) {
         if (size < 84)
-            return fail(
-                tr("too short for a binary STL file (%1 bytes, at least 84 needed)").arg(size), 0);
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat",
+                            "too short for a binary STL file (%1 bytes, at least 84 needed)")
+                            .arg(size),
+                        0);
         quint32 n = 0;
         std::memcpy(&n, data + 80, 4);
-        return fail(tr("damaged binary STL file: its header declares %1 triangles (%2 bytes), "
-                       "but the file has %3 bytes")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "damaged binary STL file: its header declares %1 triangles (%2 bytes), "
+                        "but the file has %3 bytes")
                         .arg(n)
                         .arg(84 + 50 * static_cast<qint64>(n))
                         .arg(size),
@@ -123,7 +134,8 @@ bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
         q = next + 1;
     }
     if (facets == 0)
-        return fail(tr("the ASCII STL file has no facets (“outer loop” lines)"));
+        return fail(QCoreApplication::translate(
+            "OpenMeshFormat", "the ASCII STL file has no facets (“outer loop” lines)"));
     info->faces = facets;
     info->vertices = 3 * facets;
     info->corners = 3 * facets;
@@ -135,15 +147,20 @@ bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
 bool checkOm(const char *data, qint64 size, OpenMeshFileInfo *info, const Failure &fail)
 {
     if (size < 16 || data[0] != 'O' || data[1] != 'M')
-        return fail(tr("not an OpenMesh file: it does not start with “OM” (it starts with %1)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "not an OpenMesh file: it does not start with “OM” (it starts with %1)")
                         .arg(OpenMeshPrecheck::describeStart(data, size)),
                     0);
     if (data[2] != 'T' && data[2] != 'Q' && data[2] != 'P')
-        return fail(tr("unknown OpenMesh mesh type %1").arg(quoted(std::string_view(data + 2, 1))),
+        return fail(QCoreApplication::translate("OpenMeshFormat", "unknown OpenMesh mesh type %1")
+                        .arg(quoted(std::string_view(data + 2, 1))),
                     2);
     const auto version = static_cast<unsigned char>(data[3]);
     if (version > OpenMesh::IO::_OMWriter_::get_version())
-        return fail(tr("made by a newer OpenMesh (format %1.%2; this one reads up to %3.%4)")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "made by a newer OpenMesh (format %1.%2; this one reads up to %3.%4)")
                         .arg(version >> 5)
                         .arg(version & 31)
                         .arg(OpenMesh::IO::_OMWriter_::get_version() >> 5)
@@ -156,15 +173,17 @@ bool checkOm(const char *data, qint64 size, OpenMeshFileInfo *info, const Failur
     const qint64 rest = size - 16;
     if (static_cast<qint64>(counts[0]) * 12 > rest || counts[1] > rest ||
         static_cast<qint64>(counts[2]) * 6 > rest)
-        return fail(tr("the header declares %1 vertices, %2 faces and %3 edges, more than the "
-                       "%4 bytes of the file can hold")
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "the header declares %1 vertices, %2 faces and %3 edges, more than the "
+                        "%4 bytes of the file can hold")
                         .arg(counts[0])
                         .arg(counts[1])
                         .arg(counts[2])
                         .arg(size),
                     4);
     if (counts[0] == 0 || counts[1] == 0)
-        return fail(tr("the file has no faces"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file has no faces"));
     info->binary = true;
     info->vertices = counts[0];
     info->faces = counts[1];
@@ -198,7 +217,7 @@ bool OpenMeshPrecheck::check(const char *data, qint64 size, const QString &forma
     const Failure fail{reason, offset};
     *info = {};
     if (size == 0)
-        return fail(tr("the file is empty"), 0);
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file is empty"), 0);
     if (format == QLatin1String("obj"))
         return checkObj(data, size, info, fail);
     if (format == QLatin1String("off"))
@@ -209,7 +228,7 @@ bool OpenMeshPrecheck::check(const char *data, qint64 size, const QString &forma
         return checkStl(data, size, info, fail);
     if (format == QLatin1String("om"))
         return checkOm(data, size, info, fail);
-    return fail(tr("unsupported format"));
+    return fail(QCoreApplication::translate("OpenMeshFormat", "unsupported format"));
 }
 
 qint64 OpenMeshPrecheck::findUnreadableObjVertex(const char *data, qint64 size, QString *lineText)

@@ -25,11 +25,6 @@
 namespace marionette {
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("OpenMeshFormat", text);
-}
-
 QString trn(const char *text, qint64 n)
 {
     return QCoreApplication::translate("OpenMeshFormat", text, nullptr,
@@ -98,7 +93,8 @@ bool nativeFile(const QString &path, const QByteArray &bytes, NativeFile *out, Q
     out->copy = std::make_unique<QTemporaryFile>(
         QDir::temp().filePath(QStringLiteral("marionette-XXXXXX.") + QFileInfo(path).suffix()));
     if (!out->copy->open() || out->copy->write(bytes) != bytes.size() || !out->copy->flush()) {
-        *reason = tr("cannot make a temporary copy: %1").arg(out->copy->errorString());
+        *reason = QCoreApplication::translate("OpenMeshFormat", "cannot make a temporary copy: %1")
+                      .arg(out->copy->errorString());
         return false;
     }
     out->name = QFile::encodeName(out->copy->fileName()).toStdString();
@@ -121,18 +117,20 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
     };
 
     if (!out)
-        return fail(tr("no destination for the content"));
+        return fail(
+            QCoreApplication::translate("OpenMeshFormat", "no destination for the content"));
     const QFileInfo info(path);
     if (!info.exists())
-        return fail(tr("the file does not exist"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file does not exist"));
     if (info.isDir())
-        return fail(tr("this is a folder, not a file"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "this is a folder, not a file"));
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return fail(tr("cannot open the file: %1").arg(file.errorString()));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "cannot open the file: %1")
+                        .arg(file.errorString()));
     const qint64 size = file.size();
     if (size == 0)
-        return fail(tr("the file is empty"), 0);
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file is empty"), 0);
     // Mapping keeps a 1M-triangle file out of the heap while it is checked.
     QByteArray bytes;
     const char *data = nullptr;
@@ -141,7 +139,8 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
     } else {
         bytes = file.readAll();
         if (bytes.size() != size)
-            return fail(tr("cannot read the file: %1").arg(file.errorString()));
+            return fail(QCoreApplication::translate("OpenMeshFormat", "cannot read the file: %1")
+                            .arg(file.errorString()));
         data = bytes.constData();
     }
     progress(1);
@@ -152,12 +151,14 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
     if (!OpenMeshPrecheck::check(data, size, format, &fileInfo, &reason, &offset)) {
         const QString looksLike = guessFormat(data, size);
         if (!looksLike.isEmpty() && looksLike != formatName(format))
-            reason = tr("%1 (the content looks like a %2 file; is the extension right?)")
+            reason = QCoreApplication::translate(
+                         "OpenMeshFormat",
+                         "%1 (the content looks like a %2 file; is the extension right?)")
                          .arg(reason, looksLike);
         return fail(reason, offset);
     }
     if (isCancelled(options))
-        return fail(tr("cancelled"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "cancelled"));
     progress(5);
 
     NativeFile native;
@@ -186,11 +187,14 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
         QString line;
         const qint64 number = OpenMeshPrecheck::findUnreadableObjVertex(data, size, &line);
         if (number > 0)
-            return tr("line %1 (%2): OpenMesh cannot read this vertex, and skipping it would "
-                      "shift every later vertex index")
+            return QCoreApplication::translate(
+                       "OpenMeshFormat",
+                       "line %1 (%2): OpenMesh cannot read this vertex, and skipping it would "
+                       "shift every later vertex index")
                 .arg(number)
                 .arg(line.left(60));
-        return tr("OpenMesh read %1 of the %2 vertices in the file")
+        return QCoreApplication::translate("OpenMeshFormat",
+                                           "OpenMesh read %1 of the %2 vertices in the file")
             .arg(soup.vertexCount())
             .arg(fileInfo.vertices);
     };
@@ -245,8 +249,10 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
                     return fail(objVertexProblem());
                 if ((format == QLatin1String("off") || format == QLatin1String("ply")) &&
                     (vertices != fileInfo.vertices || importer.faceCalls() != fileInfo.faces))
-                    return fail(tr("OpenMesh read %1 of the %2 vertices and %3 of the %4 faces "
-                                   "the header declares")
+                    return fail(QCoreApplication::translate(
+                                    "OpenMeshFormat",
+                                    "OpenMesh read %1 of the %2 vertices and %3 of the %4 faces "
+                                    "the header declares")
                                     .arg(vertices)
                                     .arg(fileInfo.vertices)
                                     .arg(importer.faceCalls())
@@ -263,19 +269,22 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
             return fail(objVertexProblem());
         return fail(abort.reason, abort.offset);
     } catch (const std::bad_alloc &) {
-        return fail(tr("not enough memory to read the file"));
+        return fail(
+            QCoreApplication::translate("OpenMeshFormat", "not enough memory to read the file"));
     } catch (const std::exception &e) {
-        return fail(tr("OpenMesh failed: %1").arg(QString::fromLocal8Bit(e.what())));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "OpenMesh failed: %1")
+                        .arg(QString::fromLocal8Bit(e.what())));
     }
     if (!ok) {
         QString details = openMeshMessages.mid(0, 3).join(QStringLiteral("; "));
         if (details.isEmpty())
-            details = tr("no details");
-        return fail(
-            tr("OpenMesh could not read the file as %1 (%2)").arg(formatName(format), details));
+            details = QCoreApplication::translate("OpenMeshFormat", "no details");
+        return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                "OpenMesh could not read the file as %1 (%2)")
+                        .arg(formatName(format), details));
     }
     if (isCancelled(options))
-        return fail(tr("cancelled"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "cancelled"));
     progress(70);
 
     // Last step: the builder replaces *out only when it succeeds (nothing after it can fail).
@@ -301,8 +310,10 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
             *warnings << trn("%n faces listed a corner more than once; the repeats were removed",
                              repaired);
         if (report.polygonsSplit > 0)
-            *warnings << tr("%1 polygons with more than three corners were split into %2 "
-                            "triangles")
+            *warnings << QCoreApplication::translate(
+                             "OpenMeshFormat",
+                             "%1 polygons with more than three corners were split into %2 "
+                             "triangles")
                              .arg(report.polygonsSplit)
                              .arg(report.trianglesFromPolygons);
         if (report.invalidNormals > 0)
@@ -314,7 +325,7 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
                              "dropped",
                              report.invalidUvs);
         for (const QString &message : std::as_const(openMeshMessages))
-            *warnings << tr("OpenMesh: %1").arg(message);
+            *warnings << QCoreApplication::translate("OpenMeshFormat", "OpenMesh: %1").arg(message);
     }
     progress(100);
     return true;

@@ -14,11 +14,6 @@
 namespace marionette {
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("OpenMeshFormat", text);
-}
-
 bool isFinite(const OpenMesh::Vec3f &v)
 {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
@@ -58,7 +53,9 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     for (int v = 0; v < vertexCount; ++v) {
         const OpenMesh::Vec3f &p = soup.positions[v];
         if (!isFinite(p)) {
-            *reason = tr("vertex %1 has a coordinate that is not a finite number (%2, %3, %4)")
+            *reason = QCoreApplication::translate(
+                          "OpenMeshFormat",
+                          "vertex %1 has a coordinate that is not a finite number (%2, %3, %4)")
                           .arg(static_cast<qint64>(v) + indexBase)
                           .arg(p[0])
                           .arg(p[1])
@@ -67,7 +64,8 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
         }
     }
     if (soup.polygonCount() == 0) {
-        *reason = tr("the file has no faces with three or more distinct corners");
+        *reason = QCoreApplication::translate(
+            "OpenMeshFormat", "the file has no faces with three or more distinct corners");
         return false;
     }
 
@@ -99,7 +97,7 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
         report->trianglesFromPolygons += static_cast<qint64>(local.size());
     }
     if (triangles.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 3)) {
-        *reason = tr("the mesh has too many triangles");
+        *reason = QCoreApplication::translate("OpenMeshFormat", "the mesh has too many triangles");
         return false;
     }
 
@@ -148,7 +146,7 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     for (int t = 0; t < triangleCount; ++t) {
         if ((t & 0xffff) == 0) {
             if (cancelled(cancel)) {
-                *reason = tr("cancelled");
+                *reason = QCoreApplication::translate("OpenMeshFormat", "cancelled");
                 return false;
             }
             if (progress)

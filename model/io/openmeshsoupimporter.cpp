@@ -14,11 +14,6 @@ namespace {
 
 constexpr qint64 kTickInterval = 8192;
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("OpenMeshFormat", text);
-}
-
 } // namespace
 
 OpenMeshSoupImporter::OpenMeshSoupImporter(OpenMeshPolygonSoup &soup, const Limits &limits,
@@ -33,7 +28,7 @@ void OpenMeshSoupImporter::tickElement()
     if (++m_elements % kTickInterval != 0)
         return;
     if (m_cancel && m_cancel->load(std::memory_order_relaxed))
-        throw OpenMeshImportAbort{tr("cancelled")};
+        throw OpenMeshImportAbort{QCoreApplication::translate("OpenMeshFormat", "cancelled")};
     if (m_tick)
         m_tick(static_cast<qint64>(m_soup.positions.size()), m_faceCalls);
 }
@@ -59,8 +54,9 @@ void OpenMeshSoupImporter::ensureVertexUvs()
 OpenMesh::VertexHandle OpenMeshSoupImporter::add_vertex(const OpenMesh::Vec3f &point)
 {
     if (static_cast<qint64>(m_soup.positions.size()) >= m_limits.maxVertices)
-        throw OpenMeshImportAbort{tr("the file holds more vertices than it declares or than "
-                                     "its size allows")};
+        throw OpenMeshImportAbort{QCoreApplication::translate(
+            "OpenMeshFormat", "the file holds more vertices than it declares or than "
+                              "its size allows")};
     tickElement();
     m_soup.positions.push_back(point);
     // Vertex-data arrays, once they exist, stay one entry per vertex.
@@ -85,21 +81,25 @@ OpenMesh::HalfedgeHandle OpenMeshSoupImporter::add_edge(OpenMesh::VertexHandle,
                                                         OpenMesh::VertexHandle)
 {
     // Only the OM reader builds halfedges directly, and it uses OpenMeshOmImporter.
-    throw OpenMeshImportAbort{tr("unexpected halfedge data")};
+    throw OpenMeshImportAbort{
+        QCoreApplication::translate("OpenMeshFormat", "unexpected halfedge data")};
 }
 
 OpenMesh::FaceHandle OpenMeshSoupImporter::add_face(OpenMesh::HalfedgeHandle)
 {
-    throw OpenMeshImportAbort{tr("unexpected halfedge data")};
+    throw OpenMeshImportAbort{
+        QCoreApplication::translate("OpenMeshFormat", "unexpected halfedge data")};
 }
 
 void OpenMeshSoupImporter::abortFaceIndex(int index) const
 {
     // Called while face number m_faceCalls (0-based) is being read.
-    throw OpenMeshImportAbort{tr("face %1 refers to vertex %2, but the file has %3 vertices")
-                                  .arg(m_faceCalls + m_indexBase)
-                                  .arg(static_cast<qint64>(index) + m_indexBase)
-                                  .arg(m_soup.positions.size())};
+    throw OpenMeshImportAbort{
+        QCoreApplication::translate("OpenMeshFormat",
+                                    "face %1 refers to vertex %2, but the file has %3 vertices")
+            .arg(m_faceCalls + m_indexBase)
+            .arg(static_cast<qint64>(index) + m_indexBase)
+            .arg(m_soup.positions.size())};
 }
 
 void OpenMeshSoupImporter::checkVertex(OpenMesh::VertexHandle vh, const char *) const
@@ -137,8 +137,9 @@ OpenMesh::FaceHandle OpenMeshSoupImporter::add_face(const VHandles &indices)
         ++m_repairedFaces;
     if (static_cast<qint64>(m_soup.polygonCount()) >= m_limits.maxFaces ||
         static_cast<qint64>(m_soup.cornerVertex.size() + m_scratch.size()) > m_limits.maxCorners)
-        throw OpenMeshImportAbort{tr("the file holds more faces than it declares or than its "
-                                     "size allows")};
+        throw OpenMeshImportAbort{QCoreApplication::translate(
+            "OpenMeshFormat", "the file holds more faces than it declares or than its "
+                              "size allows")};
 
     const size_t first = m_soup.cornerVertex.size();
     m_soup.cornerVertex.insert(m_soup.cornerVertex.end(), m_scratch.begin(), m_scratch.end());

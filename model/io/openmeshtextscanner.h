@@ -16,11 +16,6 @@
 
 namespace marionette::openmeshscan {
 
-inline QString tr(const char *text)
-{
-    return QCoreApplication::translate("OpenMeshFormat", text);
-}
-
 inline bool isSpace(char c)
 {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -123,17 +118,23 @@ inline QString endsEarly(Record what, qint64 index, qint64 declared)
 {
     switch (what) {
     case Record::Vertex:
-        return tr("the file ends in vertex %1 of the %2 its header declares (truncated?)")
+        return QCoreApplication::translate(
+                   "OpenMeshFormat",
+                   "the file ends in vertex %1 of the %2 its header declares (truncated?)")
             .arg(index)
             .arg(declared);
     case Record::Face:
-        return tr("the file ends in face %1 of the %2 its header declares (truncated?)")
+        return QCoreApplication::translate(
+                   "OpenMeshFormat",
+                   "the file ends in face %1 of the %2 its header declares (truncated?)")
             .arg(index)
             .arg(declared);
     case Record::Other:
         break;
     }
-    return tr("the file ends in record %1 of the %2 its header declares (truncated?)")
+    return QCoreApplication::translate(
+               "OpenMeshFormat",
+               "the file ends in record %1 of the %2 its header declares (truncated?)")
         .arg(index)
         .arg(declared);
 }
@@ -142,13 +143,19 @@ inline QString notANumber(Record what, qint64 index, std::string_view token)
 {
     switch (what) {
     case Record::Vertex:
-        return tr("vertex %1: %2 is not a number").arg(index).arg(quoted(token));
+        return QCoreApplication::translate("OpenMeshFormat", "vertex %1: %2 is not a number")
+            .arg(index)
+            .arg(quoted(token));
     case Record::Face:
-        return tr("face %1: %2 is not a number").arg(index).arg(quoted(token));
+        return QCoreApplication::translate("OpenMeshFormat", "face %1: %2 is not a number")
+            .arg(index)
+            .arg(quoted(token));
     case Record::Other:
         break;
     }
-    return tr("record %1: %2 is not a number").arg(index).arg(quoted(token));
+    return QCoreApplication::translate("OpenMeshFormat", "record %1: %2 is not a number")
+        .arg(index)
+        .arg(quoted(token));
 }
 
 /// OFF and PLY checks (openmeshheaderprecheck.cpp): header counts, every record, numbers.

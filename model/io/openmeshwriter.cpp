@@ -21,11 +21,6 @@
 namespace marionette {
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("OpenMeshFormat", text);
-}
-
 // std::ostream onto a QIODevice (the QSaveFile), so OpenMesh's stream writers write straight
 // into the atomic save without a second copy of the file in memory.
 class DeviceStreamBuf : public std::streambuf
@@ -115,13 +110,14 @@ bool OpenMeshWriter::write(const QString &path, const QString &format,
     };
     const Mesh &mesh = content.mesh;
     if (mesh.n_faces() == 0)
-        return fail(tr("there is no mesh to write"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "there is no mesh to write"));
 
     DeformedMesh deformed;
     std::span<const float> positions, normals;
     if (options.posed && !content.rig.isEmpty()) {
         if (!deformed.rebuild(content))
-            return fail(tr("cannot pose the mesh: the rig is not valid"));
+            return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                    "cannot pose the mesh: the rig is not valid"));
         deformed.update(content.rig);
         positions = deformed.vertexPositions();
         normals = deformed.vertexNormals();
@@ -147,12 +143,13 @@ bool OpenMeshWriter::write(const QString &path, const QString &format,
         if (uvs)
             writeOptions += Options::FaceTexCoord;
     } else {
-        return fail(tr("cannot write this format"));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "cannot write this format"));
     }
 
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        return fail(tr("cannot create the file: %1").arg(file.errorString()));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "cannot create the file: %1")
+                        .arg(file.errorString()));
     DeviceStreamBuf buffer(&file);
     std::ostream stream(&buffer);
     // Built as a QString: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
@@ -185,20 +182,24 @@ bool OpenMeshWriter::write(const QString &path, const QString &format,
         messages = capture.messages();
     } catch (const std::bad_alloc &) {
         file.cancelWriting();
-        return fail(tr("not enough memory to write the file"));
+        return fail(
+            QCoreApplication::translate("OpenMeshFormat", "not enough memory to write the file"));
     }
     if (!ok || !stream || buffer.failed()) {
-        const QString why = buffer.failed()      ? file.errorString()
-                            : messages.isEmpty() ? tr("OpenMesh could not write the mesh")
-                                                 : messages.join(QStringLiteral("; "));
+        const QString why =
+            buffer.failed() ? file.errorString()
+            : messages.isEmpty()
+                ? QCoreApplication::translate("OpenMeshFormat", "OpenMesh could not write the mesh")
+                : messages.join(QStringLiteral("; "));
         file.cancelWriting();
-        return fail(tr("writing failed: %1").arg(why));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "writing failed: %1").arg(why));
     }
     if (!file.commit())
-        return fail(tr("writing failed: %1").arg(file.errorString()));
+        return fail(QCoreApplication::translate("OpenMeshFormat", "writing failed: %1")
+                        .arg(file.errorString()));
     if (warnings) {
         for (const QString &message : std::as_const(messages))
-            *warnings << tr("OpenMesh: %1").arg(message);
+            *warnings << QCoreApplication::translate("OpenMeshFormat", "OpenMesh: %1").arg(message);
     }
     return true;
 }

@@ -39,11 +39,10 @@ private Q_SLOTS:
     {
         CommandLineOptions options;
         QString message;
-        QCOMPARE(
-            parse({"--screenshot", "out.png", "--view", "side", "--size", "640x480", "--shading",
-                   "xray", "body.ms3d"},
-                  &options, &message),
-            CommandLine::Outcome::Run);
+        QCOMPARE(parse({"--screenshot", "out.png", "--view", "side", "--size", "640x480",
+                        "--shading", "xray", "body.ms3d"},
+                       &options, &message),
+                 CommandLine::Outcome::Run);
         QCOMPARE(options.screenshotPath, QStringLiteral("out.png"));
         QCOMPARE(options.view, std::optional<ViewKind>(ViewKind::Side));
         QCOMPARE(options.size, QSize(640, 480));

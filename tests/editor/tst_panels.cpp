@@ -158,7 +158,8 @@ private Q_SLOTS:
         QCOMPARE(undo->count(), steps + 1); // both sides, one step
 
         // ... and the H-Anim name in the inspector.
-        QLineEdit *hanim = window.inspector()->findChild<QLineEdit *>(QStringLiteral("jointHanimName"));
+        QLineEdit *hanim =
+            window.inspector()->findChild<QLineEdit *>(QStringLiteral("jointHanimName"));
         QVERIFY(hanim);
         // setText: typing would open the H-Anim name completer, which takes the Return key.
         hanim->setFocus();

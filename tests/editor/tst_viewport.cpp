@@ -176,8 +176,8 @@ void TestViewport::viewsLookFromTheDocumentedSides()
     const QPoint floor = f.pixel(ViewKind::Side, Eigen::Vector3d(ankle.x(), 0.01, ankle.z()));
     const QRect sideRect = f.widget->viewRect(ViewKind::Side);
     const Coverage feet = coverage(
-        frame, background, QRect(QPoint(sideRect.left(), floor.y() - 2),
-                                 QPoint(sideRect.right(), floor.y())));
+        frame, background,
+        QRect(QPoint(sideRect.left(), floor.y() - 2), QPoint(sideRect.right(), floor.y())));
     QVERIFY(feet.count > 0);
     QVERIFY2(feet.bounds.right() - sideAnkle.x() > 2 * (sideAnkle.x() - feet.bounds.left()),
              "the toes should point to the right of the side view");
@@ -201,8 +201,8 @@ void TestViewport::selectedJointIsHighlighted()
     QVERIFY(anyPixelNear(after, at, 2, isOrange));
     // Selection shows in the other views too (the perspective camera sees the left knee; from
     // the side and the top other joints are in front of it).
-    QVERIFY(anyPixelNear(after, f.pixel(ViewKind::Perspective, f.posedPosition(knee)), 2,
-                         isOrange));
+    QVERIFY(
+        anyPixelNear(after, f.pixel(ViewKind::Perspective, f.posedPosition(knee)), 2, isOrange));
 }
 
 void TestViewport::maximiseAndRestore()
@@ -226,8 +226,9 @@ void TestViewport::maximiseAndRestore()
     const Coverage big = coverage(maximised, maxBackground, window);
     // The window is about twice the height of a quad view: the mannequin is drawn about twice
     // as tall, and only once (no side view beside it).
-    QVERIFY2(big.bounds.height() > 1.7 * quad.bounds.height(),
-             qPrintable(QStringLiteral("%1 vs %2").arg(big.bounds.height()).arg(quad.bounds.height())));
+    QVERIFY2(
+        big.bounds.height() > 1.7 * quad.bounds.height(),
+        qPrintable(QStringLiteral("%1 vs %2").arg(big.bounds.height()).arg(quad.bounds.height())));
 
     f.widget->toggleMaximised(ViewKind::Front);
     QVERIFY(!f.widget->isMaximised());
@@ -266,7 +267,8 @@ void TestViewport::wireframeFillsFewerPixels()
     const int area = chest.width() * chest.height();
     const int solid = coverage(solidImage, background, chest).count;
     const int wire = coverage(wireImage, background, chest).count;
-    QVERIFY2(solid > 0.98 * area, qPrintable(QStringLiteral("solid %1 of %2").arg(solid).arg(area)));
+    QVERIFY2(solid > 0.98 * area,
+             qPrintable(QStringLiteral("solid %1 of %2").arg(solid).arg(area)));
     QVERIFY2(wire > 0.05 * area && wire < 0.6 * solid,
              qPrintable(QStringLiteral("wire %1, solid %2").arg(wire).arg(solid)));
     // Solid + wireframe covers about what solid covers (dark edges on the dim rim can come
@@ -318,8 +320,8 @@ void TestViewport::referenceImageBehindModelInItsViewOnly()
 
     // Beside the chest, inside the square: red. On the chest: the model, in front of it.
     const QPoint beside = f.pixel(ViewKind::Front, Eigen::Vector3d(0.6, 1.0, 0.0));
-    const QPoint chest = f.pixel(ViewKind::Front, f.posedPosition(f.joint("vl5")) +
-                                                      Eigen::Vector3d(0.0, 0.12, 0.0));
+    const QPoint chest =
+        f.pixel(ViewKind::Front, f.posedPosition(f.joint("vl5")) + Eigen::Vector3d(0.0, 0.12, 0.0));
     QVERIFY(isRed(QColor(frame.pixel(beside))));
     QVERIFY(!isRed(QColor(frame.pixel(chest))));
     // No other view changed.
@@ -367,13 +369,12 @@ void TestViewport::frameAllFitsTheModel()
         // Inside with a margin on every side, and large: it fills most of the view's height or
         // width.
         const QRect inner = rect.adjusted(3, 3, -3, -3);
-        QVERIFY2(inner.contains(c.bounds),
-                 qPrintable(QStringLiteral("view %1: %2,%3 %4x%5")
-                                .arg(int(view))
-                                .arg(c.bounds.x())
-                                .arg(c.bounds.y())
-                                .arg(c.bounds.width())
-                                .arg(c.bounds.height())));
+        QVERIFY2(inner.contains(c.bounds), qPrintable(QStringLiteral("view %1: %2,%3 %4x%5")
+                                                          .arg(int(view))
+                                                          .arg(c.bounds.x())
+                                                          .arg(c.bounds.y())
+                                                          .arg(c.bounds.width())
+                                                          .arg(c.bounds.height())));
         if (view != ViewKind::Top)
             QVERIFY(c.bounds.height() > 0.5 * rect.height() ||
                     c.bounds.width() > 0.5 * rect.width());
@@ -382,8 +383,9 @@ void TestViewport::frameAllFitsTheModel()
     // front (both show its X extent).
     const Coverage front = coverage(frame, background, f.widget->viewRect(ViewKind::Front));
     const Coverage top = coverage(frame, background, f.widget->viewRect(ViewKind::Top));
-    QVERIFY2(std::abs(front.bounds.width() - top.bounds.width()) <= 3,
-             qPrintable(QStringLiteral("%1 vs %2").arg(front.bounds.width()).arg(top.bounds.width())));
+    QVERIFY2(
+        std::abs(front.bounds.width() - top.bounds.width()) <= 3,
+        qPrintable(QStringLiteral("%1 vs %2").arg(front.bounds.width()).arg(top.bounds.width())));
 }
 
 void TestViewport::orbitDragChangesPerspective()

@@ -60,7 +60,8 @@ DocumentContent makeProject()
     auto group = meshprops::faceGroup(c.mesh);
     for (size_t f = 0; f < c.mesh.n_faces(); ++f)
         group[f] = 0;
-    c.groups.push_back({QStringLiteral("body"), 0, 0, QStringLiteral("group comment"), {0, 1, 2, 3}});
+    c.groups.push_back(
+        {QStringLiteral("body"), 0, 0, QStringLiteral("group comment"), {0, 1, 2, 3}});
     Material m;
     m.name = QStringLiteral("skin");
     m.comment = QStringLiteral("material comment");
@@ -78,7 +79,7 @@ DocumentContent makeProject()
     joints[1].type = JointType::Hinge;
     joints[1].axis = {1, 0, 0};
     joints[1].limits.axis[0] = {0.0, 2.2689};
-    joints[1].offset = {0.1 / 3.0, -0.4, 0.03};  // not a float: needs the block to survive
+    joints[1].offset = {0.1 / 3.0, -0.4, 0.03}; // not a float: needs the block to survive
     joints[1].restRotation = {0.1, 0.2, 0.3};
     joints[1].pose = {0.5, 0, 0};
     joints[1].comment = QStringLiteral("joint comment");
@@ -93,8 +94,8 @@ DocumentContent makeProject()
         qFatal("rig: %s", qPrintable(error));
     auto weights = meshprops::weights(c.mesh);
     for (int v = 0; v < meshprops::sourceVertexCount(c.mesh); ++v) {
-        const std::pair<JointId, float> pairs[] = {{JointId{1}, 0.65f}, {JointId{2}, 0.34f},
-                                                   {JointId{3}, 0.01f}};
+        const std::pair<JointId, float> pairs[] = {
+            {JointId{1}, 0.65f}, {JointId{2}, 0.34f}, {JointId{3}, 0.01f}};
         weights[v] = SkinInfluences::fromPairs(v % 2 ? std::span(pairs) : std::span(pairs, 1))
                          .quantisedToPercent();
     }
@@ -134,8 +135,9 @@ QByteArray firstDifference(const QByteArray &a, const QByteArray &b)
         return "equal";
     QByteArray section = "mesh";
     qsizetype best = -1;
-    for (const char *tag : {"weights", "source", "vflags", "fgroup", "fflags", "smoothing", "groups",
-                            "materials", "rig", "joint", "animation", "images", "ms3d", "hanim"}) {
+    for (const char *tag :
+         {"weights", "source", "vflags", "fgroup", "fflags", "smoothing", "groups", "materials",
+          "rig", "joint", "animation", "images", "ms3d", "hanim"}) {
         const qsizetype at = a.left(i).lastIndexOf(tag);
         if (at > best) {
             best = at;
@@ -176,7 +178,8 @@ private Q_SLOTS:
         QStringList warnings;
         QVERIFY(saveAndReload(project, dir.filePath("p.ms3d"), &reloaded, &warnings));
         for (size_t m = 0; m < project.materials.size(); ++m)
-            QVERIFY2(reloaded.materials[m] == project.materials[m], qPrintable(reloaded.materials[m].name));
+            QVERIFY2(reloaded.materials[m] == project.materials[m],
+                     qPrintable(reloaded.materials[m].name));
         QCOMPARE(firstDifference(Document::fingerprint(reloaded), Document::fingerprint(project)),
                  QByteArray("equal"));
         // Spot checks of what only the block carries.
@@ -208,10 +211,11 @@ private Q_SLOTS:
         QVERIFY(format.write(dir.filePath("p.ms3d"), project, {}, &error, nullptr));
         Ms3dFile raw;
         QVERIFY(readMs3dFile(dir.filePath("p.ms3d"), &raw, &error, nullptr));
-        QVERIFY(raw.comments.modelComment.startsWith("The user's own\nmodel comment\n-----BEGIN MARIONETTE"));
+        QVERIFY(raw.comments.modelComment.startsWith(
+            "The user's own\nmodel comment\n-----BEGIN MARIONETTE"));
         QCOMPARE(raw.joints.size(), 3);
         QCOMPARE(raw.joints[1].parentName, QByteArray("humanoid_root"));
-        QCOMPARE(raw.vertices.size(), 6);   // duplicates made for OpenMesh are not written
+        QCOMPARE(raw.vertices.size(), 6); // duplicates made for OpenMesh are not written
         QCOMPARE(raw.triangles.size(), 4);
         QCOMPARE(raw.triangles[3].vertexIndices[0], quint16(0));
         QCOMPARE(raw.triangles[3].vertexIndices[2], quint16(4));
@@ -238,7 +242,8 @@ private Q_SLOTS:
         QTest::addColumn<QByteArray>("to");
         QTest::newRow("json") << QByteArray("\"joints\":[") << QByteArray("\"joints\":[[[");
         QTest::newRow("image data") << QByteArray("\"data\":\"") << QByteArray("\"data\":\"***");
-        QTest::newRow("limits") << QByteArray("\"limits_rad\":[[") << QByteArray("\"limits_rad\":[[9,");
+        QTest::newRow("limits") << QByteArray("\"limits_rad\":[[")
+                                << QByteArray("\"limits_rad\":[[9,");
     }
     void damagedBlockIsAWarning()
     {
@@ -258,7 +263,7 @@ private Q_SLOTS:
         QVERIFY2(format.read(dir.filePath("d.ms3d"), &content, &error, &warnings),
                  qPrintable(error.message()));
         QVERIFY2(!warnings.isEmpty(), "a damaged block must be reported");
-        QCOMPARE(content.rig.jointCount(), 3);   // the MilkShape data is all there
+        QCOMPARE(content.rig.jointCount(), 3); // the MilkShape data is all there
         QCOMPARE(content.mesh.n_faces(), size_t(4));
     }
 
@@ -327,8 +332,9 @@ private Q_SLOTS:
     {
         QFETCH(QString, file);
         if (file.isEmpty())
-            QSKIP(qPrintable(QStringLiteral("no MS3D samples in %1 (a fresh clone has no ../shared)")
-                                 .arg(samplesDir())));
+            QSKIP(
+                qPrintable(QStringLiteral("no MS3D samples in %1 (a fresh clone has no ../shared)")
+                               .arg(samplesDir())));
         const QString path = samplesDir() + QLatin1Char('/') + file;
         DocumentContent content;
         IoError error;

@@ -70,7 +70,10 @@ void BM_OpenToFirstFrame(benchmark::State &state)
         }
     }
 }
-BENCHMARK(BM_OpenToFirstFrame)->Arg(65534)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_OpenToFirstFrame)
+    ->Arg(65534)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(3);
 
 void BM_OrbitFrame(benchmark::State &state)
@@ -110,17 +113,21 @@ void BM_OrbitFrame(benchmark::State &state)
         }
     }
     QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, start);
-    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["fps"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OrbitFrame)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_OrbitFrame)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(20);
 
 } // namespace
 
 int main(int argc, char **argv)
 {
-    qputenv("QT3D_RENDERER", qgetenv("QT3D_RENDERER").isEmpty() ? "opengl"
-                                                                 : qgetenv("QT3D_RENDERER"));
+    qputenv("QT3D_RENDERER",
+            qgetenv("QT3D_RENDERER").isEmpty() ? "opengl" : qgetenv("QT3D_RENDERER"));
     QApplication app(argc, argv);
     Application::initResources();
     benchmark::Initialize(&argc, argv);
