@@ -17,6 +17,7 @@
 
 #include "model/commands/jointmirror.h"
 #include "model/document.h"
+#include "model/io/formatregistry.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -124,6 +125,36 @@ private Q_SLOTS:
         prefs.language = QStringLiteral("en");
         window.setPreferences(prefs);
         QCOMPARE(menu(window, "menuFile")->title(), QStringLiteral("&File"));
+    }
+
+    void fileErrorsFromTheModelAreTranslated()
+    {
+        // The readers' messages are translated with explicit contexts (OpenMeshFormat,
+        // Ms3dReader, ...); a context lupdate does not see would leave them in English.
+        LanguageManager languages;
+        languages.setLanguage(QStringLiteral("es"));
+        const QString empty = m_dir.filePath(QStringLiteral("empty.obj"));
+        QFile file(empty);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.close();
+        DocumentContent content;
+        IoError error;
+        QStringList warnings;
+        QVERIFY(!FormatRegistry::readFile(empty, &content, &error, &warnings));
+        QVERIFY2(error.message().contains(QStringLiteral("vacío")), qPrintable(error.message()));
+
+        const QString notMs3d = m_dir.filePath(QStringLiteral("not.ms3d"));
+        QFile bad(notMs3d);
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write(QByteArray(64, 'x'));
+        bad.close();
+        QVERIFY(!FormatRegistry::readFile(notMs3d, &content, &error, &warnings));
+        QVERIFY2(error.message().contains(QStringLiteral("MilkShape")) &&
+                     !error.message().contains(QStringLiteral("not a MilkShape")),
+                 qPrintable(error.message()));
+        languages.setLanguage(QStringLiteral("en"));
+        QVERIFY(!FormatRegistry::readFile(empty, &content, &error, &warnings));
+        QVERIFY2(error.message().contains(QStringLiteral("empty")), qPrintable(error.message()));
     }
 
     void everyStringHasASpanishTranslation()
