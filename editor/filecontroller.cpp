@@ -90,7 +90,8 @@ bool FileController::newDocument()
     return true;
 }
 
-bool FileController::readInto(const QString &path, const QString &label, DocumentContent *out)
+bool FileController::readInto(const QString &path, const QString &label,
+                              std::unique_ptr<DocumentContent> *out)
 {
     const QString fileName = QFileInfo(path).fileName();
     FileLoader::Result result = FileLoader::read(path, m_window, label);
@@ -125,7 +126,7 @@ bool FileController::openFile(const QString &path)
 
 bool FileController::openAfterAsking(const QString &path)
 {
-    DocumentContent content;
+    std::unique_ptr<DocumentContent> content;
     if (!readInto(path, tr("Opening %1…").arg(QFileInfo(path).fileName()), &content))
         return false;
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -154,11 +155,11 @@ bool FileController::openRecent(const QString &path)
 bool FileController::importMesh(const QString &path)
 {
     const QString fileName = QFileInfo(path).fileName();
-    DocumentContent content;
+    std::unique_ptr<DocumentContent> content;
     if (!readInto(path, tr("Importing %1…").arg(fileName), &content))
         return false;
     QString error;
-    if (!pushCommand(std::make_unique<ImportMeshCommand>(m_document, std::move(content), fileName),
+    if (!pushCommand(std::make_unique<ImportMeshCommand>(m_document, std::move(*content), fileName),
                      &error)) {
         m_prompts->message(UserPrompts::Severity::Error, tr("Cannot Import Mesh"),
                            tr("The mesh in %1 cannot be imported.\n\n%2")
@@ -398,7 +399,7 @@ bool FileController::offerRecovery()
         Autosave::discardOrphan(orphan);
     if (answer != 0)
         return false; // cancel: keep the file for the next start
-    DocumentContent content;
+    std::unique_ptr<DocumentContent> content;
     if (!readInto(orphan.recoveryFile, tr("Recovering…"), &content))
         return false;
     const bool hasOriginal = !orphan.originalPath.isEmpty() && isProjectFile(orphan.originalPath);

@@ -6,6 +6,8 @@
 #include <QObject>
 #include <QString>
 
+#include <memory>
+
 class QWidget;
 
 namespace marionette {
@@ -70,7 +72,7 @@ Q_SIGNALS:
 private:
     /// openFile once the user agreed to what happens to unsaved changes.
     bool openAfterAsking(const QString &path);
-    bool readInto(const QString &path, const QString &label, DocumentContent *out);
+    bool readInto(const QString &path, const QString &label, std::unique_ptr<DocumentContent> *out);
     bool writeProject(const QString &path);
     /// Lets the user pick the view a sketch goes to; false when cancelled.
     bool askReferenceView(const QString &fileName, ReferenceView *view);

@@ -78,8 +78,8 @@ FileLoader::Result FileLoader::read(const QString &path, QWidget *progressParent
         ReadOptions options;
         options.cancel = &shared->cancel;
         options.progress = [shared](int percent) { shared->percent.store(percent); };
-        result.ok = FormatRegistry::readFile(path, &result.content, &result.error, &result.warnings,
-                                             options);
+        result.ok = FormatRegistry::readFile(path, result.content.get(), &result.error,
+                                             &result.warnings, options);
         result.cancelled = !result.ok && shared->cancel.load();
         return result;
     });

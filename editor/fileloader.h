@@ -1,7 +1,9 @@
 #pragma once
 
 #include "model/documentcontent.h"
+
 #include "model/io/ioerror.h"
+#include <memory>
 
 #include <QString>
 #include <QStringList>
@@ -21,7 +23,9 @@ public:
     {
         bool ok = false;
         bool cancelled = false;
-        DocumentContent content;
+        /// Held by pointer: the result travels worker -> QFuture -> caller -> Document, and a
+        /// DocumentContent moved by value deep-copies its OpenMesh mesh each time.
+        std::unique_ptr<DocumentContent> content = std::make_unique<DocumentContent>();
         IoError error;
         QStringList warnings;
     };

@@ -10,7 +10,9 @@
 
 namespace marionette {
 
-Document::Document(QObject *parent) : QObject(parent), m_undoStack(std::make_unique<QUndoStack>())
+Document::Document(QObject *parent)
+    : QObject(parent), m_content(std::make_unique<DocumentContent>()),
+      m_undoStack(std::make_unique<QUndoStack>())
 {
     connect(m_undoStack.get(), &QUndoStack::cleanChanged, this,
             [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
@@ -24,7 +26,7 @@ Document::~Document()
 
 const ReferenceImage *Document::referenceImage(std::uint32_t id) const
 {
-    for (const ReferenceImage &image : m_content.referenceImages) {
+    for (const ReferenceImage &image : m_content->referenceImages) {
         if (image.id == id)
             return &image;
     }
@@ -51,10 +53,15 @@ void Document::markSaved()
 
 void Document::resetContent(DocumentContent content, const QString &filePath)
 {
+    resetContent(std::make_unique<DocumentContent>(std::move(content)), filePath);
+}
+
+void Document::resetContent(std::unique_ptr<DocumentContent> content, const QString &filePath)
+{
     m_undoStack->clear();
-    m_content = std::move(content);
+    m_content = content ? std::move(content) : std::make_unique<DocumentContent>();
     m_nextReferenceImageId = 1;
-    for (const ReferenceImage &image : m_content.referenceImages)
+    for (const ReferenceImage &image : m_content->referenceImages)
         m_nextReferenceImageId = std::max(m_nextReferenceImageId, image.id + 1);
     setFilePath(filePath);
     emitChanged(ChangeEvent::Everything);
@@ -64,16 +71,16 @@ void Document::resetContent(DocumentContent content, const QString &filePath)
 void Document::swapMesh(Mesh &mesh, std::vector<MeshGroup> &groups,
                         std::vector<Material> &materials)
 {
-    std::swap(m_content.mesh, mesh);
-    std::swap(m_content.groups, groups);
-    std::swap(m_content.materials, materials);
+    std::swap(m_content->mesh, mesh);
+    std::swap(m_content->groups, groups);
+    std::swap(m_content->materials, materials);
     emitChanged(ChangeEvent::MeshGeometry | ChangeEvent::MeshTopology | ChangeEvent::Weights |
                 ChangeEvent::Materials);
 }
 
 bool Document::setMeshGeometry(const MeshGeometry &geometry)
 {
-    if (!geometry.applyTo(m_content.mesh))
+    if (!geometry.applyTo(m_content->mesh))
         return false;
     emitChanged(ChangeEvent::MeshGeometry);
     return true;
@@ -81,7 +88,7 @@ bool Document::setMeshGeometry(const MeshGeometry &geometry)
 
 void Document::setRig(const Rig &rig)
 {
-    m_content.rig = rig;
+    m_content->rig = rig;
     emitChanged(ChangeEvent::RigStructure | ChangeEvent::JointData | ChangeEvent::Pose);
 }
 
@@ -90,7 +97,7 @@ void Document::setJoints(std::span<const RigJoint> joints, ChangeEvent::Parts pa
     std::vector<JointId> ids;
     ids.reserve(joints.size());
     for (const RigJoint &joint : joints) {
-        if (m_content.rig.setJoint(joint))
+        if (m_content->rig.setJoint(joint))
             ids.push_back(joint.id);
     }
     emitChanged(parts, std::move(ids));
@@ -98,7 +105,7 @@ void Document::setJoints(std::span<const RigJoint> joints, ChangeEvent::Parts pa
 
 void Document::setWeights(std::span<const int> vertices, std::span<const SkinInfluences> weights)
 {
-    auto target = meshprops::weights(m_content.mesh);
+    auto target = meshprops::weights(m_content->mesh);
     const size_t n = std::min(vertices.size(), weights.size());
     for (size_t i = 0; i < n; ++i) {
         const int v = vertices[i];
@@ -111,7 +118,7 @@ void Document::setWeights(std::span<const int> vertices, std::span<const SkinInf
 
 void Document::setAllWeights(std::span<const SkinInfluences> weights)
 {
-    auto target = meshprops::weights(m_content.mesh);
+    auto target = meshprops::weights(m_content->mesh);
     std::copy_n(weights.begin(), std::min(weights.size(), target.size()), target.begin());
     syncDuplicateWeights();
     emitChanged(ChangeEvent::Weights);
@@ -121,12 +128,12 @@ void Document::syncDuplicateWeights()
 {
     // Vertices past the source count are corner copies of faces OpenMesh could not share; they
     // must always carry their source vertex's weights.
-    const Mesh &mesh = m_content.mesh;
+    const Mesh &mesh = m_content->mesh;
     const int sources = meshprops::sourceVertexCount(mesh);
     if (sources >= static_cast<int>(mesh.n_vertices()))
         return;
-    auto weights = meshprops::weights(m_content.mesh);
-    auto source = meshprops::sourceVertex(m_content.mesh);
+    auto weights = meshprops::weights(m_content->mesh);
+    auto source = meshprops::sourceVertex(m_content->mesh);
     for (size_t v = sources; v < weights.size(); ++v) {
         const int s = source[v];
         if (s >= 0 && s < sources)
@@ -136,13 +143,13 @@ void Document::syncDuplicateWeights()
 
 void Document::setAnimation(const Animation &animation)
 {
-    m_content.animation = animation;
+    m_content->animation = animation;
     emitChanged(ChangeEvent::Metadata);
 }
 
 void Document::insertReferenceImage(int index, const ReferenceImage &image)
 {
-    auto &images = m_content.referenceImages;
+    auto &images = m_content->referenceImages;
     index = std::clamp(index, 0, static_cast<int>(images.size()));
     images.insert(images.begin() + index, image);
     m_nextReferenceImageId = std::max(m_nextReferenceImageId, image.id + 1);
@@ -151,14 +158,14 @@ void Document::insertReferenceImage(int index, const ReferenceImage &image)
 
 void Document::removeReferenceImage(std::uint32_t id)
 {
-    auto &images = m_content.referenceImages;
+    auto &images = m_content->referenceImages;
     std::erase_if(images, [id](const ReferenceImage &image) { return image.id == id; });
     emitChanged(ChangeEvent::ReferenceImages);
 }
 
 void Document::setReferenceImage(const ReferenceImage &image)
 {
-    for (ReferenceImage &existing : m_content.referenceImages) {
+    for (ReferenceImage &existing : m_content->referenceImages) {
         if (existing.id == image.id) {
             existing = image;
             emitChanged(ChangeEvent::ReferenceImages);
@@ -174,15 +181,15 @@ std::uint32_t Document::allocateReferenceImageId()
 
 void Document::setHanimInfo(const QString &templateName, bool inHanimFrame, double unitsPerMetre)
 {
-    m_content.hanimTemplate = templateName;
-    m_content.inHanimFrame = inHanimFrame;
-    m_content.unitsPerMetre = unitsPerMetre;
+    m_content->hanimTemplate = templateName;
+    m_content->inHanimFrame = inHanimFrame;
+    m_content->unitsPerMetre = unitsPerMetre;
     emitChanged(ChangeEvent::Metadata);
 }
 
 void Document::setMs3dModelInfo(const Ms3dModelInfo &info)
 {
-    m_content.ms3d = info;
+    m_content->ms3d = info;
     emitChanged(ChangeEvent::Metadata);
 }
 

@@ -28,10 +28,13 @@ public:
     explicit Document(QObject *parent = nullptr);
     ~Document() override;
 
-    const DocumentContent &content() const { return m_content; }
-    const Mesh &mesh() const { return m_content.mesh; }
-    const Rig &rig() const { return m_content.rig; }
-    const std::vector<ReferenceImage> &referenceImages() const { return m_content.referenceImages; }
+    const DocumentContent &content() const { return *m_content; }
+    const Mesh &mesh() const { return m_content->mesh; }
+    const Rig &rig() const { return m_content->rig; }
+    const std::vector<ReferenceImage> &referenceImages() const
+    {
+        return m_content->referenceImages;
+    }
     /// Reference image with this id, or nullptr.
     const ReferenceImage *referenceImage(std::uint32_t id) const;
     QUndoStack *undoStack() const { return m_undoStack.get(); }
@@ -45,6 +48,10 @@ public:
 
     /// Replaces everything (new, open, recover) and clears the undo history.
     void resetContent(DocumentContent content, const QString &filePath = QString());
+    /// The same without copying the mesh (OpenMesh meshes have no move constructor, so a
+    /// DocumentContent passed by value costs a deep copy): what opening a file uses.
+    void resetContent(std::unique_ptr<DocumentContent> content,
+                      const QString &filePath = QString());
 
     // --- Mutators: for commands only. ---
     /// Swaps the mesh, its groups and materials with the given ones (cheap; undo swaps back).
@@ -70,7 +77,7 @@ public:
     /// Canonical byte dump of the whole content (every element, property and field, floats as
     /// bits; derived vertex/face normals excluded): equal fingerprints mean equal documents.
     /// For tests and change detection. Also available for a bare content (static overload).
-    QByteArray fingerprint() const { return fingerprint(m_content); }
+    QByteArray fingerprint() const { return fingerprint(*m_content); }
     static QByteArray fingerprint(const DocumentContent &content);
 
 Q_SIGNALS:
@@ -83,7 +90,8 @@ private:
                      std::vector<int> vertices = {});
     void syncDuplicateWeights();
 
-    DocumentContent m_content;
+    /// Never null. Held by pointer so a freshly read content is taken over without a copy.
+    std::unique_ptr<DocumentContent> m_content;
     std::unique_ptr<QUndoStack> m_undoStack;
     QString m_filePath;
     std::uint32_t m_nextReferenceImageId = 1;

@@ -7,6 +7,28 @@
 
 namespace marionette {
 
+namespace {
+
+/// OpenMesh's PolyMeshT::calc_face_normal(p0, p1, p2) for float points, term for term (so the
+/// result is bit-identical to update_face_normals()), but inline: OpenMesh's out-of-line call
+/// was an eighth of reading an MS3D file, and inline the loop overlaps the divisions.
+inline OpenMesh::Vec3f faceNormal(const OpenMesh::Vec3f &p0, const OpenMesh::Vec3f &p1,
+                                  const OpenMesh::Vec3f &p2)
+{
+    OpenMesh::Vec3f p1p0 = p0;
+    p1p0 -= p1;
+    OpenMesh::Vec3f p1p2 = p2;
+    p1p2 -= p1;
+    OpenMesh::Vec3f n = OpenMesh::cross(p1p2, p1p0);
+    const float length = OpenMesh::norm(n);
+    if (length == 0.0f)
+        return OpenMesh::Vec3f(0, 0, 0);
+    n *= 1.0f / length;
+    return n;
+}
+
+} // namespace
+
 // Why not add_face() on the Mesh itself: for every face it resizes every halfedge, edge and face
 // property (normals, UVs, status, ...) one element at a time, validates handles and searches
 // through OpenMesh's generic circulators; for a 32,000-triangle file that was ~2,000 instructions
@@ -267,14 +289,11 @@ void MeshBuilder::finish(Mesh *out)
     // Normals as update_face_normals() and update_vertex_normals() compute them (the same
     // OpenMesh formula, the same summation order around each vertex: clockwise from its
     // halfedge), without OpenMesh's circulators, which allocate.
-    // TriMeshT's calc_face_normal(FaceHandle) hides PolyMeshT's point version.
-    const Mesh::PolyMesh &polyMesh = mesh;
     std::vector<OpenMesh::Vec3f> faceNormals(faceCount);
     for (size_t f = 0; f < faceCount; ++f) {
         const int *h = &m_faceHalfedges[3 * f];
-        faceNormals[f] = polyMesh.calc_face_normal(m_points[m_halfedges[h[2]].to],
-                                                   m_points[m_halfedges[h[0]].to],
-                                                   m_points[m_halfedges[h[1]].to]);
+        faceNormals[f] = faceNormal(m_points[m_halfedges[h[2]].to], m_points[m_halfedges[h[0]].to],
+                                    m_points[m_halfedges[h[1]].to]);
     }
     std::vector<OpenMesh::Vec3f> vertexNormals(vertexCount);
     for (size_t v = 0; v < vertexCount; ++v) {

@@ -1,6 +1,6 @@
 // MS3D at the document level, side by side with Assimp on the same bytes:
 // * BM_Ms3dRead: file → complete Document (raw parse, OpenMesh mesh with per-corner normals
-//   and UVs, rig, weights, keys, Marionette block; then Document::resetContent).
+//   and UVs, rig, weights, keys, Marionette block; then the Document takes it over).
 // * BM_Ms3dWrite: Document content → file (contentToMs3d, the writer, QSaveFile).
 // * BM_AssimpMs3dRead: Assimp::Importer::ReadFile with no post-processing (libassimp-dev).
 // The file is MARIONETTE_BENCH_MS3D when set, else generateMs3dSample()'s rigged torus
@@ -103,9 +103,11 @@ void BM_Ms3dRead(benchmark::State &state)
     // faulting it in again, not the reader.
     std::unique_ptr<Document> open;
     for (auto _ : state) {
-        DocumentContent content;
+        // As FileLoader and FileController do: the content is read into its final place and
+        // handed to the Document by pointer (no mesh copy).
+        auto content = std::make_unique<DocumentContent>();
         IoError error;
-        const bool ok = FormatRegistry::readFile(file.path, &content, &error, nullptr);
+        const bool ok = FormatRegistry::readFile(file.path, content.get(), &error, nullptr);
         auto document = std::make_unique<Document>();
         document->resetContent(std::move(content), file.path);
         open = std::move(document);
@@ -117,7 +119,7 @@ void BM_Ms3dRead(benchmark::State &state)
 BENCHMARK(BM_Ms3dRead)->Arg(16000)->Unit(benchmark::kMicrosecond);
 
 /// The same without the Document: file → DocumentContent (mesh, rig, weights, keys), to show
-/// what Document::resetContent() adds (it copies the mesh: OpenMesh meshes cannot be moved).
+/// what making it the open Document adds.
 void BM_Ms3dReadContent(benchmark::State &state)
 {
     const BenchFile &file = benchFile();
