@@ -1,14 +1,20 @@
 // marionette-viewport-bench: how fast the 3D views are, as a user feels it (Google Benchmark;
 // needs a display: tools/dev.sh bench runs it under xvfb-run with QT3D_RENDERER=opengl).
-//   BM_OpenToFirstFrame/65534   the largest vertex count an MS3D file holds (rigged, 4 weights
-//                               a vertex): .ms3d file → Document → viewport shown → first
-//                               complete frame. Issue 4 asks for ≤ 2 s after launch.
-//   BM_OrbitFrame/1000000       one orbit step of the perspective view (mouse move → the frame
-//                               that shows it) on a 1M-triangle mesh, quad layout.
+//   BM_OpenToFirstFrame/65534   the largest MS3D file the format allows: 65,534 vertices and
+//                               65,534 triangles, rigged (32 joints with keys, 1.8 weights):
+//                               .ms3d file → Document → viewport shown → first complete frame.
+//                               Issue 4 asks for ≤ 2 s after launch.
+//   BM_OrbitFrame/1000000/Q     one orbit step of the perspective view (mouse move → the frame
+//                               that shows it) on a 1M-triangle mesh; Q = 1: quad layout (four
+//                               views drawn), Q = 0: the perspective view maximised.
 // Real (wall) time is reported: llvmpipe renders on other threads, CPU time of the main thread
 // would hide it.
 
 #include "../../model/generatedmeshes.h"
+
+#include "model/io/ms3dfile.h"
+#include "model/io/ms3dsamplegenerator.h"
+#include "model/io/ms3dwriter.h"
 
 #include "editor/application.h"
 #include "editor/editorstate.h"
@@ -32,18 +38,31 @@ namespace {
 
 void BM_OpenToFirstFrame(benchmark::State &state)
 {
-    // 217 × 302 = 65,534 vertices, 130,634 triangles, the 18 LOA 1 joints.
+    // A rigged torus of 151 × 217 = 32,767 vertices and 65,534 triangles, every vertex then
+    // doubled and every other triangle moved to the copies (a seam at each edge, as MilkShape
+    // writes flat-shaded or UV-split parts): 65,534 vertices, the most the format holds.
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("largest.ms3d"));
     {
-        DocumentContent content = testmeshes::riggedBody(217, 302, false);
-        if (int(content.mesh.n_vertices()) != state.range(0)) {
+        Ms3dSampleOptions options;
+        options.rings = 151;
+        options.segments = 217;
+        Ms3dFile file = generateMs3dSample(options);
+        const int shared = int(file.vertices.size());
+        file.vertices.append(QList<Ms3dVertex>(file.vertices));
+        if (!file.vertexExtra.records.isEmpty())
+            file.vertexExtra.records.append(QList<Ms3dVertexExtraRecord>(file.vertexExtra.records));
+        for (int t = 1; t < file.triangles.size(); t += 2) {
+            for (quint16 &index : file.triangles[t].vertexIndices)
+                index = quint16(index + shared);
+        }
+        if (file.vertices.size() != state.range(0) || file.triangles.size() != 65534) {
             state.SkipWithError("generated model has the wrong size");
             return;
         }
         IoError error;
         QStringList warnings;
-        if (!FormatRegistry::writeFile(path, content, WriteOptions{}, &error, &warnings)) {
+        if (!writeMs3dFile(path, file, Ms3dWriteOptions{}, &error, &warnings)) {
             state.SkipWithError(error.message().toStdString().c_str());
             return;
         }
@@ -93,6 +112,8 @@ void BM_OrbitFrame(benchmark::State &state)
     ViewportWidget viewport(&editorState);
     viewport.resize(1200, 900);
     viewport.show();
+    if (state.range(1) == 0)
+        viewport.maximiseView(ViewKind::Perspective);
     viewport.frameAll();
     if (viewport.captureFrame(60000).isNull()) {
         state.SkipWithError("no frame rendered");
@@ -117,7 +138,8 @@ void BM_OrbitFrame(benchmark::State &state)
         benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OrbitFrame)
-    ->Arg(1000000)
+    ->Args({1000000, 1})
+    ->Args({1000000, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(20);
