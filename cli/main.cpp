@@ -10,7 +10,9 @@
 #include "rigcommand.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QTextStream>
+#include <QTranslator>
 
 #include <iterator>
 
@@ -50,6 +52,12 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("marionette-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MARIONETTE_VERSION));
+    // Messages in the user's language (LANGUAGE / LC_MESSAGES / LANG) when Marionette has it;
+    // the .qm files are embedded in marionette_model. JSON output is never translated.
+    QTranslator translator;
+    if (translator.load(QLocale(), QStringLiteral("marionette"), QStringLiteral("_"),
+                        QStringLiteral(":/i18n")))
+        QCoreApplication::installTranslator(&translator);
 
     QStringList arguments = QCoreApplication::arguments();
     arguments.removeFirst();

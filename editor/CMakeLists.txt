@@ -13,20 +13,7 @@ if(MARIONETTE_EDITOR_SOURCES)
     MARIONETTE_VERSION="${PROJECT_VERSION}")
   marionette_use_pch(marionette_editor editor)
 
-  # Translations: English is the source language; marionette_<lang>.ts are compiled to .qm at
-  # build time and embedded as :/i18n/marionette_<lang>.qm. The strings users see come from the
-  # editor and from the model (undo command names, file errors), so lupdate reads both
-  # (`cmake --build <dir> --target update_translations` refreshes the .ts files).
-  file(GLOB MARIONETTE_TS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/translations/*.ts)
-  file(GLOB_RECURSE MARIONETTE_MODEL_I18N_SOURCES CONFIGURE_DEPENDS
-       ${CMAKE_SOURCE_DIR}/model/*.cpp ${CMAKE_SOURCE_DIR}/model/*.h)
-  if(MARIONETTE_TS_FILES)
-    qt_add_translations(marionette_editor
-      TS_FILES ${MARIONETTE_TS_FILES}
-      SOURCES ${MARIONETTE_EDITOR_SOURCES} main.cpp ${MARIONETTE_MODEL_I18N_SOURCES}
-      RESOURCE_PREFIX /i18n
-      LUPDATE_OPTIONS -no-obsolete -locations none)
-  endif()
+  # Translations live in marionette_model (model/CMakeLists.txt), shared with marionette-cli.
 
   add_executable(marionette main.cpp)
   target_link_libraries(marionette PRIVATE marionette_editor marionette_warnings)

@@ -11,3 +11,21 @@ target_link_libraries(marionette_model
 target_compile_definitions(marionette_model PUBLIC _USE_MATH_DEFINES)
 set_target_properties(marionette_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 marionette_use_pch(marionette_model model)
+
+# Translations: English is the source language; translations/marionette_<lang>.ts are compiled
+# to .qm at build time and embedded here as :/i18n/marionette_<lang>.qm, so the editor and
+# marionette-cli (both link this library) load the same files. lupdate reads every layer that
+# shows text to users (`cmake --build <dir> --target update_translations` refreshes the .ts
+# files; the test translations_current fails while one is behind the code).
+file(GLOB MARIONETTE_TS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/translations/*.ts)
+file(GLOB_RECURSE MARIONETTE_I18N_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/model/*.cpp ${CMAKE_SOURCE_DIR}/model/*.h
+     ${CMAKE_SOURCE_DIR}/cli/*.cpp ${CMAKE_SOURCE_DIR}/cli/*.h
+     ${CMAKE_SOURCE_DIR}/editor/*.cpp ${CMAKE_SOURCE_DIR}/editor/*.h)
+if(MARIONETTE_TS_FILES)
+  qt_add_translations(marionette_model
+    TS_FILES ${MARIONETTE_TS_FILES}
+    SOURCES ${MARIONETTE_I18N_SOURCES}
+    RESOURCE_PREFIX /i18n
+    LUPDATE_OPTIONS -no-obsolete -locations none)
+endif()

@@ -2,6 +2,71 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es" sourcelanguage="en">
 <context>
+    <name>Cli</name>
+    <message>
+        <source>marionette-cli: %1: %2</source>
+        <translation>marionette-cli: %1: %2</translation>
+    </message>
+    <message>
+        <source>Usage: %1</source>
+        <translation>Uso: %1</translation>
+    </message>
+    <message>
+        <source>Show this help.</source>
+        <translation>Muestra esta ayuda.</translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>argumento inesperado &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>%1 is required</source>
+        <translation>%1 es obligatorio</translation>
+    </message>
+    <message>
+        <source>forward kinematics: world matrices of a posed skeleton</source>
+        <translation>cinemática directa: matrices de mundo de un esqueleto en una pose</translation>
+    </message>
+    <message>
+        <source>Denavit-Hartenberg chain: A_i and T from a DH table</source>
+        <translation>cadena de Denavit-Hartenberg: A_i y T a partir de una tabla DH</translation>
+    </message>
+    <message>
+        <source>what a model file holds: counts, influences, MS3D details</source>
+        <translation>qué contiene un archivo de modelo: recuentos, influencias, detalles de MS3D</translation>
+    </message>
+    <message>
+        <source>convert between model formats, by extension</source>
+        <translation>convierte entre formatos de modelo, según la extensión</translation>
+    </message>
+    <message>
+        <source>place a mesh at the H-Anim origin and fit a template rig</source>
+        <translation>coloca una malla en el origen H-Anim y le ajusta el esqueleto de una plantilla</translation>
+    </message>
+    <message>
+        <source>write the skinned mesh of a rigged model in a pose</source>
+        <translation>escribe la malla deformada de un modelo con esqueleto en una pose</translation>
+    </message>
+    <message>
+        <source>Usage: marionette-cli &lt;command&gt; [options]   (marionette-cli &lt;command&gt; --help)
+
+Commands:
+</source>
+        <translation>Uso: marionette-cli &lt;comando&gt; [opciones]   (marionette-cli &lt;comando&gt; --help)
+
+Comandos:
+</translation>
+    </message>
+    <message>
+        <source>marionette-cli: unknown command &apos;%1&apos;</source>
+        <translation>marionette-cli: comando desconocido &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>marionette-cli: warning: %1: %2</source>
+        <translation>marionette-cli: aviso: %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>CommandLine</name>
     <message>
         <source>Modelling and rigging editor for H-Anim humanoid virtual agents.</source>
@@ -61,10 +126,114 @@
     </message>
 </context>
 <context>
+    <name>ConvertCommand</name>
+    <message>
+        <source>marionette-cli convert: reads IN and writes OUT, formats chosen by extension.</source>
+        <translation>marionette-cli convert: lee IN y escribe OUT; los formatos se eligen según la extensión.</translation>
+    </message>
+    <message>
+        <source>File to read (%1).</source>
+        <translation>Archivo de entrada (%1).</translation>
+    </message>
+    <message>
+        <source>File to write (%1).</source>
+        <translation>Archivo de salida (%1).</translation>
+    </message>
+    <message>
+        <source>MS3D output that every MS3D reader accepts (no comments; Assimp refuses them), without Marionette&apos;s project data.</source>
+        <translation>Salida MS3D que acepta cualquier lector de MS3D (sin comentarios; Assimp los rechaza), sin los datos de proyecto de Marionette.</translation>
+    </message>
+    <message>
+        <source>marionette-cli convert IN OUT [--compatible]</source>
+        <translation>marionette-cli convert IN OUT [--compatible]</translation>
+    </message>
+    <message>
+        <source>--compatible only changes MS3D output; ignored</source>
+        <translation>--compatible solo afecta a la salida MS3D; se ignora</translation>
+    </message>
+</context>
+<context>
+    <name>DhCommand</name>
+    <message>
+        <source>marionette-cli dh: Denavit-Hartenberg link matrices A_i and T = A_1…A_n.</source>
+        <translation>marionette-cli dh: matrices de eslabón de Denavit-Hartenberg A_i y T = A_1…A_n.</translation>
+    </message>
+    <message>
+        <source>DH table (DH.json).</source>
+        <translation>Tabla DH (DH.json).</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>archivo</translation>
+    </message>
+    <message>
+        <source>marionette-cli dh --table DH.json</source>
+        <translation>marionette-cli dh --table DH.json</translation>
+    </message>
+    <message>
+        <source>--table is required</source>
+        <translation>--table es obligatorio</translation>
+    </message>
+</context>
+<context>
+    <name>DhJson</name>
+    <message>
+        <source>link #%1: &apos;%2&apos; must be a number</source>
+        <translation>eslabón #%1: &apos;%2&apos; debe ser un número</translation>
+    </message>
+    <message>
+        <source>expected a JSON object with a &quot;links&quot; array</source>
+        <translation>se esperaba un objeto JSON con un array &quot;links&quot;</translation>
+    </message>
+    <message>
+        <source>&apos;links&apos; is missing or not an array</source>
+        <translation>falta &apos;links&apos; o no es un array</translation>
+    </message>
+    <message>
+        <source>link #%1: not an object</source>
+        <translation>eslabón #%1: no es un objeto</translation>
+    </message>
+    <message>
+        <source>link #%1: &apos;type&apos; must be &quot;revolute&quot; or &quot;prismatic&quot;</source>
+        <translation>eslabón #%1: &apos;type&apos; debe ser &quot;revolute&quot; o &quot;prismatic&quot;</translation>
+    </message>
+</context>
+<context>
     <name>FileLoader</name>
     <message>
         <source>Cancel</source>
         <translation>Cancelar</translation>
+    </message>
+</context>
+<context>
+    <name>FkCommand</name>
+    <message>
+        <source>marionette-cli fk: world matrices of every joint of a skeleton in a pose.</source>
+        <translation>marionette-cli fk: matrices de mundo de cada articulación de un esqueleto en una pose.</translation>
+    </message>
+    <message>
+        <source>Skeleton to pose (SKEL.json, or the rig of an .ms3d).</source>
+        <translation>Esqueleto al que aplicar la pose (SKEL.json o el esqueleto de un .ms3d).</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>archivo</translation>
+    </message>
+    <message>
+        <source>Joint angles in degrees (POSE.json); default: rest.</source>
+        <translation>Ángulos de las articulaciones en grados (POSE.json); por defecto: reposo.</translation>
+    </message>
+    <message>
+        <source>Clamp the angles to the joints&apos; limits first.</source>
+        <translation>Restringe primero los ángulos a los límites de las articulaciones.</translation>
+    </message>
+    <message>
+        <source>marionette-cli fk --skeleton SKEL.json|MODEL.ms3d [--pose POSE.json] [--clamp]</source>
+        <translation>marionette-cli fk --skeleton SKEL.json|MODEL.ms3d [--pose POSE.json] [--clamp]</translation>
+    </message>
+    <message>
+        <source>--skeleton is required</source>
+        <translation>--skeleton es obligatorio</translation>
     </message>
 </context>
 <context>
@@ -282,6 +451,73 @@
     </message>
 </context>
 <context>
+    <name>InfoCommand</name>
+    <message>
+        <source>no such file</source>
+        <translation>no existe el archivo</translation>
+    </message>
+    <message>
+        <source>%1: %2 (version %3)</source>
+        <translation>%1: %2 (versión %3)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>  vertices %1, triangles %2, groups %3, materials %4, joints %5</source>
+        <translation>  vértices %1, triángulos %2, grupos %3, materiales %4, articulaciones %5</translation>
+    </message>
+    <message>
+        <source>  keys: %1 rotation, %2 position</source>
+        <translation>  claves: %1 de rotación, %2 de posición</translation>
+    </message>
+    <message>
+        <source>  vertices by influence count: 0: %1, 1: %2, 2: %3, 3: %4, 4: %5</source>
+        <translation>  vértices por número de influencias: 0: %1, 1: %2, 2: %3, 3: %4, 4: %5</translation>
+    </message>
+    <message>
+        <source>  comments: %1 group, %2 material, %3 joint, %4 model</source>
+        <translation>  comentarios: %1 de grupo, %2 de material, %3 de articulación, %4 de modelo</translation>
+    </message>
+    <message>
+        <source>  vertex extra sub-version: %1</source>
+        <translation>  subversión de los datos extra de vértices: %1</translation>
+    </message>
+    <message>
+        <source>  vertex extra: none</source>
+        <translation>  datos extra de vértices: ninguno</translation>
+    </message>
+    <message>
+        <source>  Marionette data: none</source>
+        <translation>  datos de Marionette: ninguno</translation>
+    </message>
+    <message>
+        <source>  Marionette data: version %1, template %2, %3 joints (%4 with limits, %5 with H-Anim names), %6 reference images</source>
+        <translation>  datos de Marionette: versión %1, plantilla %2, %3 articulaciones (%4 con límites, %5 con nombres H-Anim), %6 imágenes de referencia</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>ninguna</translation>
+    </message>
+    <message>
+        <source>marionette-cli info: what a model file holds (counts, skin influences, MS3D comments and extensions, Marionette data).</source>
+        <translation>marionette-cli info: qué contiene un archivo de modelo (recuentos, influencias de piel, comentarios y extensiones de MS3D, datos de Marionette).</translation>
+    </message>
+    <message>
+        <source>Model file (%1).</source>
+        <translation>Archivo de modelo (%1).</translation>
+    </message>
+    <message>
+        <source>Print one JSON object instead of text.</source>
+        <translation>Imprime un único objeto JSON en lugar de texto.</translation>
+    </message>
+    <message>
+        <source>marionette-cli info FILE [--json]</source>
+        <translation>marionette-cli info FILE [--json]</translation>
+    </message>
+</context>
+<context>
     <name>IoError</name>
     <message>
         <source>at byte %1</source>
@@ -290,6 +526,21 @@
     <message>
         <source>%1 at byte %2</source>
         <translation>%1 en el byte %2</translation>
+    </message>
+</context>
+<context>
+    <name>JsonFile</name>
+    <message>
+        <source>no such file</source>
+        <translation>no existe el archivo</translation>
+    </message>
+    <message>
+        <source>cannot read: %1</source>
+        <translation>no se puede leer: %1</translation>
+    </message>
+    <message>
+        <source>malformed JSON at byte %1: %2</source>
+        <translation>JSON mal formado en el byte %1: %2</translation>
     </message>
 </context>
 <context>
@@ -341,6 +592,54 @@
     <message>
         <source>Marionette data of %1 ignored</source>
         <translation>datos de Marionette de %1 descartados</translation>
+    </message>
+</context>
+<context>
+    <name>ModelFiles</name>
+    <message>
+        <source>no such file</source>
+        <translation>no existe el archivo</translation>
+    </message>
+    <message>
+        <source>cannot write files of type &apos;.%1&apos; (supported: %2)</source>
+        <translation>no se pueden escribir archivos de tipo &apos;.%1&apos; (admitidos: %2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>the rig (%n joints)</source>
+        <translation>
+            <numerusform>el esqueleto (%n articulación)</numerusform>
+            <numerusform>el esqueleto (%n articulaciones)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the skin weights</source>
+        <translation>los pesos de piel</translation>
+    </message>
+    <message numerus="yes">
+        <source>the animation (%n keys)</source>
+        <translation>
+            <numerusform>la animación (%n clave)</numerusform>
+            <numerusform>la animación (%n claves)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>the reference images (%n)</source>
+        <translation>
+            <numerusform>la imagen de referencia (%n)</numerusform>
+            <numerusform>las imágenes de referencia (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 files hold only the mesh; not written: %2</source>
+        <translation>los archivos %1 solo contienen la malla; no se han escrito: %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>the file has no rig (no joints)</source>
+        <translation>el archivo no tiene esqueleto (no hay articulaciones)</translation>
     </message>
 </context>
 <context>
@@ -1307,6 +1606,134 @@
     </message>
 </context>
 <context>
+    <name>PoseCommand</name>
+    <message>
+        <source>marionette-cli pose: the skinned mesh of a rigged model in a pose. Each joint&apos;s pose angles apply after its rest rotation: L = T(offset)·R(rest)·R(pose).</source>
+        <translation>marionette-cli pose: la malla deformada de un modelo con esqueleto en una pose. Los ángulos de pose de cada articulación se aplican después de su rotación de reposo: L = T(offset)·R(rest)·R(pose).</translation>
+    </message>
+    <message>
+        <source>Rigged model (.ms3d).</source>
+        <translation>Modelo con esqueleto (.ms3d).</translation>
+    </message>
+    <message>
+        <source>Posed mesh to write (%1).</source>
+        <translation>Malla en pose de salida (%1).</translation>
+    </message>
+    <message>
+        <source>Joint angles in degrees (POSE.json, as for fk); joints not named stay at rest.</source>
+        <translation>Ángulos de las articulaciones en grados (POSE.json, como en fk); las articulaciones no nombradas permanecen en reposo.</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>archivo</translation>
+    </message>
+    <message>
+        <source>Clamp the angles to the joints&apos; limits first.</source>
+        <translation>Restringe primero los ángulos a los límites de las articulaciones.</translation>
+    </message>
+    <message>
+        <source>marionette-cli pose IN OUT --pose POSE.json [--clamp]</source>
+        <translation>marionette-cli pose IN OUT --pose POSE.json [--clamp]</translation>
+    </message>
+    <message>
+        <source>--pose is required</source>
+        <translation>--pose es obligatorio</translation>
+    </message>
+    <message>
+        <source>pose writes a mesh (%1), not a project file</source>
+        <translation>pose escribe una malla (%1), no un archivo de proyecto</translation>
+    </message>
+    <message>
+        <source>the file has no rig (no joints) to pose</source>
+        <translation>el archivo no tiene esqueleto (no hay articulaciones) al que aplicar la pose</translation>
+    </message>
+</context>
+<context>
+    <name>PoseJson</name>
+    <message>
+        <source>expected a JSON object with an &quot;angles_deg&quot; object</source>
+        <translation>se esperaba un objeto JSON con un objeto &quot;angles_deg&quot;</translation>
+    </message>
+    <message>
+        <source>&apos;angles_deg&apos; is missing or not an object</source>
+        <translation>falta &apos;angles_deg&apos; o no es un objeto</translation>
+    </message>
+    <message>
+        <source>unknown joint &apos;%1&apos;</source>
+        <translation>articulación desconocida &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: angles must be 1 to 3 numbers (degrees)</source>
+        <translation>articulación &apos;%1&apos;: los ángulos deben ser de 1 a 3 números (grados)</translation>
+    </message>
+</context>
+<context>
+    <name>RigCommand</name>
+    <message>
+        <source>marionette-cli rig: places the mesh at the H-Anim origin (feet on y = 0, +Y up, facing +Z) and fits an H-Anim template&apos;s joints to it. An .ms3d OUT keeps the rig; a mesh format gets the placed mesh only.</source>
+        <translation>marionette-cli rig: coloca la malla en el origen H-Anim (pies en y = 0, +Y hacia arriba, mirando hacia +Z) y le ajusta las articulaciones de una plantilla H-Anim. Un OUT .ms3d conserva el esqueleto; un formato de malla solo recibe la malla colocada.</translation>
+    </message>
+    <message>
+        <source>Model to rig (%1).</source>
+        <translation>Modelo al que aplicar el esqueleto (%1).</translation>
+    </message>
+    <message>
+        <source>File to write (%1).</source>
+        <translation>Archivo de salida (%1).</translation>
+    </message>
+    <message>
+        <source>H-Anim template: %1.</source>
+        <translation>Plantilla H-Anim: %1.</translation>
+    </message>
+    <message>
+        <source>id</source>
+        <translation>id</translation>
+    </message>
+    <message>
+        <source>Scale the mesh so that it is as tall as the template&apos;s figure (metres).</source>
+        <translation>Escala la malla para que tenga la misma altura que la figura de la plantilla (metros).</translation>
+    </message>
+    <message>
+        <source>Scale the mesh so that it is this many metres tall (implies --scale-to-metres).</source>
+        <translation>Escala la malla para que mida esta altura en metros (implica --scale-to-metres).</translation>
+    </message>
+    <message>
+        <source>metres</source>
+        <translation>metros</translation>
+    </message>
+    <message>
+        <source>marionette-cli rig IN OUT --template %1 [--scale-to-metres] [--height METRES]</source>
+        <translation>marionette-cli rig IN OUT --template %1 [--scale-to-metres] [--height METRES]</translation>
+    </message>
+    <message>
+        <source>--template is required</source>
+        <translation>--template es obligatorio</translation>
+    </message>
+    <message>
+        <source>unknown template &apos;%1&apos; (choose %2)</source>
+        <translation>plantilla desconocida &apos;%1&apos; (elija entre %2)</translation>
+    </message>
+    <message>
+        <source>--height must be a positive number of metres, not &apos;%1&apos;</source>
+        <translation>--height debe ser un número positivo de metros, no &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>there is no mesh to rig</source>
+        <translation>no hay ninguna malla a la que aplicar el esqueleto</translation>
+    </message>
+    <message numerus="yes">
+        <source>its rig (%n joints) is replaced by the template; its skin weights and keys are dropped</source>
+        <translation>
+            <numerusform>su esqueleto (%n articulación) se sustituye por la plantilla; se descartan sus pesos de piel y sus claves</numerusform>
+            <numerusform>su esqueleto (%n articulaciones) se sustituye por la plantilla; se descartan sus pesos de piel y sus claves</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cannot place the mesh: %1</source>
+        <translation>no se puede colocar la malla: %1</translation>
+    </message>
+</context>
+<context>
     <name>ScreenshotRenderer</name>
     <message>
         <source>the views did not render (no frame in time)</source>
@@ -1323,6 +1750,109 @@
     <message>
         <source>the views were never shown</source>
         <translation>las vistas no llegaron a mostrarse</translation>
+    </message>
+</context>
+<context>
+    <name>SkeletonJson</name>
+    <message>
+        <source>joint #%1</source>
+        <translation>articulación #%1</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;</source>
+        <translation>articulación &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limits_deg&apos; must be an object like {&quot;x&quot;: [min, max]}</source>
+        <translation>%1: &apos;limits_deg&apos; debe ser un objeto como {&quot;x&quot;: [min, max]}</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limits_deg.%2&apos; must be [min, max] in degrees</source>
+        <translation>%1: &apos;limits_deg.%2&apos; debe ser [min, max] en grados</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limits_deg.%2&apos; is not a finite number</source>
+        <translation>%1: &apos;limits_deg.%2&apos; no es un número finito</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limits_deg.%2&apos; [%3, %4] is beyond ±360 degrees</source>
+        <translation>%1: &apos;limits_deg.%2&apos; [%3, %4] supera ±360 grados</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limits_deg.%2&apos; min %3 is greater than max %4</source>
+        <translation>%1: &apos;limits_deg.%2&apos;: el mínimo %3 es mayor que el máximo %4</translation>
+    </message>
+    <message>
+        <source>joint #%1: not an object</source>
+        <translation>articulación #%1: no es un objeto</translation>
+    </message>
+    <message>
+        <source>joint #%1: &apos;name&apos; is missing or not a string</source>
+        <translation>articulación #%1: falta &apos;name&apos; o no es una cadena</translation>
+    </message>
+    <message>
+        <source>%1: &apos;parent&apos; is empty (use null for a root)</source>
+        <translation>%1: &apos;parent&apos; está vacío (use null para una raíz)</translation>
+    </message>
+    <message>
+        <source>%1: &apos;parent&apos; must be a joint name or null</source>
+        <translation>%1: &apos;parent&apos; debe ser un nombre de articulación o null</translation>
+    </message>
+    <message>
+        <source>%1: &apos;offset&apos; must be an array of 3 numbers (metres)</source>
+        <translation>%1: &apos;offset&apos; debe ser un array de 3 números (metros)</translation>
+    </message>
+    <message>
+        <source>%1: &apos;rest_rotation_deg&apos; must be an array of 3 numbers (degrees)</source>
+        <translation>%1: &apos;rest_rotation_deg&apos; debe ser un array de 3 números (grados)</translation>
+    </message>
+    <message>
+        <source>%1: &apos;type&apos; must be a string: ball, hinge or fixed</source>
+        <translation>%1: &apos;type&apos; debe ser una cadena: ball, hinge o fixed</translation>
+    </message>
+    <message>
+        <source>%1: unknown type &apos;%2&apos; (expected ball, hinge or fixed)</source>
+        <translation>%1: tipo desconocido &apos;%2&apos; (se esperaba ball, hinge o fixed)</translation>
+    </message>
+    <message>
+        <source>%1: &apos;axis&apos; must be an array of 3 numbers</source>
+        <translation>%1: &apos;axis&apos; debe ser un array de 3 números</translation>
+    </message>
+    <message>
+        <source>expected a JSON object with a &quot;joints&quot; array</source>
+        <translation>se esperaba un objeto JSON con un array &quot;joints&quot;</translation>
+    </message>
+    <message>
+        <source>&apos;joints&apos; is missing or not an array</source>
+        <translation>falta &apos;joints&apos; o no es un array</translation>
+    </message>
+    <message>
+        <source>%1: empty name</source>
+        <translation>%1: nombre vacío</translation>
+    </message>
+    <message>
+        <source>%1: duplicate name (also joint #%2)</source>
+        <translation>%1: nombre duplicado (también la articulación #%2)</translation>
+    </message>
+    <message>
+        <source>%1: unknown parent &apos;%2&apos;</source>
+        <translation>%1: padre desconocido &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: cycle in the parent chain (%2)</source>
+        <translation>%1: ciclo en la cadena de padres (%2)</translation>
+    </message>
+    <message>
+        <source>%1: a value is not finite (%2)</source>
+        <translation>%1: un valor no es finito (%2)</translation>
+    </message>
+    <message>
+        <source>%1: hinge axis has zero length</source>
+        <translation>%1: el eje de la bisagra tiene longitud cero</translation>
+    </message>
+    <message>
+        <source>%1: invalid limits (%2)</source>
+        <translation>%1: límites no válidos (%2)</translation>
     </message>
 </context>
 <context>

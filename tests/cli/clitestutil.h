@@ -29,9 +29,21 @@ inline QString binary()
     return QStringLiteral(MARIONETTE_BINARY_DIR "/cli/marionette-cli");
 }
 
-inline Result run(const QStringList &arguments)
+/// Runs marionette-cli in the C locale (English messages, whatever the machine's language),
+/// or with `language` (e.g. "es") as the user's language.
+inline Result run(const QStringList &arguments, const QString &language = QString())
 {
     QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const char *name : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"})
+        env.remove(QString::fromLatin1(name));
+    if (language.isEmpty()) {
+        env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C"));
+    } else {
+        env.insert(QStringLiteral("LANGUAGE"), language);
+        env.insert(QStringLiteral("LANG"), language + QStringLiteral(".UTF-8"));
+    }
+    p.setProcessEnvironment(env);
     p.start(binary(), arguments);
     Result r;
     if (!p.waitForFinished(30000) || p.exitStatus() != QProcess::NormalExit)

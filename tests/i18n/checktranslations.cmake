@@ -1,5 +1,6 @@
 # ctest translations_current: fails when translations/marionette_es.ts is behind the code — a
-# user-visible string lupdate finds in editor/ or model/ that the .ts does not hold translated.
+# user-visible string lupdate finds in model/, cli/ or editor/ that the .ts does not hold
+# translated.
 # Runs lupdate on a copy, so the source tree is never touched. To fix: run
 #   cmake --build <build dir> --target update_translations
 # and translate what it marks unfinished.
@@ -14,7 +15,8 @@ foreach(ts ${ts_files})
   set(copy "${WORK_DIR}/${name}")
   file(COPY_FILE "${ts}" "${copy}")
   execute_process(
-    COMMAND "${LUPDATE}" -silent -extensions cpp,h "${SOURCE_DIR}/editor" "${SOURCE_DIR}/model"
+    COMMAND "${LUPDATE}" -silent -extensions cpp,h "${SOURCE_DIR}/model" "${SOURCE_DIR}/cli"
+            "${SOURCE_DIR}/editor"
             -ts "${copy}" -no-obsolete -locations none
     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
   if(NOT rc EQUAL 0)
