@@ -2,36 +2,17 @@
 
 #include "batchsincos.h"
 #include "targetclones.h"
+#include "v4d.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-// The 32-byte vector helpers here are internal and inlined; GCC's note that passing them by value
-// changed ABI in GCC 4.6 does not concern them.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-
 namespace marionette {
 
-namespace {
-
-typedef double V4d __attribute__((vector_size(32)));
-
-inline V4d load(const double *p)
-{
-    V4d v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-
-inline void store(double *p, V4d v)
-{
-    std::memcpy(p, &v, sizeof v);
-}
-
-} // namespace
+using kernel::load;
+using kernel::store;
+using kernel::V4d;
 
 namespace detail {
 

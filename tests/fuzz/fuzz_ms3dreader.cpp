@@ -11,6 +11,7 @@
 #include "model/io/ms3dsamplegenerator.h"
 #include "model/io/ms3dweights.h"
 #include "model/io/ms3dwriter.h"
+#include "tests/io/ms3dnormalized.h"
 
 #include <QByteArray>
 #include <QDir>
@@ -30,38 +31,6 @@ namespace {
 {
     std::fprintf(stderr, "fuzz_ms3dreader: %s %s\n", what, qPrintable(detail));
     std::abort();
-}
-
-/// What write → read may change (see tst_ms3dwriter): version, vertex extra sub-version and
-/// garbage fields, referenceCount, the uninterpreted tail.
-Ms3dFile normalized(Ms3dFile f)
-{
-    // Sub-version 1 weights on the 0..255 scale are re-encoded as percents.
-    if (ms3dWeightScale(f.vertexExtra) != 100) {
-        const int scale = ms3dWeightScale(f.vertexExtra);
-        for (qsizetype i = 0; i < f.vertices.size(); ++i) {
-            const Ms3dEncodedWeights e =
-                encodeMs3dInfluences(ms3dVertexInfluences(f, int(i), scale));
-            f.vertices[i].boneId = e.boneId;
-            Ms3dVertexExtraRecord &r = f.vertexExtra.records[i];
-            std::copy(e.boneIds, e.boneIds + 3, r.boneIds);
-            std::copy(e.weights, e.weights + 3, r.weights);
-        }
-    }
-    f.version = 4;
-    if (f.vertexExtra.present)
-        f.vertexExtra.subVersion = 2;
-    for (Ms3dVertexExtraRecord &r : f.vertexExtra.records)
-        r.extra = r.extra2 = 0;
-    QList<int> references(f.vertices.size(), 0);
-    for (const Ms3dTriangle &t : f.triangles)
-        for (quint16 v : t.vertexIndices)
-            ++references[v];
-    for (qsizetype i = 0; i < f.vertices.size(); ++i)
-        f.vertices[i].referenceCount = quint8(std::min(references[i], 255));
-    f.unparsedTail.clear();
-    f.unparsedTailOffset = -1;
-    return f;
 }
 
 } // namespace
@@ -126,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     Ms3dFile again;
     if (!readMs3d(written, name, &again, &error, nullptr))
         die("written file refused:", error.message());
-    if (!(again == normalized(file)))
+    if (!(again == ms3dtest::normalized(file)))
         die("write → read changed the structure");
     if (writeMs3d(again) != written)
         die("write → read → write is not a fixed point");

@@ -9,6 +9,7 @@
 #include "model/io/ms3dsamplegenerator.h"
 #include "model/io/ms3dweights.h"
 #include "model/io/ms3dwriter.h"
+#include "ms3dnormalized.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -31,39 +32,6 @@ Ms3dFile mustRead(const QByteArray &bytes)
     if (!readMs3d(bytes, QStringLiteral("test.ms3d"), &file, &error, nullptr))
         qFatal("read failed: %s", qPrintable(error.message()));
     return file;
-}
-
-/// What a read → write → read is allowed to change: the header version becomes 4, the
-/// vertex extra sub-version 2, the garbage `extra`/`extra2` fields 0, referenceCount is
-/// recomputed, and the uninterpreted tail is not written.
-Ms3dFile normalized(Ms3dFile f)
-{
-    // Sub-version 1 weights on the 0..255 scale are re-encoded as percents.
-    if (ms3dWeightScale(f.vertexExtra) != 100) {
-        const int scale = ms3dWeightScale(f.vertexExtra);
-        for (qsizetype i = 0; i < f.vertices.size(); ++i) {
-            const Ms3dEncodedWeights e =
-                encodeMs3dInfluences(ms3dVertexInfluences(f, int(i), scale));
-            f.vertices[i].boneId = e.boneId;
-            Ms3dVertexExtraRecord &r = f.vertexExtra.records[i];
-            std::copy(e.boneIds, e.boneIds + 3, r.boneIds);
-            std::copy(e.weights, e.weights + 3, r.weights);
-        }
-    }
-    f.version = 4;
-    if (f.vertexExtra.present)
-        f.vertexExtra.subVersion = 2;
-    for (Ms3dVertexExtraRecord &r : f.vertexExtra.records)
-        r.extra = r.extra2 = 0;
-    QList<int> references(f.vertices.size(), 0);
-    for (const Ms3dTriangle &t : f.triangles)
-        for (quint16 v : t.vertexIndices)
-            ++references[v];
-    for (qsizetype i = 0; i < f.vertices.size(); ++i)
-        f.vertices[i].referenceCount = quint8(std::min(references[i], 255));
-    f.unparsedTail.clear();
-    f.unparsedTailOffset = -1;
-    return f;
 }
 
 /// Field-by-field report of the first difference (QCOMPARE cannot print an Ms3dFile).
@@ -104,7 +72,7 @@ void checkRoundTrip(const QByteArray &original)
     const QByteArray written = writeMs3d(first, {}, &warnings);
     QVERIFY2(!written.isEmpty(), qPrintable(warnings.join(QLatin1Char('\n'))));
     const Ms3dFile second = mustRead(written);
-    const Ms3dFile expected = normalized(first);
+    const Ms3dFile expected = ms3dtest::normalized(first);
     QVERIFY2(second == expected, qPrintable(firstDifference(second, expected)));
     const int scale = ms3dWeightScale(first.vertexExtra);
     for (int i = 0; i < first.vertices.size(); ++i)
@@ -195,7 +163,8 @@ void TestMs3dWriter::generatedRoundTrip()
     const QByteArray bytes = writeMs3d(model);
     // The generated structure itself survives (it is already normalised).
     const Ms3dFile back = mustRead(bytes);
-    QVERIFY2(back == normalized(model), qPrintable(firstDifference(back, normalized(model))));
+    QVERIFY2(back == ms3dtest::normalized(model),
+             qPrintable(firstDifference(back, ms3dtest::normalized(model))));
     checkRoundTrip(bytes);
 }
 
@@ -289,7 +258,7 @@ void TestMs3dWriter::compatibleDropsComments()
     QVERIFY(back.comments.present);
     QVERIFY(back.comments.isEmpty());
     // Weights, colours and model extras stay.
-    QVERIFY(back.vertexExtra == normalized(f).vertexExtra);
+    QVERIFY(back.vertexExtra == ms3dtest::normalized(f).vertexExtra);
     QVERIFY(back.jointExtra == f.jointExtra);
     QVERIFY(back.modelExtra == f.modelExtra);
     // The comment block is exactly sub-version 1 and four zero ints (20 bytes).
