@@ -6,6 +6,7 @@
 #include "editor/mainwindow.h"
 #include "editor/userprompts.h"
 #include "editor/viewport/viewportwidget.h"
+#include "model/document.h"
 
 #include <QAbstractSpinBox>
 #include <QDir>
@@ -30,6 +31,14 @@ namespace marionette::testing {
 
 /// Points QSettings and QStandardPaths at a fresh private folder (before anything reads them)
 /// so tests never see or change the user's settings, recent files or recovery files.
+/// The joint with H-Anim name `name`, else the joint named `name` (invalid if none).
+inline JointId jointByHanim(const Document &document, const char *name)
+{
+    const QString n = QString::fromLatin1(name);
+    const JointId id = document.rig().findByHanimName(n);
+    return id.isValid() ? id : document.rig().findByName(n);
+}
+
 inline QString isolateUserFolders()
 {
     static QTemporaryDir dir;

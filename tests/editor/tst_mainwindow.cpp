@@ -50,13 +50,6 @@ class TestMainWindow : public QObject
 private:
     QTemporaryDir m_dir;
 
-    static JointId jointByHanim(const Document &document, const char *name)
-    {
-        const QString n = QString::fromLatin1(name);
-        const JointId id = document.rig().findByHanimName(n);
-        return id.isValid() ? id : document.rig().findByName(n);
-    }
-
 private Q_SLOTS:
     void initTestCase()
     {
