@@ -1,12 +1,12 @@
 // marionette: the editor. `marionette [--screenshot OUT.png] [--view V] [--size WxH] [FILE]`.
-#include "application.h"
-#include "commandline.h"
-#include "editorstate.h"
-#include "languagemanager.h"
-#include "mainwindow.h"
-#include "preferences.h"
-#include "screenshotrenderer.h"
-#include "viewport/viewportwidget.h"
+#include "editor/application/application.h"
+#include "editor/application/commandline.h"
+#include "editor/application/editorstate.h"
+#include "editor/application/languagemanager.h"
+#include "editor/application/mainwindow.h"
+#include "editor/application/preferences.h"
+#include "editor/application/screenshotrenderer.h"
+#include "editor/viewport/viewportwidget.h"
 
 #include <QApplication>
 #include <QTextStream>

@@ -18,4 +18,10 @@ int Animation::translationKeyCount() const
     return n;
 }
 
+std::size_t Animation::memoryUsage() const
+{
+    return sizeof(Animation) + keys.size() * (sizeof(JointId) + sizeof(JointKeys)) +
+           std::size_t(rotationKeyCount() + translationKeyCount()) * sizeof(AnimationKey);
+}
+
 } // namespace marionette

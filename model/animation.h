@@ -38,6 +38,8 @@ struct Animation
 
     int rotationKeyCount() const;
     int translationKeyCount() const;
+    /// Bytes the keys hold (for the undo history's budget; an estimate).
+    std::size_t memoryUsage() const;
     friend bool operator==(const Animation &, const Animation &) = default;
 };
 

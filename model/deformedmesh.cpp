@@ -42,7 +42,6 @@ bool DeformedMesh::rebuild(const DocumentContent &content)
     const Mesh &mesh = content.mesh;
     const Rig &rig = content.rig;
 
-    std::unordered_map<std::uint32_t, std::uint16_t> jointSlot; // JointId -> skeleton index
     int jointCount = 0;
     if (!rig.isEmpty()) {
         std::optional<Skeleton> skeleton = rig.buildSkeleton();
@@ -54,8 +53,8 @@ bool DeformedMesh::rebuild(const DocumentContent &content)
         m_skeletonToRig.assign(m_skeleton.sourceIndices().begin(),
                                m_skeleton.sourceIndices().end());
         for (int s = 0; s < jointCount; ++s) {
-            jointSlot.emplace(rig.joints()[m_skeletonToRig[s]].id.value,
-                              static_cast<std::uint16_t>(s));
+            m_jointSlot.emplace(rig.joints()[m_skeletonToRig[s]].id.value,
+                                static_cast<std::uint16_t>(s));
         }
         m_inverseBind.resize(jointCount);
         m_skeletonWorld.resize(jointCount);
@@ -110,45 +109,14 @@ bool DeformedMesh::rebuild(const DocumentContent &content)
         m_jointIndices.assign(4 * static_cast<size_t>(vertexCount), identity);
         m_weights.assign(4 * static_cast<size_t>(vertexCount), 0.0f);
         int maxUsed = 1;
-        for (int v = 0; v < vertexCount; ++v) {
-            int used = 0;
-            float sum = 0.0f;
-            if (static_cast<size_t>(v) < weights.size()) {
-                const SkinInfluences &influences = weights[v];
-                for (int k = 0; k < SkinInfluences::kMaxInfluences; ++k) {
-                    const float w = influences.weights[k];
-                    const auto it = jointSlot.find(influences.joints[k].value);
-                    if (!(w > 0.0f) || !influences.joints[k].isValid() || it == jointSlot.end())
-                        continue;
-                    m_jointIndices[4 * v + used] = it->second;
-                    m_weights[4 * v + used] = w;
-                    sum += w;
-                    ++used;
-                }
-            }
-            if (used == 0 || !(sum > 0.0f)) {
-                m_jointIndices[4 * v] = identity;
-                m_weights[4 * v] = 1.0f;
-                used = 1;
-            } else {
-                for (int k = 0; k < used; ++k)
-                    m_weights[4 * v + k] /= sum;
-            }
-            maxUsed = std::max(maxUsed, used);
-        }
+        for (int v = 0; v < vertexCount; ++v)
+            maxUsed = std::max(maxUsed, readInfluences(v, weights));
         m_influences = maxUsed;
         if (!m_cornersFollowVertices) {
-            const size_t corners = m_triangles.size();
-            m_cornerJointIndices.resize(4 * corners);
-            m_cornerWeights.resize(4 * corners);
-            for (size_t c = 0; c < corners; ++c) {
-                const size_t v = m_triangles[c];
-                for (int k = 0; k < 4; ++k) {
-                    m_cornerJointIndices[4 * c + k] = m_jointIndices[4 * v + k];
-                    m_cornerWeights[4 * c + k] = m_weights[4 * v + k];
-                }
-            }
-            m_cornerScratch.resize(3 * corners);
+            m_cornerJointIndices.resize(4 * m_triangles.size());
+            m_cornerWeights.resize(4 * m_triangles.size());
+            m_cornerScratch.resize(3 * m_triangles.size());
+            copyCornerInfluences();
         }
     }
 
@@ -159,6 +127,77 @@ bool DeformedMesh::rebuild(const DocumentContent &content)
     if (jointCount > 0)
         update(rig); // start in the rig's current pose
     return true;
+}
+
+int DeformedMesh::readInfluences(int v, std::span<const SkinInfluences> weights)
+{
+    // Four slots per vertex, padded with weight 0; weights renormalised over the joints the rig
+    // has; a vertex left without any goes to the identity slot (stays at its bind position).
+    const auto identity = static_cast<std::uint16_t>(m_skeleton.jointCount());
+    std::uint16_t *indices = &m_jointIndices[4 * static_cast<size_t>(v)];
+    float *weightSlots = &m_weights[4 * static_cast<size_t>(v)];
+    std::fill_n(indices, 4, identity);
+    std::fill_n(weightSlots, 4, 0.0f);
+    int used = 0;
+    float sum = 0.0f;
+    if (static_cast<size_t>(v) < weights.size()) {
+        const SkinInfluences &influences = weights[v];
+        for (int k = 0; k < SkinInfluences::kMaxInfluences; ++k) {
+            const float w = influences.weights[k];
+            const auto it = m_jointSlot.find(influences.joints[k].value);
+            if (!(w > 0.0f) || !influences.joints[k].isValid() || it == m_jointSlot.end())
+                continue;
+            indices[used] = it->second;
+            weightSlots[used] = w;
+            sum += w;
+            ++used;
+        }
+    }
+    if (used == 0 || !(sum > 0.0f)) {
+        indices[0] = identity;
+        weightSlots[0] = 1.0f;
+        return 1;
+    }
+    for (int k = 0; k < used; ++k)
+        weightSlots[k] /= sum;
+    return used;
+}
+
+void DeformedMesh::copyCornerInfluences()
+{
+    const size_t corners = m_triangles.size();
+    for (size_t c = 0; c < corners; ++c) {
+        const size_t v = m_triangles[c];
+        for (int k = 0; k < 4; ++k) {
+            m_cornerJointIndices[4 * c + k] = m_jointIndices[4 * v + k];
+            m_cornerWeights[4 * c + k] = m_weights[4 * v + k];
+        }
+    }
+}
+
+void DeformedMesh::updateWeights(const DocumentContent &content, std::span<const int> vertices)
+{
+    if (m_skeleton.jointCount() == 0 || m_vertexCount == 0 ||
+        content.mesh.n_vertices() != static_cast<size_t>(m_vertexCount))
+        return;
+    const auto weights = meshprops::weights(content.mesh);
+    int maxUsed = m_influences;
+    if (vertices.empty()) {
+        for (int v = 0; v < m_vertexCount; ++v)
+            maxUsed = std::max(maxUsed, readInfluences(v, weights));
+    } else {
+        for (int v : vertices) {
+            if (v >= 0 && v < m_vertexCount)
+                maxUsed = std::max(maxUsed, readInfluences(v, weights));
+        }
+        // Corner copies of split vertices carry their source's weights (few; re-read them all).
+        for (int v = meshprops::sourceVertexCount(content.mesh); v < m_vertexCount; ++v)
+            maxUsed = std::max(maxUsed, readInfluences(v, weights));
+    }
+    m_influences = maxUsed;
+    if (!m_cornersFollowVertices)
+        copyCornerInfluences();
+    update(content.rig);
 }
 
 void DeformedMesh::update(const Rig &rig)

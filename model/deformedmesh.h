@@ -6,12 +6,14 @@
 
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 namespace marionette {
 
 struct DocumentContent;
 class Rig;
+struct SkinInfluences;
 
 /// The mesh as drawn and exported: per-corner (triangle soup) float positions and normals of the
 /// skinned mesh in the rig's current preview pose. `rebuild()` after topology, weight or rig
@@ -24,6 +26,10 @@ public:
     bool rebuild(const DocumentContent &content);
     /// Re-poses from the rig's joints (same structure as at rebuild()). Cheap.
     void update(const Rig &rig);
+    /// Re-reads the weights of `vertices` (source vertices; their corner copies follow) and
+    /// re-poses: what a brush dab costs instead of a rebuild(). Same mesh and rig structure as
+    /// at rebuild(); an empty list re-reads every vertex.
+    void updateWeights(const DocumentContent &content, std::span<const int> vertices);
 
     bool isEmpty() const { return m_vertexCount == 0; }
     /// Number of mesh vertices (source + duplicates) and triangles.
@@ -44,6 +50,9 @@ public:
 private:
     void clear();
     void skinCorners();
+    /// Fills vertex v's four influence slots from `weights`; returns the slots used.
+    int readInfluences(int v, std::span<const SkinInfluences> weights);
+    void copyCornerInfluences();
 
     int m_vertexCount = 0;
     Skeleton m_skeleton;
@@ -56,9 +65,10 @@ private:
     // One per joint plus a last identity slot: unskinned vertices (and weights on joints the
     // rig no longer has) point there, so they stay at their bind position.
     std::vector<Eigen::Matrix4f> m_skinning;
-    int m_influences = 1;                      // largest used slot count (1..4)
-    std::vector<std::uint16_t> m_jointIndices; // 4 per vertex (skeleton indices)
-    std::vector<float> m_weights;              // 4 per vertex
+    int m_influences = 1;                                         // largest used slot count (1..4)
+    std::vector<std::uint16_t> m_jointIndices;                    // 4 per vertex (skeleton indices)
+    std::vector<float> m_weights;                                 // 4 per vertex
+    std::unordered_map<std::uint32_t, std::uint16_t> m_jointSlot; // JointId -> skeleton index
     std::vector<float> m_bindPositions, m_bindNormals, m_bindCornerNormals;
     // Corner normals equal to their vertex's (smooth meshes) are gathered from the skinned
     // vertex normals instead of being skinned again.

@@ -1,27 +1,31 @@
 #include "document.h"
 
-#include "meshproperties.h"
+#include "documentedit.h"
+#include "documentpreview.h"
+#include "undohistory.h"
 
-#include <QDataStream>
 #include <QUndoStack>
 
 #include <algorithm>
-#include <bit>
 
 namespace marionette {
 
 Document::Document(QObject *parent)
     : QObject(parent), m_content(std::make_unique<DocumentContent>()),
-      m_undoStack(std::make_unique<QUndoStack>())
-{
-    connect(m_undoStack.get(), &QUndoStack::cleanChanged, this,
-            [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
-}
+      m_history(std::make_unique<UndoHistory>(this))
+{}
 
 Document::~Document()
 {
+    if (m_preview)
+        m_preview->detach();
     // Commands may refer to the document while being destroyed: clear them first.
-    m_undoStack->clear();
+    m_history->clear();
+}
+
+QUndoStack *Document::undoStack() const
+{
+    return m_history->stack();
 }
 
 const ReferenceImage *Document::referenceImage(std::uint32_t id) const
@@ -43,12 +47,21 @@ void Document::setFilePath(const QString &path)
 
 bool Document::isModified() const
 {
-    return !m_undoStack->isClean();
+    return m_modified;
 }
 
 void Document::markSaved()
 {
-    m_undoStack->setClean();
+    m_history->stack()->setClean();
+}
+
+void Document::historyCleanChanged()
+{
+    const bool modified = !m_history->stack()->isClean();
+    if (modified == m_modified)
+        return;
+    m_modified = modified;
+    Q_EMIT modifiedChanged(modified);
 }
 
 void Document::resetContent(DocumentContent content, const QString &filePath)
@@ -58,120 +71,37 @@ void Document::resetContent(DocumentContent content, const QString &filePath)
 
 void Document::resetContent(std::unique_ptr<DocumentContent> content, const QString &filePath)
 {
-    m_undoStack->clear();
-    m_content = content ? std::move(content) : std::make_unique<DocumentContent>();
-    m_nextReferenceImageId = 1;
-    for (const ReferenceImage &image : m_content->referenceImages)
-        m_nextReferenceImageId = std::max(m_nextReferenceImageId, image.id + 1);
+    cancelInteraction();
+    m_history->clear();
+    {
+        DocumentEdit edit(*this);
+        m_content = content ? std::move(content) : std::make_unique<DocumentContent>();
+        m_nextReferenceImageId = 1;
+        for (const ReferenceImage &image : m_content->referenceImages)
+            m_nextReferenceImageId = std::max(m_nextReferenceImageId, image.id + 1);
+        edit.touch(ChangeEvent::Everything);
+    }
     setFilePath(filePath);
-    emitChanged(ChangeEvent::Everything);
-    Q_EMIT modifiedChanged(false);
-}
-
-void Document::swapMesh(Mesh &mesh, std::vector<MeshGroup> &groups,
-                        std::vector<Material> &materials)
-{
-    std::swap(m_content->mesh, mesh);
-    std::swap(m_content->groups, groups);
-    std::swap(m_content->materials, materials);
-    emitChanged(ChangeEvent::MeshGeometry | ChangeEvent::MeshTopology | ChangeEvent::Weights |
-                ChangeEvent::Materials);
-}
-
-bool Document::setMeshGeometry(const MeshGeometry &geometry)
-{
-    if (!geometry.applyTo(m_content->mesh))
-        return false;
-    emitChanged(ChangeEvent::MeshGeometry);
-    return true;
-}
-
-void Document::setRig(const Rig &rig)
-{
-    m_content->rig = rig;
-    emitChanged(ChangeEvent::RigStructure | ChangeEvent::JointData | ChangeEvent::Pose);
-}
-
-void Document::setJoints(std::span<const RigJoint> joints, ChangeEvent::Parts parts)
-{
-    std::vector<JointId> ids;
-    ids.reserve(joints.size());
-    for (const RigJoint &joint : joints) {
-        if (m_content->rig.setJoint(joint))
-            ids.push_back(joint.id);
+    m_modified = true; // force the signal: listeners reset their "modified" view
+    historyCleanChanged();
+    if (m_modified) {
+        m_modified = false;
+        Q_EMIT modifiedChanged(false);
     }
-    emitChanged(parts, std::move(ids));
 }
 
-void Document::setWeights(std::span<const int> vertices, std::span<const SkinInfluences> weights)
+void Document::cancelInteraction()
 {
-    auto target = meshprops::weights(m_content->mesh);
-    const size_t n = std::min(vertices.size(), weights.size());
-    for (size_t i = 0; i < n; ++i) {
-        const int v = vertices[i];
-        if (v >= 0 && static_cast<size_t>(v) < target.size())
-            target[v] = weights[i];
-    }
-    syncDuplicateWeights();
-    emitChanged(ChangeEvent::Weights, {}, std::vector<int>(vertices.begin(), vertices.begin() + n));
+    if (m_preview)
+        m_preview->cancel();
 }
 
-void Document::setAllWeights(std::span<const SkinInfluences> weights)
+void Document::setPreview(DocumentPreview *preview)
 {
-    auto target = meshprops::weights(m_content->mesh);
-    std::copy_n(weights.begin(), std::min(weights.size(), target.size()), target.begin());
-    syncDuplicateWeights();
-    emitChanged(ChangeEvent::Weights);
-}
-
-void Document::syncDuplicateWeights()
-{
-    // Vertices past the source count are corner copies of faces OpenMesh could not share; they
-    // must always carry their source vertex's weights.
-    const Mesh &mesh = m_content->mesh;
-    const int sources = meshprops::sourceVertexCount(mesh);
-    if (sources >= static_cast<int>(mesh.n_vertices()))
+    if (m_preview == preview)
         return;
-    auto weights = meshprops::weights(m_content->mesh);
-    auto source = meshprops::sourceVertex(m_content->mesh);
-    for (size_t v = sources; v < weights.size(); ++v) {
-        const int s = source[v];
-        if (s >= 0 && s < sources)
-            weights[v] = weights[s];
-    }
-}
-
-void Document::setAnimation(const Animation &animation)
-{
-    m_content->animation = animation;
-    emitChanged(ChangeEvent::Metadata);
-}
-
-void Document::insertReferenceImage(int index, const ReferenceImage &image)
-{
-    auto &images = m_content->referenceImages;
-    index = std::clamp(index, 0, static_cast<int>(images.size()));
-    images.insert(images.begin() + index, image);
-    m_nextReferenceImageId = std::max(m_nextReferenceImageId, image.id + 1);
-    emitChanged(ChangeEvent::ReferenceImages);
-}
-
-void Document::removeReferenceImage(std::uint32_t id)
-{
-    auto &images = m_content->referenceImages;
-    std::erase_if(images, [id](const ReferenceImage &image) { return image.id == id; });
-    emitChanged(ChangeEvent::ReferenceImages);
-}
-
-void Document::setReferenceImage(const ReferenceImage &image)
-{
-    for (ReferenceImage &existing : m_content->referenceImages) {
-        if (existing.id == image.id) {
-            existing = image;
-            emitChanged(ChangeEvent::ReferenceImages);
-            return;
-        }
-    }
+    m_preview = preview;
+    Q_EMIT interactionChanged(preview != nullptr);
 }
 
 std::uint32_t Document::allocateReferenceImageId()
@@ -179,27 +109,56 @@ std::uint32_t Document::allocateReferenceImageId()
     return m_nextReferenceImageId++;
 }
 
-void Document::setHanimInfo(const QString &templateName, bool inHanimFrame, double unitsPerMetre)
+void Document::beginEdit()
 {
-    m_content->hanimTemplate = templateName;
-    m_content->inHanimFrame = inHanimFrame;
-    m_content->unitsPerMetre = unitsPerMetre;
-    emitChanged(ChangeEvent::Metadata);
+    if (m_editDepth++ == 0) {
+        m_pending = ChangeEvent{};
+        m_pendingAllJoints = false;
+        m_pendingAllVertices = false;
+    }
 }
 
-void Document::setMs3dModelInfo(const Ms3dModelInfo &info)
+void Document::noteChange(ChangeEvent::Parts parts, std::span<const JointId> joints,
+                          std::span<const int> vertices)
 {
-    m_content->ms3d = info;
-    emitChanged(ChangeEvent::Metadata);
+    m_pending.parts |= parts;
+    // An empty list means "all": once a transaction says "all", later lists add nothing.
+    if (parts & ChangeEvent::kJointParts) {
+        if (joints.empty())
+            m_pendingAllJoints = true;
+        else if (!m_pendingAllJoints)
+            m_pending.joints.insert(m_pending.joints.end(), joints.begin(), joints.end());
+    }
+    if (parts & (ChangeEvent::Weights | ChangeEvent::MeshGeometry)) {
+        if (vertices.empty())
+            m_pendingAllVertices = true;
+        else if (!m_pendingAllVertices)
+            m_pending.vertices.insert(m_pending.vertices.end(), vertices.begin(), vertices.end());
+    }
 }
 
-void Document::emitChanged(ChangeEvent::Parts parts, std::vector<JointId> joints,
-                           std::vector<int> vertices)
+void Document::endEdit()
 {
-    ChangeEvent event;
-    event.parts = parts;
-    event.joints = std::move(joints);
-    event.vertices = std::move(vertices);
+    if (--m_editDepth > 0)
+        return;
+    if (!m_pending.parts)
+        return;
+    ChangeEvent event = std::move(m_pending);
+    m_pending = ChangeEvent{};
+    if (m_pendingAllJoints)
+        event.joints.clear();
+    else {
+        std::sort(event.joints.begin(), event.joints.end());
+        event.joints.erase(std::unique(event.joints.begin(), event.joints.end()),
+                           event.joints.end());
+    }
+    if (m_pendingAllVertices)
+        event.vertices.clear();
+    else {
+        std::sort(event.vertices.begin(), event.vertices.end());
+        event.vertices.erase(std::unique(event.vertices.begin(), event.vertices.end()),
+                             event.vertices.end());
+    }
     Q_EMIT changed(event);
 }
 

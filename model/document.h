@@ -2,24 +2,26 @@
 
 #include "changeevent.h"
 #include "documentcontent.h"
-#include "meshgeometry.h"
-#include "skininfluences.h"
 
 #include <QObject>
 #include <QString>
 
 #include <memory>
-#include <span>
-#include <utility>
-#include <vector>
 
 class QUndoStack;
 
 namespace marionette {
 
-/// The open project: its content, its undo stack and its file. Views read it and listen to
-/// changed(); only undo commands (model/commands/) call the mutators below, so undo and redo take
-/// the same path (Tiled's rule). Every mutator emits exactly one changed().
+class DocumentCommand;
+class DocumentEdit;
+class DocumentPreview;
+class UndoHistory;
+
+/// The open project: its content, its undo history and its file. Views read it and listen to
+/// changed(). Nothing outside a transaction can change it: undo commands (model/commands/) apply
+/// themselves inside a DocumentEdit, tools preview through a DocumentPreview, selection goes
+/// through DocumentSelection. Each transaction emits exactly one changed() listing the parts it
+/// touched (Tiled's rule: one user action, one notification).
 class Document : public QObject
 {
     Q_OBJECT
@@ -37,42 +39,36 @@ public:
     }
     /// Reference image with this id, or nullptr.
     const ReferenceImage *referenceImage(std::uint32_t id) const;
-    QUndoStack *undoStack() const { return m_undoStack.get(); }
+
+    /// The undo history (commands, memory budget). Push through pushCommand() or history().
+    UndoHistory *history() const { return m_history.get(); }
+    /// The Qt stack behind history(), for QUndoView and the undo/redo actions.
+    QUndoStack *undoStack() const;
 
     QString filePath() const { return m_filePath; }
     void setFilePath(const QString &path);
-    /// True when there are edits since the last save/load (the undo stack is not clean).
+    /// True when there are edits since the last save/load.
     bool isModified() const;
     /// Marks the current state as saved.
     void markSaved();
 
-    /// Replaces everything (new, open, recover) and clears the undo history.
+    /// Replaces everything (new, open, recover) and clears the undo history. An open preview is
+    /// cancelled first.
     void resetContent(DocumentContent content, const QString &filePath = QString());
     /// The same without copying the mesh (OpenMesh meshes have no move constructor, so a
     /// DocumentContent passed by value costs a deep copy): what opening a file uses.
     void resetContent(std::unique_ptr<DocumentContent> content,
                       const QString &filePath = QString());
 
-    // --- Mutators: for commands only. ---
-    /// Swaps the mesh, its groups and materials with the given ones (cheap; undo swaps back).
-    void swapMesh(Mesh &mesh, std::vector<MeshGroup> &groups, std::vector<Material> &materials);
-    /// Replaces positions and normals (same element counts); false if they do not fit.
-    bool setMeshGeometry(const MeshGeometry &geometry);
-    void setRig(const Rig &rig);
-    /// Replaces the data of existing joints (matched by id). `parts` says what changed.
-    void setJoints(std::span<const RigJoint> joints, ChangeEvent::Parts parts);
-    /// Sets the weights of (source) vertices; duplicates made for non-manifold faces follow.
-    void setWeights(std::span<const int> vertices, std::span<const SkinInfluences> weights);
-    /// Sets every vertex's weights (size must be n_vertices()).
-    void setAllWeights(std::span<const SkinInfluences> weights);
-    void setAnimation(const Animation &animation);
-    void insertReferenceImage(int index, const ReferenceImage &image);
-    void removeReferenceImage(std::uint32_t id);
-    void setReferenceImage(const ReferenceImage &image);
+    /// True while a tool's drag or stroke previews an edit (a DocumentPreview is open). Undo,
+    /// redo, save, open and modal dialogs wait until it ends; pushCommand() refuses meanwhile.
+    bool isInteracting() const { return m_preview != nullptr; }
+    /// Ends an open preview by reverting it (undo pressed mid-drag, document replaced). The tool
+    /// that owned it finds its preview inactive and stops.
+    void cancelInteraction();
+
     /// A reference-image id never used in this document.
     std::uint32_t allocateReferenceImageId();
-    void setHanimInfo(const QString &templateName, bool inHanimFrame, double unitsPerMetre);
-    void setMs3dModelInfo(const Ms3dModelInfo &info);
 
     /// Canonical byte dump of the whole content (every element, property and field, floats as
     /// bits; derived vertex/face normals excluded): equal fingerprints mean equal documents.
@@ -81,20 +77,40 @@ public:
     static QByteArray fingerprint(const DocumentContent &content);
 
 Q_SIGNALS:
+    /// One per transaction, after it ended.
     void changed(const marionette::ChangeEvent &event);
     void filePathChanged(const QString &path);
     void modifiedChanged(bool modified);
+    /// A preview began (true) or ended (false).
+    void interactionChanged(bool interacting);
 
 private:
-    void emitChanged(ChangeEvent::Parts parts, std::vector<JointId> joints = {},
-                     std::vector<int> vertices = {});
-    void syncDuplicateWeights();
+    friend class DocumentEdit;
+    friend class DocumentPreview;
+    friend class UndoHistory;
+
+    /// Called by DocumentEdit: opens a (possibly nested) transaction.
+    void beginEdit();
+    /// Called by DocumentEdit: adds to the pending notification.
+    void noteChange(ChangeEvent::Parts parts, std::span<const JointId> joints,
+                    std::span<const int> vertices);
+    /// Called by DocumentEdit: closes a transaction; the outermost one emits changed().
+    void endEdit();
+    void setPreview(DocumentPreview *preview);
+    void historyCleanChanged();
 
     /// Never null. Held by pointer so a freshly read content is taken over without a copy.
     std::unique_ptr<DocumentContent> m_content;
-    std::unique_ptr<QUndoStack> m_undoStack;
+    std::unique_ptr<UndoHistory> m_history;
     QString m_filePath;
     std::uint32_t m_nextReferenceImageId = 1;
+
+    int m_editDepth = 0;
+    ChangeEvent m_pending;
+    bool m_pendingAllJoints = false;
+    bool m_pendingAllVertices = false;
+    DocumentPreview *m_preview = nullptr;
+    bool m_modified = false;
 };
 
 } // namespace marionette

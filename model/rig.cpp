@@ -1,5 +1,7 @@
 #include "rig.h"
 
+#include "changeevent.h"
+
 #include "kinematics/pose.h"
 #include "kinematics/rotation.h"
 
@@ -16,6 +18,35 @@ bool RigJoint::operator==(const RigJoint &o) const
            type == o.type && axis == o.axis && limits == o.limits && pose == o.pose &&
            color == o.color && hasColor == o.hasColor && ms3dFlags == o.ms3dFlags &&
            unresolvedParentName == o.unresolvedParentName;
+}
+
+unsigned changedJointParts(const RigJoint &a, const RigJoint &b)
+{
+    unsigned parts = 0;
+    if (a.name != b.name || a.hanimName != b.hanimName || a.comment != b.comment)
+        parts |= ChangeEvent::JointNames;
+    if (a.parent != b.parent || a.unresolvedParentName != b.unresolvedParentName)
+        parts |= ChangeEvent::Hierarchy;
+    if (a.offset != b.offset || a.restRotation != b.restRotation)
+        parts |= ChangeEvent::RestTransforms;
+    if (a.type != b.type || a.axis != b.axis || a.color != b.color || a.hasColor != b.hasColor ||
+        a.ms3dFlags != b.ms3dFlags)
+        parts |= ChangeEvent::JointProperties;
+    if (!(a.limits == b.limits))
+        parts |= ChangeEvent::Limits;
+    if (a.pose != b.pose)
+        parts |= ChangeEvent::Pose;
+    return parts;
+}
+
+std::size_t Rig::memoryUsage() const
+{
+    std::size_t bytes = sizeof(Rig) + m_joints.capacity() * sizeof(RigJoint);
+    for (const RigJoint &j : m_joints)
+        bytes += (j.name.size() + j.hanimName.size() + j.comment.size() +
+                  j.unresolvedParentName.size()) *
+                 sizeof(QChar);
+    return bytes;
 }
 
 const RigJoint *Rig::joint(JointId id) const

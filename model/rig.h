@@ -68,6 +68,8 @@ public:
     std::vector<Eigen::Vector3d> restWorldPositions() const;
 
     bool operator==(const Rig &other) const;
+    /// Bytes this rig holds (for the undo history's budget; an estimate).
+    std::size_t memoryUsage() const;
 
 private:
     void sortParentsFirst();

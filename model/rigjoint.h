@@ -54,4 +54,7 @@ struct RigJoint
     bool operator==(const RigJoint &other) const;
 };
 
+/// Which ChangeEvent parts (as ChangeEvent::Part bits) differ between two states of a joint.
+unsigned changedJointParts(const RigJoint &a, const RigJoint &b);
+
 } // namespace marionette

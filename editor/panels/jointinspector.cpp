@@ -3,7 +3,7 @@
 #include "doflimitseditor.h"
 #include "mirroredjointedit.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "model/commands/jointmirror.h"
 #include "model/commands/movejointcommand.h"
 #include "model/commands/renamejointcommand.h"
@@ -214,11 +214,12 @@ void JointInspector::changeEvent(QEvent *event)
 
 void JointInspector::onDocumentChanged(const ChangeEvent &event)
 {
-    if (event.touches(ChangeEvent::RigStructure)) {
+    // A new joint, a removal or a rename changes the parent list; the rest is this joint's.
+    if (event.touches(ChangeEvent::Hierarchy) || event.touches(ChangeEvent::JointNames)) {
         refresh();
         return;
     }
-    if (!event.touches(ChangeEvent::JointData))
+    if (!event.touchesAny(ChangeEvent::kJointParts))
         return;
     if (event.joints.empty() ||
         std::find(event.joints.begin(), event.joints.end(), m_joint) != event.joints.end())

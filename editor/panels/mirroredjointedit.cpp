@@ -1,6 +1,7 @@
 #include "mirroredjointedit.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
+#include "model/commands/compositecommand.h"
 #include "model/commands/documentcommand.h"
 #include "model/commands/jointmirror.h"
 #include "model/commands/renamejointcommand.h"
@@ -29,15 +30,15 @@ bool MirroredJointEdit::push(EditorState *state, JointId joint, const CommandFac
     if (!second || second->isInert())
         return pushCommand(std::move(primary), error);
 
-    QUndoStack *stack = document->undoStack();
-    stack->beginMacro(
+    CommandBatch batch(
+        document,
         QCoreApplication::translate("UndoCommands", "%1 (mirrored)").arg(primary->text()));
-    const bool ok = pushCommand(std::move(primary), error);
-    // The partner's command was built before the first one ran; its "before" values are the
-    // partner's, which the first command does not touch.
-    pushCommand(std::move(second));
-    stack->endMacro();
-    return ok;
+    if (!batch.add(std::move(primary), error))
+        return false;
+    // The partner's command was built before the first one ran; it stores the partner's new
+    // values, which the first command does not touch.
+    batch.add(std::move(second));
+    return batch.push();
 }
 
 bool MirroredJointEdit::rename(EditorState *state, JointId joint, const QString &name,

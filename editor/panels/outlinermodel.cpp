@@ -1,8 +1,9 @@
 #include "outlinermodel.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "mirroredjointedit.h"
 
+#include "model/commands/compositecommand.h"
 #include "model/commands/renamejointcommand.h"
 #include "model/commands/reparentjointcommand.h"
 #include "model/commands/setjointpropertiescommand.h"
@@ -44,13 +45,14 @@ void OutlinerModel::rebuild()
 
 void OutlinerModel::onDocumentChanged(const ChangeEvent &event)
 {
-    if (event.touches(ChangeEvent::RigStructure)) {
+    if (event.touches(ChangeEvent::Hierarchy)) {
         beginResetModel();
         rebuild();
         endResetModel();
         return;
     }
-    if (!event.touches(ChangeEvent::JointData))
+    // The outliner shows names only: a rename repaints its rows, nothing else does.
+    if (!event.touches(ChangeEvent::JointNames))
         return;
     if (event.joints.empty()) {
         // Possibly all joints: refresh every row cheaply through a layout-neutral reset of data.
@@ -282,25 +284,20 @@ bool OutlinerModel::reparent(const std::vector<JointId> &joints, JointId newPare
     }
     if (moving.empty())
         return false;
-    QUndoStack *stack = m_document->undoStack();
-    if (moving.size() > 1)
-        stack->beginMacro(tr("Reparent %n joints", nullptr, int(moving.size())));
-    bool ok = true;
+    // One drop is one undo step, however many joints it moves.
+    CommandBatch batch(m_document, tr("Reparent %n joints", nullptr, int(moving.size())));
     QString error;
     for (JointId joint : moving) {
-        // Validate again: an earlier move of this drop may have changed the hierarchy.
-        if (!pushCommand(std::make_unique<ReparentJointCommand>(m_document, joint, newParent),
-                         &error) &&
+        // Built after the previous one ran: an earlier move of this drop may have changed the
+        // hierarchy, and the command validates against what it finds.
+        if (!batch.add(std::make_unique<ReparentJointCommand>(m_document, joint, newParent),
+                       &error) &&
             !error.isEmpty()) {
-            ok = false;
-            break;
+            Q_EMIT editRefused(error);
+            return false; // the batch puts back what it applied
         }
     }
-    if (moving.size() > 1)
-        stack->endMacro();
-    if (!ok)
-        Q_EMIT editRefused(error);
-    return ok;
+    return batch.push();
 }
 
 } // namespace marionette

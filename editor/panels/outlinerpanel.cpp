@@ -2,7 +2,7 @@
 
 #include "outlinermodel.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "model/document.h"
 
 #include <QAction>

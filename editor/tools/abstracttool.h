@@ -11,9 +11,10 @@ namespace marionette {
 
 class EditorState;
 
-/// An interactive tool (Select, Move joint, later Paint weights, Pose). The viewport forwards
-/// events; a tool that drags previews the change on the document, puts the old value back on
-/// release and pushes one undo command (Tiled's rule). Tools never touch Qt3D.
+/// An interactive tool (Select, Move joint, Paint weights, Pose). The viewport forwards events;
+/// a tool that drags previews the change through a DocumentPreview and ends it as one undo
+/// command or a clean revert (Tiled's rule). Tools never touch Qt3D: what they draw over a view
+/// (a rubber band, a brush circle) goes through EditorState::setToolOverlay().
 class AbstractTool : public QObject
 {
     Q_OBJECT
@@ -38,6 +39,9 @@ public:
         Q_UNUSED(event);
         return false;
     }
+    /// True when a left drag in the perspective view belongs to the tool (a box selection, a
+    /// brush stroke) rather than orbiting the camera (Alt+left drag orbits then).
+    virtual bool wantsPerspectiveDrag() const { return false; }
 
 protected:
     EditorState *state() const { return m_state; }

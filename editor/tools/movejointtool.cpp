@@ -3,9 +3,10 @@
 #include "jointpicker.h"
 #include "selecttool.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "model/commands/jointmirror.h"
 #include "model/document.h"
+#include "model/documentpreview.h"
 
 #include <algorithm>
 
@@ -36,17 +37,19 @@ void MoveJointTool::activate()
     state()->setStatusMessage(statusText());
 }
 
+bool MoveJointTool::isDragging() const
+{
+    return m_preview && m_preview->isActive();
+}
+
 void MoveJointTool::deactivate()
 {
-    if (m_dragging) {
-        restore();
-        endDrag();
-    }
+    endDrag();
 }
 
 void MoveJointTool::mousePressed(const ToolEvent &event)
 {
-    if (event.button != Qt::LeftButton || m_dragging)
+    if (event.button != Qt::LeftButton || isDragging())
         return;
     Document *document = state()->document();
     if (!document)
@@ -61,9 +64,11 @@ void MoveJointTool::mousePressed(const ToolEvent &event)
     if (!state()->isSelected(hit))
         state()->selectJoint(hit);
 
+    auto preview = std::make_unique<DocumentPreview>(document);
+    if (!preview->isActive())
+        return;
     const Rig &rig = document->rig();
     const std::vector<Eigen::Vector3d> rest = rig.restWorldPositions();
-    m_document = document;
     m_original = rig;
     m_moved.clear();
     m_start.clear();
@@ -76,10 +81,8 @@ void MoveJointTool::mousePressed(const ToolEvent &event)
     }
     m_anchor = rest[rig.indexOf(hit)];
     m_pressPoint = event.pointOnViewPlane(m_anchor);
-    m_scratch = std::make_unique<Document>();
-    m_scratch->setRig(m_original);
     m_touched.clear();
-    m_dragging = true;
+    m_preview = std::move(preview);
 }
 
 MoveJointCommand::Mode MoveJointTool::modeFor(const ToolEvent &event)
@@ -109,20 +112,21 @@ std::vector<JointMove> MoveJointTool::movesFor(const ToolEvent &event) const
 
 void MoveJointTool::preview(const ToolEvent &event)
 {
-    MoveJointCommand command(m_scratch.get(), movesFor(event), modeFor(event));
-    std::vector<RigJoint> joints = command.after();
-    // Joints an earlier preview changed that this one leaves alone (Shift released) go back.
+    std::vector<RigJoint> joints =
+        MoveJointCommand::movedJoints(m_original, movesFor(event), modeFor(event));
+    const size_t changed = joints.size();
+    // Joints an earlier step changed that this one leaves alone (Shift released) go back.
     for (JointId id : m_touched) {
-        const bool changed = std::any_of(joints.begin(), joints.end(),
-                                         [&](const RigJoint &j) { return j.id == id; });
-        if (!changed)
+        const bool listed = std::any_of(joints.begin(), joints.begin() + changed,
+                                        [&](const RigJoint &j) { return j.id == id; });
+        if (!listed)
             joints.push_back(*m_original.joint(id));
     }
     m_touched.clear();
-    for (const RigJoint &j : command.after())
-        m_touched.push_back(j.id);
+    for (size_t i = 0; i < changed; ++i)
+        m_touched.push_back(joints[i].id);
     if (!joints.empty())
-        m_document->setJoints(joints, ChangeEvent::JointData);
+        m_preview->setJoints(joints, ChangeEvent::RestTransforms);
 
     const Eigen::Vector3d delta = event.pointOnViewPlane(m_anchor) - m_pressPoint;
     const RigJoint *first = m_original.joint(m_moved.front());
@@ -135,10 +139,9 @@ void MoveJointTool::preview(const ToolEvent &event)
 
 void MoveJointTool::mouseMoved(const ToolEvent &event)
 {
-    if (!m_dragging)
-        return;
-    if (state()->document() != m_document) {
-        endDrag(); // the document was replaced under the drag
+    if (!isDragging()) {
+        if (m_preview)
+            endDrag(); // the document cancelled the preview (undo, a new document)
         return;
     }
     preview(event);
@@ -146,51 +149,36 @@ void MoveJointTool::mouseMoved(const ToolEvent &event)
 
 void MoveJointTool::mouseReleased(const ToolEvent &event)
 {
-    if (!m_dragging || event.button != Qt::LeftButton)
+    if (!m_preview || event.button != Qt::LeftButton)
         return;
-    if (state()->document() != m_document) {
+    if (!isDragging()) {
         endDrag();
         return;
     }
     const std::vector<JointMove> moves = movesFor(event);
     const MoveJointCommand::Mode mode = modeFor(event);
-    restore();
-    Document *document = m_document;
+    Document *document = m_preview->document();
+    // A click without movement makes an inert command, which commit() does not push.
+    m_preview->commit([&] { return std::make_unique<MoveJointCommand>(document, moves, mode); });
     endDrag();
-    // A click without movement makes an inert command, which pushCommand() does not push.
-    pushCommand(std::make_unique<MoveJointCommand>(document, moves, mode));
 }
 
 bool MoveJointTool::keyPressed(const ToolEvent &event)
 {
-    if (m_dragging && event.key == Qt::Key_Escape) {
-        restore();
+    if (isDragging() && event.key == Qt::Key_Escape) {
         endDrag();
         return true;
     }
     return false;
 }
 
-void MoveJointTool::restore()
-{
-    if (!m_document || m_touched.empty())
-        return;
-    std::vector<RigJoint> joints;
-    for (JointId id : m_touched) {
-        if (const RigJoint *j = m_original.joint(id))
-            joints.push_back(*j);
-    }
-    m_touched.clear();
-    m_document->setJoints(joints, ChangeEvent::JointData);
-}
-
 void MoveJointTool::endDrag()
 {
-    m_dragging = false;
-    m_document = nullptr;
-    m_scratch.reset();
+    const bool had = m_preview != nullptr;
+    m_preview.reset(); // reverts what is still previewed
     m_touched.clear();
-    state()->setStatusMessage(statusText());
+    if (had)
+        state()->setStatusMessage(statusText());
 }
 
 } // namespace marionette

@@ -13,11 +13,12 @@
 namespace marionette {
 
 class Document;
+class DocumentPreview;
 
 /// Moves joint pivots by dragging in the orthographic views. A press on a joint selects it (or
 /// keeps the selection it belongs to) and starts a drag of the selected joints in the view
-/// plane; the drag previews through Document::setJoints, and the release puts the joints back and
-/// pushes one MoveJointCommand (so undo and redo take the command path). Children follow by
+/// plane; the drag previews through a DocumentPreview, and the release ends it as one
+/// MoveJointCommand (so undo and redo take the command path). Children follow by
 /// default; with Shift held they stay where they are. In mirror mode the l_/r_ partner of each
 /// moved joint moves to the mirrored position. Escape cancels the drag. Clicks elsewhere select
 /// like the Select tool.
@@ -40,26 +41,23 @@ public:
     void mouseReleased(const ToolEvent &event) override;
     bool keyPressed(const ToolEvent &event) override;
 
-    bool isDragging() const { return m_dragging; }
+    bool isDragging() const;
 
 private:
     std::vector<JointMove> movesFor(const ToolEvent &event) const;
     static MoveJointCommand::Mode modeFor(const ToolEvent &event);
     void preview(const ToolEvent &event);
-    /// Puts back every joint the preview changed.
-    void restore();
     void endDrag();
 
-    bool m_dragging = false;
-    Document *m_document = nullptr;
-    /// A document holding the rig as it was at the press: the preview asks MoveJointCommand what
-    /// the move would do against it, so the preview and the pushed command agree exactly.
-    std::unique_ptr<Document> m_scratch;
+    std::unique_ptr<DocumentPreview> m_preview;
+    /// The rig as it was at the press: the preview asks MoveJointCommand::movedJoints() what the
+    /// move does against it, the same computation the pushed command makes.
     Rig m_original;
     std::vector<JointId> m_moved;
     std::vector<Eigen::Vector3d> m_start;
     Eigen::Vector3d m_anchor = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_pressPoint = Eigen::Vector3d::Zero();
+    /// Joints the last preview step changed (a joint it no longer changes goes back).
     std::vector<JointId> m_touched;
 };
 

@@ -2,7 +2,7 @@
 
 #include "geometryentity.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 
 #include <QColor>
 

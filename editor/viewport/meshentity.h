@@ -1,6 +1,7 @@
 #pragma once
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
+#include "editor/application/posedmesh.h"
 
 #include <Eigen/Geometry>
 #include <Qt3DCore/QEntity>
@@ -22,16 +23,6 @@ class QMaterial;
 } // namespace Qt3DRender
 
 namespace marionette {
-
-/// The mesh as the viewport receives it (from DeformedMesh, or the rest mesh as a fallback):
-/// per-vertex positions and normals, per-corner normals, three vertex indices per triangle.
-struct MeshArrays
-{
-    std::span<const float> vertexPositions; // 3 per vertex
-    std::span<const float> vertexNormals;   // 3 per vertex
-    std::span<const float> cornerNormals;   // 3 per corner (may be empty: vertex normals used)
-    std::span<const std::uint32_t> triangles;
-};
 
 /// The document's skinned mesh: a triangle entity (solid or X-ray material) and a line entity
 /// (wireframe) sharing one dynamic position buffer updated with QBuffer::setData on every pose

@@ -29,8 +29,12 @@ void placeImage(TexturedQuad *quad, double x, double y)
 ViewHud::ViewHud(const QString &title, Qt3DCore::QNode *parent)
     : Qt3DCore::QEntity(parent), m_title(new TexturedQuad(false, this)),
       m_axes(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this)),
-      m_hover(new TexturedQuad(false, this))
+      m_hover(new TexturedQuad(false, this)),
+      m_toolPath(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this))
 {
+    m_toolPath->addComponent(viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay,
+                                                           Qt::white, m_toolPath));
+    m_toolPath->setEnabled(false);
     m_axes->addComponent(
         viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay, Qt::white, m_axes));
     const char *letters[3] = {"X", "Y", "Z"};
@@ -81,6 +85,28 @@ void ViewHud::update(const ViewCamera &camera, const QSize &viewSize)
         placeImage(letter, lx, ly);
     }
     m_axes->setData(data);
+}
+
+void ViewHud::setToolPath(const QPolygonF &path, bool closed, const QColor &color)
+{
+    if (path.size() < 2) {
+        m_toolPath->setEnabled(false);
+        return;
+    }
+    GeometryData data;
+    const std::uint32_t c =
+        packColor(float(color.redF()), float(color.greenF()), float(color.blueF()));
+    const qsizetype segments = closed ? path.size() : path.size() - 1;
+    for (qsizetype i = 0; i < segments; ++i) {
+        const QPointF &p = path[i];
+        const QPointF &q = path[(i + 1) % path.size()];
+        // HUD space: pixel (x, y) of the view at (x, −y); +0.5 lands on pixel centres.
+        const float a[3] = {float(p.x() + 0.5), float(-p.y() - 0.5), 0.0f};
+        const float b[3] = {float(q.x() + 0.5), float(-q.y() - 0.5), 0.0f};
+        data.addLine(a, b, c);
+    }
+    m_toolPath->setData(data);
+    m_toolPath->setEnabled(true);
 }
 
 void ViewHud::setHoverLabel(const QString &text, const QPointF &pixel)

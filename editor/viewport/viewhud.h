@@ -1,6 +1,8 @@
 #pragma once
 
+#include <QColor>
 #include <QPointF>
+#include <QPolygonF>
 #include <QSize>
 #include <QString>
 #include <Qt3DCore/QEntity>
@@ -28,12 +30,15 @@ public:
     void update(const ViewCamera &camera, const QSize &viewSize);
     /// Shows `text` next to `pixel` (view coordinates); an empty text hides it.
     void setHoverLabel(const QString &text, const QPointF &pixel);
+    /// Draws a tool's shape (rubber band, lasso, brush circle) in view pixels; empty hides it.
+    void setToolPath(const QPolygonF &path, bool closed, const QColor &color);
 
 private:
     TexturedQuad *m_title;
     GeometryEntity *m_axes;
     std::array<TexturedQuad *, 3> m_axisLetters;
     TexturedQuad *m_hover;
+    GeometryEntity *m_toolPath;
     QString m_hoverText;
     QSize m_viewSize;
 };

@@ -6,7 +6,7 @@
 #include "editor/tools/abstracttool.h"
 #include "editor/tools/jointpicker.h"
 #include "editor/tools/selecttool.h"
-#include "model/commands/setreferenceimagecommand.h"
+#include "editor/tools/sketchdrag.h"
 #include "model/document.h"
 
 #include <QCoreApplication>
@@ -31,7 +31,9 @@ QString coordinate(double value)
 } // namespace
 
 ViewportInput::ViewportInput(ViewportScene *scene, ViewportWidget *widget)
-    : m_scene(scene), m_widget(widget), m_fallbackTool(std::make_unique<SelectTool>(scene->state()))
+    : m_scene(scene), m_widget(widget),
+      m_fallbackTool(std::make_unique<SelectTool>(scene->state())),
+      m_sketchDrag(std::make_unique<SketchDrag>())
 {}
 
 ViewportInput::~ViewportInput() = default;
@@ -90,6 +92,9 @@ void ViewportInput::mousePressed(QMouseEvent *event)
     } else if (event->button() == Qt::LeftButton && perspective &&
                mods.testFlag(Qt::ShiftModifier)) {
         m_gesture = Gesture::Pan;
+    } else if (event->button() == Qt::LeftButton && perspective && tool()->wantsPerspectiveDrag()) {
+        m_gesture = Gesture::Tool;
+        tool()->mousePressed(mouseToolEvent(*view, event));
     } else if (event->button() == Qt::LeftButton && perspective) {
         // Orbit on drag, tool click otherwise: decided when the mouse moves or is released.
         m_gesture = Gesture::PendingClick;
@@ -105,6 +110,12 @@ void ViewportInput::mousePressed(QMouseEvent *event)
 
 void ViewportInput::mouseMoved(QMouseEvent *event)
 {
+    // The release of a drag can be swallowed (a dialog popped up and took the mouse): a move
+    // without the button means the user let go, so the drag ends there.
+    if (m_gestureButton != Qt::NoButton && !(event->buttons() & m_gestureButton)) {
+        endGesture(event->position());
+        return;
+    }
     const QPointF pos = event->position();
     const QPointF delta = pos - m_lastPos;
     m_lastPos = pos;
@@ -135,11 +146,7 @@ void ViewportInput::mouseMoved(QMouseEvent *event)
         updateHover(m_gestureView, pos);
         return;
     case Gesture::Sketch:
-        if (Document *document = m_scene->state()->document(); document && m_sketch) {
-            ReferenceImage moved = *m_sketch;
-            moved.centre += planePoint(m_gestureView, pos) - m_sketchPress;
-            document->setReferenceImage(moved); // preview; the command comes on release
-        }
+        m_sketchDrag->moveTo(planePoint(m_gestureView, pos));
         return;
     case Gesture::None:
         break;
@@ -157,27 +164,43 @@ void ViewportInput::mouseReleased(QMouseEvent *event)
 {
     if (event->button() != m_gestureButton)
         return;
+    endGesture(event->position(), event->modifiers());
+    event->accept();
+}
+
+void ViewportInput::endGesture(const QPointF &windowPos, Qt::KeyboardModifiers modifiers)
+{
     const Gesture gesture = m_gesture;
+    const Qt::MouseButton button = m_gestureButton;
     m_gesture = Gesture::None;
     m_gestureButton = Qt::NoButton;
+    ToolEvent release = toolEvent(m_gestureView, windowPos);
+    release.button = button;
+    release.modifiers = modifiers;
     if (gesture == Gesture::PendingClick) {
         tool()->mousePressed(m_pendingPress);
-        tool()->mouseReleased(mouseToolEvent(m_gestureView, event));
+        tool()->mouseReleased(release);
     } else if (gesture == Gesture::Tool) {
-        tool()->mouseReleased(mouseToolEvent(m_gestureView, event));
+        tool()->mouseReleased(release);
     } else if (gesture == Gesture::Sketch) {
-        Document *document = m_scene->state()->document();
-        const ReferenceImage *now =
-            document && m_sketch ? document->referenceImage(m_sketch->id) : nullptr;
-        if (now && !(*now == *m_sketch))
-            pushCommand(std::make_unique<SetReferenceImageCommand>(document, *m_sketch, *now));
-        m_sketch.reset();
-    } else {
+        m_sketchDrag->finish();
+    } else if (gesture != Gesture::None) {
         m_scene->noteNavigation(); // the full-quality frame follows shortly
     }
-    if (m_scene->viewAt(event->position()))
-        updateHover(*m_scene->viewAt(event->position()), event->position());
-    event->accept();
+    if (m_scene->viewAt(windowPos))
+        updateHover(*m_scene->viewAt(windowPos), windowPos);
+}
+
+void ViewportInput::focusLost()
+{
+    // A dialog or another window took the keyboard and mouse in the middle of a drag: its
+    // release will never come here. The drag ends where it was (what the user saw last).
+    if (m_gesture == Gesture::Tool || m_gesture == Gesture::Sketch)
+        endGesture(m_lastPos);
+    else if (m_gesture != Gesture::None) {
+        m_gesture = Gesture::None;
+        m_gestureButton = Qt::NoButton;
+    }
 }
 
 void ViewportInput::mouseDoubleClicked(QMouseEvent *event)
@@ -208,10 +231,7 @@ void ViewportInput::wheelTurned(QWheelEvent *event)
 bool ViewportInput::keyPressed(QKeyEvent *event)
 {
     if (m_gesture == Gesture::Sketch && event->key() == Qt::Key_Escape) {
-        Document *document = m_scene->state()->document();
-        if (document && m_sketch && document->referenceImage(m_sketch->id))
-            document->setReferenceImage(*m_sketch);
-        m_sketch.reset();
+        m_sketchDrag->cancel();
         m_gesture = Gesture::None;
         m_gestureButton = Qt::NoButton;
         return true;
@@ -280,7 +300,7 @@ QPointF ViewportInput::planePoint(ViewKind view, const QPointF &windowPos) const
 
 bool ViewportInput::beginSketchDrag(ViewKind view, const QPointF &windowPos)
 {
-    const Document *document = m_scene->state()->document();
+    Document *document = m_scene->state()->document();
     if (!document)
         return false;
     const ReferenceView sketchView = view == ViewKind::Front  ? ReferenceView::Front
@@ -296,9 +316,7 @@ bool ViewportInput::beginSketchDrag(ViewKind view, const QPointF &windowPos)
         const double h = it->heightFor(it->decode());
         if (std::abs(at.x() - it->centre.x()) <= w / 2 &&
             std::abs(at.y() - it->centre.y()) <= h / 2) {
-            m_sketch = *it;
-            m_sketchPress = at;
-            return true;
+            return m_sketchDrag->begin(document, *it, at);
         }
     }
     return false;

@@ -2,7 +2,7 @@
 
 #include "viewportwindow.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "editor/tools/toolevent.h"
 #include "model/jointid.h"
 #include "model/referenceimage.h"
@@ -18,6 +18,7 @@ namespace marionette {
 
 class AbstractTool;
 class SelectTool;
+class SketchDrag;
 class ViewportScene;
 class ViewportWidget;
 
@@ -62,12 +63,15 @@ public:
     void keyReleased(QKeyEvent *event) override;
     void left() override;
     void resized() override;
+    void focusLost() override;
 
 private:
     enum class Gesture { None, Tool, Orbit, Pan, PendingClick, Sketch };
 
     AbstractTool *tool() const;
     ToolEvent mouseToolEvent(ViewKind view, QMouseEvent *event) const;
+    /// Ends the current gesture as its button's release at `windowPos` would.
+    void endGesture(const QPointF &windowPos, Qt::KeyboardModifiers modifiers = {});
     void updateHover(ViewKind view, const QPointF &windowPos);
     /// Starts dragging the top unlocked sketch under the cursor (false when there is none).
     bool beginSketchDrag(ViewKind view, const QPointF &windowPos);
@@ -83,8 +87,7 @@ private:
     QPointF m_pressPos;
     QPointF m_lastPos;
     ToolEvent m_pendingPress;
-    std::optional<ReferenceImage> m_sketch; // the sketch being dragged, as it was at the press
-    QPointF m_sketchPress;
+    std::unique_ptr<SketchDrag> m_sketchDrag;
     ViewKind m_cursorView = ViewKind::Perspective;
     std::optional<QPointF> m_cursorPos;
     JointId m_hoverJoint;

@@ -11,6 +11,7 @@
 #include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QNoDepthMask>
 #include <Qt3DRender/QParameter>
+#include <Qt3DRender/QPointSize>
 #include <Qt3DRender/QPolygonOffset>
 #include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QShaderProgram>
@@ -92,6 +93,32 @@ void main()
         gl_Position = vec4(vertexPosition.xy, 0.0, 1.0);
     else
         gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+}
+)";
+
+const char *kMarkerVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec4 vertexColor;
+uniform mat4 modelViewProjection;
+uniform float pointSize;
+uniform float depthBias;
+out vec4 color;
+void main()
+{
+    color = vertexColor;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+    gl_Position.z -= depthBias * gl_Position.w;
+    gl_PointSize = pointSize;
+}
+)";
+
+const char *kMarkerFragment = R"(#version 330 core
+in vec4 color;
+uniform vec4 baseColor;
+out vec4 fragColor;
+void main()
+{
+    fragColor = baseColor * color;
 }
 )";
 
@@ -270,6 +297,24 @@ QMaterial *createFlat(FlatStyle style, const QColor &baseColor, Qt3DCore::QNode 
     }
     auto *useColors = new QParameter(QStringLiteral("useVertexColor"), 1.0f);
     return material({pass(kFlatVertex, kFlatFragment, states)}, {colour, fade, clip, useColors},
+                    parent);
+}
+
+QMaterial *createMarker(const QColor &baseColor, float pointSize, Qt3DCore::QNode *parent)
+{
+    std::vector<QRenderState *> states = alphaBlend();
+    states.push_back(cull(QCullFace::NoCulling));
+    states.push_back(depthTest(QDepthTest::LessOrEqual));
+    states.push_back(new QNoDepthMask);
+    auto *size = new QPointSize;
+    size->setSizeMode(QPointSize::Programmable); // gl_PointSize from the shader
+    states.push_back(size);
+    return material({pass(kMarkerVertex, kMarkerFragment, states)},
+                    {new QParameter(QStringLiteral("baseColor"), toVector(baseColor)),
+                     new QParameter(QStringLiteral("pointSize"), pointSize),
+                     // About 1/1000 of the depth range: enough to beat the surface the mark is
+                     // on, too little to show marks through a limb in front.
+                     new QParameter(QStringLiteral("depthBias"), 0.0008f)},
                     parent);
 }
 

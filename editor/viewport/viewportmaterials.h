@@ -52,6 +52,13 @@ enum class FlatStyle {
 Qt3DRender::QMaterial *createFlat(FlatStyle style, const QColor &baseColor,
                                   Qt3DCore::QNode *parent);
 
+/// Unlit marks on the mesh surface (vertex dots, selected faces): vertex colours × baseColor,
+/// blended, depth tested with a small bias towards the camera so a mark lying on the surface
+/// wins against it (points and triangles alike; polygon offset does not apply to points).
+/// Points are `pointSize` pixels.
+Qt3DRender::QMaterial *createMarker(const QColor &baseColor, float pointSize,
+                                    Qt3DCore::QNode *parent);
+
 /// Lines in two passes: where they are in front of the depth drawn before in `front`, behind
 /// it in `hidden` (the wireframe with hidden lines dimmed). Vertex colours are ignored.
 Qt3DRender::QMaterial *createHiddenLineWire(const QColor &front, const QColor &hidden,

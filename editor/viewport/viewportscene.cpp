@@ -4,6 +4,7 @@
 #include "gridentity.h"
 #include "meshentity.h"
 #include "referenceplanes.h"
+#include "selectionoverlay.h"
 #include "skeletonentity.h"
 #include "viewhud.h"
 #include "viewportinput.h"
@@ -112,6 +113,7 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     }
     m_mesh = new MeshEntity(layers.mesh, layers.wireframe, m_root);
     m_skeleton = new SkeletonEntity(layers.skeleton, m_root);
+    m_selection = new SelectionOverlay(layers.wireframe, m_root);
     m_window->setRootEntity(m_root);
 
     m_navigationTimer = new QTimer(m_container);
@@ -129,12 +131,19 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     m_window->setInputHandler(m_input.get());
 
     connect(state, &EditorState::documentChanged, this, &ViewportScene::setDocument);
+    connect(state->posedMesh(), &PosedMesh::changed, this, &ViewportScene::meshChanged);
+    connect(state, &EditorState::selectionModeChanged, this,
+            &ViewportScene::updateSelectionOverlay);
+    connect(state, &EditorState::toolOverlayChanged, this, &ViewportScene::updateToolOverlay);
     connect(state, &EditorState::selectionChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::hoveredJointChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::shadingModeChanged, this, &ViewportScene::updateShading);
     m_window->resize(widget->size().isEmpty() ? QSize(800, 600) : widget->size());
     relayout();
     updateShading();
+    ChangeEvent everything;
+    everything.parts = ChangeEvent::Everything;
+    meshChanged(everything);
     setDocument(state->document());
 }
 
@@ -158,23 +167,13 @@ void ViewportScene::setDocument(Document *document)
 
 void ViewportScene::documentChanged(const ChangeEvent &event)
 {
-    const bool everything = event.parts == ChangeEvent::Parts(ChangeEvent::Everything);
-    const bool structural = event.touches(ChangeEvent::MeshTopology) ||
-                            event.touches(ChangeEvent::MeshGeometry) ||
-                            event.touches(ChangeEvent::RigStructure);
+    const bool everything = event.isEverything();
+    const bool structural = event.touchesAny(ChangeEvent::MeshTopology | ChangeEvent::MeshGeometry |
+                                             ChangeEvent::Hierarchy);
     if (everything || structural)
         updateModelSize();
-    // Rest transforms are the bind pose of the skin: a moved pivot re-binds, it does not drag
-    // the mesh along; only pose changes take the cheap re-skinning path.
-    if (everything || structural || event.touches(ChangeEvent::Weights) ||
-        event.touches(ChangeEvent::JointData)) {
-        rebuildMesh();
-    } else if (event.touches(ChangeEvent::Pose) && m_document) {
-        m_meshSource.update(m_document->rig());
-        m_mesh->updateGeometry(m_meshSource.arrays());
-    }
-    if (everything || event.touches(ChangeEvent::RigStructure) ||
-        event.touches(ChangeEvent::JointData) || event.touches(ChangeEvent::Pose))
+    if (everything || event.touchesAny(ChangeEvent::Hierarchy | ChangeEvent::RestTransforms |
+                                       ChangeEvent::JointProperties | ChangeEvent::Pose))
         updateSkeleton();
     if (everything || event.touches(ChangeEvent::ReferenceImages))
         m_references->sync(m_document ? m_document->referenceImages()
@@ -186,14 +185,32 @@ void ViewportScene::documentChanged(const ChangeEvent &event)
         m_input->refreshHover();
 }
 
-void ViewportScene::rebuildMesh()
+void ViewportScene::meshChanged(const ChangeEvent &event)
 {
-    if (!m_document) {
-        m_meshSource.rebuild(DocumentContent{});
-    } else {
-        m_meshSource.rebuild(m_document->content());
-    }
-    m_mesh->setMesh(m_meshSource.arrays());
+    // PosedMesh has already followed the document; only the buffers that changed are sent.
+    const MeshArrays arrays = m_state->posedMesh()->arrays();
+    if (event.isEverything() || event.touches(ChangeEvent::MeshTopology))
+        m_mesh->setMesh(arrays);
+    else if (event.touches(ChangeEvent::MeshGeometry))
+        m_mesh->updateGeometry(arrays);
+    if (event.isEverything() ||
+        event.touchesAny(ChangeEvent::MeshTopology | ChangeEvent::MeshGeometry |
+                         ChangeEvent::Selection))
+        updateSelectionOverlay();
+}
+
+void ViewportScene::updateSelectionOverlay()
+{
+    // The state's document: PosedMesh announces a new document before this scene hears of it.
+    m_selection->update(m_state->document(), *m_state->posedMesh(), m_state->selectionMode());
+}
+
+void ViewportScene::updateToolOverlay()
+{
+    const ToolOverlay &overlay = m_state->toolOverlay();
+    for (ViewKind view : kViews)
+        m_huds[viewIndex(view)]->setToolPath(view == overlay.view ? overlay.path : QPolygonF(),
+                                             overlay.closed, overlay.color);
 }
 
 void ViewportScene::updateModelSize()

@@ -1,10 +1,9 @@
 #pragma once
 
-#include "meshsource.h"
 #include "quadframegraph.h"
 #include "viewcamera.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "model/changeevent.h"
 
 #include <Eigen/Geometry>
@@ -31,6 +30,7 @@ class GeometryEntity;
 class GridEntity;
 class MeshEntity;
 class ReferencePlanes;
+class SelectionOverlay;
 class SkeletonEntity;
 class ViewHud;
 class ViewportInput;
@@ -109,7 +109,9 @@ public:
 private:
     void setDocument(Document *document);
     void documentChanged(const ChangeEvent &event);
-    void rebuildMesh();
+    void meshChanged(const ChangeEvent &event);
+    void updateSelectionOverlay();
+    void updateToolOverlay();
     void updateSkeleton();
     void updateModelSize();
     void updateShading();
@@ -124,13 +126,13 @@ private:
     MeshEntity *m_mesh;
     SkeletonEntity *m_skeleton;
     ReferencePlanes *m_references;
+    SelectionOverlay *m_selection;
     std::array<GridEntity *, kViewCount> m_grids{};
     std::array<GeometryEntity *, kViewCount> m_backgrounds{};
     std::array<ViewHud *, kViewCount> m_huds{};
     std::array<ViewCamera, kViewCount> m_cameras;
     std::array<QRect, kViewCount> m_rects;
     std::optional<ViewKind> m_maximised;
-    MeshSource m_meshSource;
     std::unique_ptr<ViewportInput> m_input;
     QMetaObject::Connection m_documentConnection;
     QTimer *m_navigationTimer;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 
 #include <Eigen/Core>
 #include <QImage>

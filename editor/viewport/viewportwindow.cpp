@@ -63,6 +63,13 @@ void ViewportWindow::resizeEvent(QResizeEvent *event)
         m_handler->resized();
 }
 
+void ViewportWindow::focusOutEvent(QFocusEvent *event)
+{
+    Qt3DExtras::Qt3DWindow::focusOutEvent(event);
+    if (m_handler)
+        m_handler->focusLost();
+}
+
 namespace {
 
 QStringList localFiles(const QMimeData *mime)

@@ -24,6 +24,8 @@ public:
     virtual void keyReleased(QKeyEvent *event) = 0;
     virtual void left() = 0;
     virtual void resized() = 0;
+    /// The window lost the keyboard focus (a dialog opened, another window was activated).
+    virtual void focusLost() = 0;
 };
 
 /// The Qt3D window of the viewport (OpenGL 3.3+ core, on-demand rendering), forwarding input to
@@ -50,6 +52,7 @@ protected:
     void keyPressEvent(QKeyEvent *event) override;
     void keyReleaseEvent(QKeyEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
     bool event(QEvent *event) override;
 
 private:

@@ -4,6 +4,7 @@
 #include "rigframes.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -57,24 +58,21 @@ void AddJointCommand::init(RigJoint joint)
         refuse(problem);
         return;
     }
-    m_before = rig;
-    m_after = rig;
+    m_rig = rig;
     joint.id = JointId{};
-    m_id = m_after.addJoint(std::move(joint));
+    m_id = m_rig.addJoint(std::move(joint));
     if (!m_id.isValid())
         refuse(QCoreApplication::translate("UndoCommands", "The joint could not be added."));
 }
 
-void AddJointCommand::redo()
+std::size_t AddJointCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->setRig(m_after);
+    return DocumentCommand::memoryUsage() + m_rig.memoryUsage();
 }
 
-void AddJointCommand::undo()
+void AddJointCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->setRig(m_before);
+    edit.swapRig(m_rig);
 }
 
 } // namespace marionette

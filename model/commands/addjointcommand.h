@@ -31,14 +31,15 @@ public:
     /// Id the new joint has once redone (invalid when refused).
     JointId jointId() const { return m_id; }
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
     void init(RigJoint joint);
 
-    Rig m_before;
-    Rig m_after;
+    Rig m_rig; // the rig the document does not hold: with the joint before redo
     JointId m_id;
 };
 

@@ -3,6 +3,7 @@
 #include "setreferenceimagecommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -35,16 +36,18 @@ AddReferenceImageCommand::AddReferenceImageCommand(Document *document, const Ref
     m_index = index < 0 || index > count ? count : index;
 }
 
-void AddReferenceImageCommand::redo()
+std::size_t AddReferenceImageCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->insertReferenceImage(m_index, m_image);
+    return DocumentCommand::memoryUsage() + static_cast<std::size_t>(m_image.bytes.size());
 }
 
-void AddReferenceImageCommand::undo()
+void AddReferenceImageCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->removeReferenceImage(m_image.id);
+    // The image is either in the document or in the command: move it across.
+    if (document()->referenceImage(m_image.id))
+        edit.removeReferenceImage(m_image.id, &m_image);
+    else
+        edit.insertReferenceImage(m_index, m_image);
 }
 
 } // namespace marionette

@@ -17,8 +17,10 @@ public:
 
     std::uint32_t imageId() const { return m_image.id; }
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
     ReferenceImage m_image;

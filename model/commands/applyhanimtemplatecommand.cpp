@@ -3,6 +3,7 @@
 #include "placementgeometry.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 #include "model/hanim/hanimtemplate.h"
 #include "model/meshproperties.h"
 
@@ -48,11 +49,9 @@ void ApplyHanimTemplateCommand::init(const HanimTemplate &hanimTemplate, bool fi
         return;
     }
     const DocumentContent &content = document()->content();
-    m_rigBefore = content.rig;
-    m_templateBefore = content.hanimTemplate;
-    m_templateAfter = hanimTemplate.id;
-    m_inHanimFrameBefore = m_inHanimFrameAfter = content.inHanimFrame;
-    m_unitsPerMetreBefore = m_unitsPerMetreAfter = content.unitsPerMetre;
+    m_template = hanimTemplate.id;
+    m_inHanimFrame = content.inHanimFrame;
+    m_unitsPerMetre = content.unitsPerMetre;
 
     Rig rig;
     if (fitToMesh && content.mesh.n_faces() > 0) {
@@ -64,58 +63,47 @@ void ApplyHanimTemplateCommand::init(const HanimTemplate &hanimTemplate, bool fi
         rig = placement.rig;
         m_notes = placement.notes;
         m_placesMesh = true;
-        m_geometryBefore = MeshGeometry::capture(content.mesh);
-        m_geometryAfter = transformedGeometry(m_geometryBefore, placement.transform);
-        m_inHanimFrameAfter = true;
+        m_geometry = transformedGeometry(MeshGeometry::capture(content.mesh), placement.transform);
+        m_inHanimFrame = true;
         if (options.scaleToMetres)
-            m_unitsPerMetreAfter = 1.0;
+            m_unitsPerMetre = 1.0;
     } else {
         rig = hanimTemplate.toRig();
     }
-    m_rigAfter = withFreshIds(rig, content.rig);
+    m_rig = withFreshIds(rig, content.rig);
 
     const std::span<const SkinInfluences> weights = meshprops::weights(content.mesh);
     m_clearsWeights = std::any_of(weights.begin(), weights.end(),
                                   [](const SkinInfluences &w) { return !w.isEmpty(); });
+    // The weights and keys refer to the old joints: the new state has none.
     if (m_clearsWeights)
-        m_weightsBefore.assign(weights.begin(), weights.end());
+        m_weights.assign(weights.size(), SkinInfluences{});
     m_clearsKeys = !content.animation.keys.isEmpty();
     if (m_clearsKeys) {
-        m_animationBefore = content.animation;
-        m_animationAfter = content.animation;
-        m_animationAfter.keys.clear();
+        m_animation = content.animation;
+        m_animation.keys.clear();
     }
 }
 
-void ApplyHanimTemplateCommand::redo()
+std::size_t ApplyHanimTemplateCommand::memoryUsage() const
 {
-    if (isInert())
-        return;
-    Document *doc = document();
-    // Drop what refers to the old joints before the joints go.
-    if (m_clearsWeights)
-        doc->setAllWeights(std::vector<SkinInfluences>(m_weightsBefore.size()));
-    if (m_clearsKeys)
-        doc->setAnimation(m_animationAfter);
-    if (m_placesMesh)
-        doc->setMeshGeometry(m_geometryAfter);
-    doc->setRig(m_rigAfter);
-    doc->setHanimInfo(m_templateAfter, m_inHanimFrameAfter, m_unitsPerMetreAfter);
+    return DocumentCommand::memoryUsage() + m_rig.memoryUsage() +
+           m_weights.size() * sizeof(SkinInfluences) + m_animation.memoryUsage() +
+           (m_geometry.points.size() * 2 + m_geometry.faceNormals.size() +
+            m_geometry.halfedgeNormals.size()) *
+               sizeof(OpenMesh::Vec3f);
 }
 
-void ApplyHanimTemplateCommand::undo()
+void ApplyHanimTemplateCommand::apply(DocumentEdit &edit)
 {
-    if (isInert())
-        return;
-    Document *doc = document();
-    doc->setHanimInfo(m_templateBefore, m_inHanimFrameBefore, m_unitsPerMetreBefore);
-    doc->setRig(m_rigBefore);
-    if (m_placesMesh)
-        doc->setMeshGeometry(m_geometryBefore);
-    if (m_clearsKeys)
-        doc->setAnimation(m_animationBefore);
     if (m_clearsWeights)
-        doc->setAllWeights(m_weightsBefore);
+        edit.swapAllWeights(m_weights);
+    if (m_clearsKeys)
+        edit.swapAnimation(m_animation);
+    if (m_placesMesh)
+        edit.swapGeometry(m_geometry);
+    edit.swapRig(m_rig);
+    edit.swapHanimInfo(m_template, m_inHanimFrame, m_unitsPerMetre);
 }
 
 } // namespace marionette

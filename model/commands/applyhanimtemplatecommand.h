@@ -32,29 +32,26 @@ public:
     /// Notes of the fit (what was detected), empty without fitting.
     QStringList notes() const { return m_notes; }
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
     void init(const HanimTemplate &hanimTemplate, bool fitToMesh,
               const PlaceAtOriginOptions &options);
 
-    Rig m_rigBefore;
-    Rig m_rigAfter;
+    // What the document does not hold: the new state before redo, the old one after.
+    Rig m_rig;
     bool m_clearsWeights = false;
-    std::vector<SkinInfluences> m_weightsBefore;
+    std::vector<SkinInfluences> m_weights;
     bool m_clearsKeys = false;
-    Animation m_animationBefore;
-    Animation m_animationAfter;
+    Animation m_animation;
     bool m_placesMesh = false;
-    MeshGeometry m_geometryBefore;
-    MeshGeometry m_geometryAfter;
-    QString m_templateBefore;
-    QString m_templateAfter;
-    bool m_inHanimFrameBefore = false;
-    bool m_inHanimFrameAfter = false;
-    double m_unitsPerMetreBefore = 1.0;
-    double m_unitsPerMetreAfter = 1.0;
+    MeshGeometry m_geometry;
+    QString m_template;
+    bool m_inHanimFrame = false;
+    double m_unitsPerMetre = 1.0;
     QStringList m_notes;
 };
 

@@ -1,6 +1,8 @@
 #include "importmeshcommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
+#include "model/meshmemory.h"
 #include "model/meshproperties.h"
 
 #include <QCoreApplication>
@@ -35,22 +37,16 @@ void ImportMeshCommand::init(const QString &name)
         m_mesh.remove_property(weights);
 }
 
-void ImportMeshCommand::swap()
+std::size_t ImportMeshCommand::memoryUsage() const
 {
-    // Swapping (not copying) makes redo and undo the same cheap, exact operation.
-    document()->swapMesh(m_mesh, m_groups, m_materials);
+    return DocumentCommand::memoryUsage() + meshMemoryUsage(m_mesh) +
+           m_groups.size() * sizeof(MeshGroup) + m_materials.size() * sizeof(Material);
 }
 
-void ImportMeshCommand::redo()
+void ImportMeshCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        swap();
-}
-
-void ImportMeshCommand::undo()
-{
-    if (!isInert())
-        swap();
+    // Swapping (not copying) makes redo and undo the same exact operation.
+    edit.swapMesh(m_mesh, m_groups, m_materials);
 }
 
 } // namespace marionette

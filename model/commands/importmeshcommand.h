@@ -21,12 +21,13 @@ public:
     ImportMeshCommand(Document *document, Mesh mesh, std::vector<MeshGroup> groups,
                       std::vector<Material> materials, const QString &name);
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
     void init(const QString &name);
-    void swap();
 
     // Whatever the document does not hold: the imported mesh before redo, the old one after.
     Mesh m_mesh;

@@ -1,67 +1,66 @@
 #include "jointeditcommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <algorithm>
 
 namespace marionette {
 
-JointEditCommand::JointEditCommand(Document *document, ChangeEvent::Parts parts)
-    : DocumentCommand(document), m_parts(parts)
-{}
+JointEditCommand::JointEditCommand(Document *document) : DocumentCommand(document) {}
 
-void JointEditCommand::setEdit(std::vector<RigJoint> before, std::vector<RigJoint> after)
+void JointEditCommand::setEdit(const std::vector<RigJoint> &before, std::vector<RigJoint> after)
 {
-    m_before.clear();
-    m_after.clear();
+    m_stored.clear();
     const size_t n = std::min(before.size(), after.size());
     for (size_t i = 0; i < n; ++i) {
         if (before[i] == after[i])
             continue;
-        m_before.push_back(std::move(before[i]));
-        m_after.push_back(std::move(after[i]));
+        m_parts |= ChangeEvent::Parts::fromInt(changedJointParts(before[i], after[i]));
+        m_stored.push_back(std::move(after[i]));
     }
-    if (m_after.empty())
+    if (m_stored.empty())
         markNoOp();
 }
 
 void JointEditCommand::mergeEdit(const JointEditCommand &later)
 {
-    for (size_t i = 0; i < later.m_after.size(); ++i) {
-        const JointId id = later.m_after[i].id;
-        auto it = std::find_if(m_after.begin(), m_after.end(),
-                               [id](const RigJoint &j) { return j.id == id; });
-        if (it != m_after.end()) {
-            *it = later.m_after[i];
-        } else {
-            m_before.push_back(later.m_before[i]);
-            m_after.push_back(later.m_after[i]);
-        }
+    // Both have run: this one stores the values before it, `later` the values between the two.
+    // Joints only `later` changed keep its stored (older) values.
+    for (const RigJoint &joint : later.m_stored) {
+        const bool mine = std::any_of(m_stored.begin(), m_stored.end(),
+                                      [&](const RigJoint &j) { return j.id == joint.id; });
+        if (!mine)
+            m_stored.push_back(joint);
     }
+    m_parts |= later.m_parts;
     // Dragging back to where it started leaves nothing to undo: QUndoStack then drops the step.
-    if (m_before == m_after)
+    const Rig &rig = document()->rig();
+    const bool unchanged = std::all_of(m_stored.begin(), m_stored.end(), [&](const RigJoint &j) {
+        const RigJoint *current = rig.joint(j.id);
+        return current && *current == j;
+    });
+    if (unchanged)
         setObsolete(true);
 }
 
 std::vector<JointId> JointEditCommand::joints() const
 {
     std::vector<JointId> ids;
-    ids.reserve(m_after.size());
-    for (const RigJoint &j : m_after)
+    ids.reserve(m_stored.size());
+    for (const RigJoint &j : m_stored)
         ids.push_back(j.id);
     return ids;
 }
 
-void JointEditCommand::redo()
+std::size_t JointEditCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->setJoints(m_after, m_parts);
+    return DocumentCommand::memoryUsage() + m_stored.size() * sizeof(RigJoint);
 }
 
-void JointEditCommand::undo()
+void JointEditCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->setJoints(m_before, m_parts);
+    edit.swapJoints(m_stored, m_parts);
 }
 
 } // namespace marionette

@@ -3,6 +3,7 @@
 #include "rigframes.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include "kinematics/pose.h"
 
@@ -15,14 +16,14 @@ namespace marionette {
 
 MoveJointCommand::MoveJointCommand(Document *document, JointId joint,
                                    const Eigen::Vector3d &worldPosition, Mode mode, int mergeKey)
-    : JointEditCommand(document, ChangeEvent::JointData), m_mode(mode), m_mergeKey(mergeKey)
+    : JointEditCommand(document), m_mode(mode), m_mergeKey(mergeKey)
 {
     init({JointMove{joint, worldPosition}});
 }
 
 MoveJointCommand::MoveJointCommand(Document *document, const std::vector<JointMove> &moves,
                                    Mode mode, int mergeKey)
-    : JointEditCommand(document, ChangeEvent::JointData), m_mode(mode), m_mergeKey(mergeKey)
+    : JointEditCommand(document), m_mode(mode), m_mergeKey(mergeKey)
 {
     init(moves);
 }
@@ -56,6 +57,24 @@ void MoveJointCommand::init(const std::vector<JointMove> &moves)
         return;
     }
 
+    for (const JointMove &move : moves) {
+        if (std::find(m_moved.begin(), m_moved.end(), move.joint) == m_moved.end())
+            m_moved.push_back(move.joint);
+    }
+    std::sort(m_moved.begin(), m_moved.end());
+    std::vector<RigJoint> after = movedJoints(rig, moves, m_mode);
+    std::vector<RigJoint> before;
+    before.reserve(after.size());
+    for (const RigJoint &joint : after)
+        before.push_back(*rig.joint(joint.id));
+    setEdit(before, std::move(after));
+}
+
+std::vector<RigJoint> MoveJointCommand::movedJoints(const Rig &rig,
+                                                    const std::vector<JointMove> &moves, Mode mode)
+{
+    if (!validate(rig, moves).isEmpty())
+        return {};
     const std::vector<RigJoint> &joints = rig.joints();
     const std::vector<Eigen::Matrix4d> oldWorld = rig.restWorldMatrices();
     std::vector<std::optional<Eigen::Vector3d>> target(joints.size());
@@ -64,11 +83,8 @@ void MoveJointCommand::init(const std::vector<JointMove> &moves)
         const int index = rig.indexOf(move.joint);
         target[index] = move.worldPosition; // a joint listed twice: the last position wins
         moved[index] = true;
-        if (std::find(m_moved.begin(), m_moved.end(), move.joint) == m_moved.end())
-            m_moved.push_back(move.joint);
     }
-    std::sort(m_moved.begin(), m_moved.end());
-    if (m_mode == Mode::ChildrenStay) {
+    if (mode == Mode::ChildrenStay) {
         for (size_t i = 0; i < joints.size(); ++i) {
             const int parent = rig.indexOf(joints[i].parent);
             if (parent >= 0 && moved[parent] && !moved[i])
@@ -79,7 +95,6 @@ void MoveJointCommand::init(const std::vector<JointMove> &moves)
     // Parents come first, so each joint's parent already has its new world matrix. Moving pivots
     // changes no rotation, so only the offsets of joints with a target need recomputing.
     std::vector<Eigen::Matrix4d> newWorld(joints.size());
-    std::vector<RigJoint> before;
     std::vector<RigJoint> after;
     for (size_t i = 0; i < joints.size(); ++i) {
         const RigJoint &old = joints[i];
@@ -92,12 +107,10 @@ void MoveJointCommand::init(const std::vector<JointMove> &moves)
         newWorld[i] =
             parentWorld * jointLocalMatrix(updated.offset, updated.restRotation, JointType::Fixed,
                                            updated.axis, Eigen::Vector3d::Zero());
-        if (!(updated == old)) {
-            before.push_back(old);
+        if (!(updated == old))
             after.push_back(std::move(updated));
-        }
     }
-    setEdit(std::move(before), std::move(after));
+    return after;
 }
 
 int MoveJointCommand::id() const

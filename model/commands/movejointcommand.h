@@ -38,6 +38,11 @@ public:
     /// Why `moves` cannot be applied to `rig` (translated), or an empty string when they can.
     static QString validate(const Rig &rig, const std::vector<JointMove> &moves);
 
+    /// The joints `moves` change, as they are after the move (what the command applies; what a
+    /// drag previews). Empty when the moves are invalid for `rig` or change nothing.
+    static std::vector<RigJoint> movedJoints(const Rig &rig, const std::vector<JointMove> &moves,
+                                             Mode mode);
+
     Mode mode() const { return m_mode; }
 
     int id() const override;

@@ -3,6 +3,7 @@
 #include "placementgeometry.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 #include "model/hanim/hanimtemplate.h"
 
 #include <QCoreApplication>
@@ -84,34 +85,27 @@ PlaceAtOriginCommand::PlaceAtOriginCommand(Document *document, const PlaceAtOrig
         return;
     }
     const DocumentContent &content = document->content();
-    m_geometryBefore = MeshGeometry::capture(document->mesh());
-    m_geometryAfter = transformedGeometry(m_geometryBefore, placement.transform);
-    m_rigBefore = rig;
-    m_rigAfter = placement.rig.isEmpty() ? transformedRig(rig, placement.transform) : placement.rig;
-    m_inHanimFrameBefore = content.inHanimFrame;
-    m_unitsPerMetreBefore = content.unitsPerMetre;
+    m_geometry = transformedGeometry(MeshGeometry::capture(document->mesh()), placement.transform);
+    m_rig = placement.rig.isEmpty() ? transformedRig(rig, placement.transform) : placement.rig;
+    m_template = content.hanimTemplate;
+    m_inHanimFrame = true;
     // Scaled to a height in metres, the model's unit is now the metre.
-    m_unitsPerMetreAfter = options.scaleToMetres ? 1.0 : content.unitsPerMetre;
+    m_unitsPerMetre = options.scaleToMetres ? 1.0 : content.unitsPerMetre;
 }
 
-void PlaceAtOriginCommand::redo()
+std::size_t PlaceAtOriginCommand::memoryUsage() const
 {
-    if (isInert())
-        return;
-    Document *doc = document();
-    doc->setMeshGeometry(m_geometryAfter);
-    doc->setRig(m_rigAfter);
-    doc->setHanimInfo(doc->content().hanimTemplate, true, m_unitsPerMetreAfter);
+    return DocumentCommand::memoryUsage() + m_rig.memoryUsage() +
+           (m_geometry.points.size() * 2 + m_geometry.faceNormals.size() +
+            m_geometry.halfedgeNormals.size()) *
+               sizeof(OpenMesh::Vec3f);
 }
 
-void PlaceAtOriginCommand::undo()
+void PlaceAtOriginCommand::apply(DocumentEdit &edit)
 {
-    if (isInert())
-        return;
-    Document *doc = document();
-    doc->setHanimInfo(doc->content().hanimTemplate, m_inHanimFrameBefore, m_unitsPerMetreBefore);
-    doc->setRig(m_rigBefore);
-    doc->setMeshGeometry(m_geometryBefore);
+    edit.swapGeometry(m_geometry);
+    edit.swapRig(m_rig);
+    edit.swapHanimInfo(m_template, m_inHanimFrame, m_unitsPerMetre);
 }
 
 } // namespace marionette

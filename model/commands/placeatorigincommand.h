@@ -34,17 +34,18 @@ public:
     static PlaceAtOriginResult computePlacement(const Document &document,
                                                 const PlaceAtOriginOptions &options = {});
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
-    MeshGeometry m_geometryBefore;
-    MeshGeometry m_geometryAfter;
-    Rig m_rigBefore;
-    Rig m_rigAfter;
-    bool m_inHanimFrameBefore = false;
-    double m_unitsPerMetreBefore = 1.0;
-    double m_unitsPerMetreAfter = 1.0;
+    // What the document does not hold: the placed state before redo, the old one after.
+    MeshGeometry m_geometry;
+    Rig m_rig;
+    QString m_template;
+    bool m_inHanimFrame = true;
+    double m_unitsPerMetre = 1.0;
 };
 
 } // namespace marionette

@@ -1,6 +1,7 @@
 #include "removejointcommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 #include "model/meshproperties.h"
 
 #include <QCoreApplication>
@@ -21,9 +22,8 @@ RemoveJointCommand::RemoveJointCommand(Document *document, JointId joint)
     setText(QCoreApplication::translate("UndoCommands", "Remove joint %1").arg(removed->name));
     const JointId parent = removed->parent;
 
-    m_rigBefore = rig;
-    m_rigAfter = rig;
-    m_rigAfter.removeJoint(joint);
+    m_rig = rig;
+    m_rig.removeJoint(joint);
 
     // Source vertices only: Document::setWeights() copies them onto their duplicates.
     const std::span<const SkinInfluences> weights = meshprops::weights(document->mesh());
@@ -40,43 +40,32 @@ RemoveJointCommand::RemoveJointCommand(Document *document, JointId joint)
                 pairs.emplace_back(target, w.weights[k]);
         }
         m_vertices.push_back(v);
-        m_weightsBefore.push_back(w);
-        m_weightsAfter.push_back(SkinInfluences::fromPairs(pairs).quantisedToPercent());
+        m_weights.push_back(SkinInfluences::fromPairs(pairs).quantisedToPercent());
     }
 
     const Animation &animation = document->content().animation;
     m_hadKeys = animation.keys.contains(joint);
     if (m_hadKeys) {
-        m_animationBefore = animation;
-        m_animationAfter = animation;
-        m_animationAfter.keys.remove(joint);
+        m_animation = animation;
+        m_animation.keys.remove(joint);
     }
 }
 
-void RemoveJointCommand::redo()
+std::size_t RemoveJointCommand::memoryUsage() const
 {
-    if (isInert())
-        return;
-    Document *doc = document();
-    // Weights first, so no view ever sees a weight on a joint the rig no longer has.
-    if (!m_vertices.empty())
-        doc->setWeights(m_vertices, m_weightsAfter);
-    if (m_hadKeys)
-        doc->setAnimation(m_animationAfter);
-    doc->setRig(m_rigAfter);
+    return DocumentCommand::memoryUsage() + m_rig.memoryUsage() +
+           m_vertices.size() * (sizeof(int) + sizeof(SkinInfluences)) +
+           (m_hadKeys ? m_animation.memoryUsage() : 0);
 }
 
-void RemoveJointCommand::undo()
+void RemoveJointCommand::apply(DocumentEdit &edit)
 {
-    if (isInert())
-        return;
-    Document *doc = document();
-    // The joint comes back before anything refers to it again.
-    doc->setRig(m_rigBefore);
-    if (m_hadKeys)
-        doc->setAnimation(m_animationBefore);
+    // One transaction: listeners only look once the weights, keys and rig all agree.
     if (!m_vertices.empty())
-        doc->setWeights(m_vertices, m_weightsBefore);
+        edit.swapWeights(m_vertices, m_weights);
+    if (m_hadKeys)
+        edit.swapAnimation(m_animation);
+    edit.swapRig(m_rig);
 }
 
 } // namespace marionette

@@ -20,18 +20,18 @@ class RemoveJointCommand : public DocumentCommand
 public:
     RemoveJointCommand(Document *document, JointId joint);
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
-    Rig m_rigBefore;
-    Rig m_rigAfter;
+    // What the document does not hold (the state after the removal, until redo swaps it in).
+    Rig m_rig;
     std::vector<int> m_vertices;
-    std::vector<SkinInfluences> m_weightsBefore;
-    std::vector<SkinInfluences> m_weightsAfter;
+    std::vector<SkinInfluences> m_weights;
     bool m_hadKeys = false;
-    Animation m_animationBefore;
-    Animation m_animationAfter;
+    Animation m_animation;
 };
 
 } // namespace marionette

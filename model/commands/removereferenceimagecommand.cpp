@@ -1,6 +1,7 @@
 #include "removereferenceimagecommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -23,16 +24,18 @@ RemoveReferenceImageCommand::RemoveReferenceImageCommand(Document *document, std
                                        "The reference image to remove does not exist."));
 }
 
-void RemoveReferenceImageCommand::redo()
+std::size_t RemoveReferenceImageCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->removeReferenceImage(m_image.id);
+    return DocumentCommand::memoryUsage() + static_cast<std::size_t>(m_image.bytes.size());
 }
 
-void RemoveReferenceImageCommand::undo()
+void RemoveReferenceImageCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->insertReferenceImage(m_index, m_image);
+    // The image is either in the document or in the command: move it across.
+    if (document()->referenceImage(m_image.id))
+        edit.removeReferenceImage(m_image.id, &m_image);
+    else
+        edit.insertReferenceImage(m_index, m_image);
 }
 
 } // namespace marionette

@@ -13,8 +13,10 @@ class RemoveReferenceImageCommand : public DocumentCommand
 public:
     RemoveReferenceImageCommand(Document *document, std::uint32_t imageId);
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
     ReferenceImage m_image;

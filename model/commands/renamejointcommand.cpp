@@ -1,6 +1,7 @@
 #include "renamejointcommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -45,7 +46,7 @@ QString RenameJointCommand::validateName(const Rig &rig, const QString &name, Jo
 }
 
 RenameJointCommand::RenameJointCommand(Document *document, JointId joint, const QString &newName)
-    : JointEditCommand(document, ChangeEvent::RigStructure | ChangeEvent::JointData)
+    : JointEditCommand(document)
 {
     const RigJoint *current = document->rig().joint(joint);
     if (!current) {

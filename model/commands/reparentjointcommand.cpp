@@ -3,6 +3,7 @@
 #include "rigframes.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include "kinematics/rotation.h"
 
@@ -71,21 +72,18 @@ ReparentJointCommand::ReparentJointCommand(Document *document, JointId joint, Jo
     // A file's unresolved parent name only describes the joint while it stays that root.
     moved.unresolvedParentName.clear();
 
-    m_before = rig;
-    m_after = rig;
-    m_after.setJoint(moved);
+    m_rig = rig;
+    m_rig.setJoint(moved);
 }
 
-void ReparentJointCommand::redo()
+std::size_t ReparentJointCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->setRig(m_after);
+    return DocumentCommand::memoryUsage() + m_rig.memoryUsage();
 }
 
-void ReparentJointCommand::undo()
+void ReparentJointCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->setRig(m_before);
+    edit.swapRig(m_rig);
 }
 
 } // namespace marionette

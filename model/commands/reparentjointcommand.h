@@ -18,12 +18,13 @@ public:
     /// Why `joint` cannot move under `newParent` (translated), or an empty string when it can.
     static QString validate(const Rig &rig, JointId joint, JointId newParent);
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
-    Rig m_before;
-    Rig m_after;
+    Rig m_rig; // the rig the document does not hold
 };
 
 } // namespace marionette

@@ -1,6 +1,7 @@
 #include "setdoflimitscommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include "kinematics/rotation.h"
 
@@ -77,7 +78,7 @@ QString SetDofLimitsCommand::validate(const DofLimits &limits)
 }
 
 SetDofLimitsCommand::SetDofLimitsCommand(Document *document, JointId joint, const DofLimits &limits)
-    : JointEditCommand(document, ChangeEvent::JointData)
+    : JointEditCommand(document)
 {
     const RigJoint *current = document->rig().joint(joint);
     if (!current) {

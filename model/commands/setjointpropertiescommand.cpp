@@ -3,6 +3,7 @@
 #include "rigframes.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -55,17 +56,10 @@ QString SetJointPropertiesCommand::validate(const Rig &rig, const RigJoint &newJ
 }
 
 SetJointPropertiesCommand::SetJointPropertiesCommand(Document *document, const RigJoint &newJoint)
-    : JointEditCommand(document, ChangeEvent::JointData)
+    : JointEditCommand(document)
 {
     const RigJoint *current = document->rig().joint(newJoint.id);
     init(current ? *current : newJoint, newJoint);
-}
-
-SetJointPropertiesCommand::SetJointPropertiesCommand(Document *document, const RigJoint &oldJoint,
-                                                     const RigJoint &newJoint)
-    : JointEditCommand(document, ChangeEvent::JointData)
-{
-    init(oldJoint, newJoint);
 }
 
 void SetJointPropertiesCommand::init(const RigJoint &oldJoint, const RigJoint &newJoint)

@@ -16,11 +16,6 @@ class SetJointPropertiesCommand : public JointEditCommand
 public:
     /// Old values taken from the document.
     SetJointPropertiesCommand(Document *document, const RigJoint &newJoint);
-    /// Old values given: for an inspector that previewed the edit on the document (undo restores
-    /// `oldJoint`'s property fields; the other fields come from the document either way).
-    SetJointPropertiesCommand(Document *document, const RigJoint &oldJoint,
-                              const RigJoint &newJoint);
-
     /// Why `newJoint`'s property fields cannot be applied to `rig` (translated), or empty.
     static QString validate(const Rig &rig, const RigJoint &newJoint);
 

@@ -3,6 +3,7 @@
 #include "rigframes.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -26,7 +27,7 @@ QString SetPoseCommand::validate(const Rig &rig, const std::vector<JointPose> &p
 
 SetPoseCommand::SetPoseCommand(Document *document, const std::vector<JointPose> &poses,
                                bool clampToLimits, int dragId)
-    : JointEditCommand(document, ChangeEvent::Pose), m_dragId(dragId)
+    : JointEditCommand(document), m_dragId(dragId)
 {
     const Rig &rig = document->rig();
     if (poses.size() == 1 && rig.joint(poses.front().joint))

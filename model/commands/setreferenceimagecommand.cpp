@@ -1,6 +1,7 @@
 #include "setreferenceimagecommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -33,14 +34,6 @@ SetReferenceImageCommand::SetReferenceImageCommand(Document *document,
     init(current ? *current : newImage, newImage);
 }
 
-SetReferenceImageCommand::SetReferenceImageCommand(Document *document,
-                                                   const ReferenceImage &oldImage,
-                                                   const ReferenceImage &newImage, int dragId)
-    : DocumentCommand(document), m_dragId(dragId)
-{
-    init(oldImage, newImage);
-}
-
 void SetReferenceImageCommand::init(const ReferenceImage &oldImage, const ReferenceImage &newImage)
 {
     setText(
@@ -64,22 +57,19 @@ void SetReferenceImageCommand::init(const ReferenceImage &oldImage, const Refere
                    .arg(oldImage.name));
         return;
     }
-    m_before = oldImage;
-    m_after = newImage;
-    if (m_before == m_after)
+    m_stored = newImage;
+    if (oldImage == newImage)
         markNoOp();
 }
 
-void SetReferenceImageCommand::redo()
+std::size_t SetReferenceImageCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->setReferenceImage(m_after);
+    return DocumentCommand::memoryUsage() + static_cast<std::size_t>(m_stored.bytes.size());
 }
 
-void SetReferenceImageCommand::undo()
+void SetReferenceImageCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->setReferenceImage(m_before);
+    edit.swapReferenceImage(m_stored);
 }
 
 int SetReferenceImageCommand::id() const
@@ -91,10 +81,11 @@ bool SetReferenceImageCommand::mergeWith(const QUndoCommand *other)
 {
     const auto *later = dynamic_cast<const SetReferenceImageCommand *>(other);
     if (!later || m_dragId == 0 || later->m_dragId != m_dragId || later->isInert() ||
-        later->m_after.id != m_after.id)
+        later->m_stored.id != m_stored.id)
         return false;
-    m_after = later->m_after;
-    if (m_before == m_after)
+    // Both have run: this one keeps the value before both.
+    const ReferenceImage *current = document()->referenceImage(m_stored.id);
+    if (current && *current == m_stored)
         setObsolete(true);
     return true;
 }

@@ -15,24 +15,23 @@ class SetReferenceImageCommand : public DocumentCommand
 public:
     /// Old values taken from the document (matched by newImage.id).
     SetReferenceImageCommand(Document *document, const ReferenceImage &newImage, int dragId = 0);
-    /// Old values given: for a tool that previewed the change on the document.
-    SetReferenceImageCommand(Document *document, const ReferenceImage &oldImage,
-                             const ReferenceImage &newImage, int dragId = 0);
-
     /// Why `image` is not a valid reference image (translated): a width that is not a positive
     /// number, an opacity outside 0..1, a centre that is not finite. Empty when valid.
     static QString validate(const ReferenceImage &image);
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
+
+public:
     int id() const override;
     bool mergeWith(const QUndoCommand *other) override;
 
 private:
     void init(const ReferenceImage &oldImage, const ReferenceImage &newImage);
 
-    ReferenceImage m_before;
-    ReferenceImage m_after;
+    ReferenceImage m_stored; // the value the document does not hold
     int m_dragId;
 };
 

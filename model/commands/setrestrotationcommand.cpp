@@ -3,6 +3,7 @@
 #include "rigframes.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 
 #include <QCoreApplication>
 
@@ -10,7 +11,7 @@ namespace marionette {
 
 SetRestRotationCommand::SetRestRotationCommand(Document *document, JointId joint,
                                                const Eigen::Vector3d &restRotation)
-    : JointEditCommand(document, ChangeEvent::JointData)
+    : JointEditCommand(document)
 {
     const RigJoint *current = document->rig().joint(joint);
     if (!current) {

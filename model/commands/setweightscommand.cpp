@@ -1,6 +1,7 @@
 #include "setweightscommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
 #include "model/meshproperties.h"
 
 #include <QCoreApplication>
@@ -92,23 +93,21 @@ SetWeightsCommand::SetWeightsCommand(Document *document, const std::vector<int> 
         if (old == value)
             continue;
         m_vertices.push_back(v);
-        m_before.push_back(old);
-        m_after.push_back(value);
+        m_weights.push_back(value);
     }
     if (m_vertices.empty())
         markNoOp();
 }
 
-void SetWeightsCommand::redo()
+void SetWeightsCommand::apply(DocumentEdit &edit)
 {
-    if (!isInert())
-        document()->setWeights(m_vertices, m_after);
+    edit.swapWeights(m_vertices, m_weights);
 }
 
-void SetWeightsCommand::undo()
+std::size_t SetWeightsCommand::memoryUsage() const
 {
-    if (!isInert())
-        document()->setWeights(m_vertices, m_before);
+    return DocumentCommand::memoryUsage() + m_vertices.capacity() * sizeof(int) +
+           m_weights.capacity() * sizeof(SkinInfluences);
 }
 
 int SetWeightsCommand::id() const
@@ -122,40 +121,38 @@ bool SetWeightsCommand::mergeWith(const QUndoCommand *other)
     if (!later || m_strokeId == 0 || later->m_strokeId != m_strokeId ||
         later->document() != document() || later->isInert())
         return false;
-    // Both vertex lists are ascending: one merge pass. This command's old values win (they are
-    // the state before the stroke), the later command's new values win.
+    // Both have run, so both hold old values: this one the state before the stroke, `later`
+    // the state between the two. Where both touched a vertex, this one's (older) value wins.
+    // Both vertex lists are ascending: one merge pass.
     std::vector<int> vertices;
-    std::vector<SkinInfluences> before;
-    std::vector<SkinInfluences> after;
+    std::vector<SkinInfluences> weights;
     const size_t total = m_vertices.size() + later->m_vertices.size();
     vertices.reserve(total);
-    before.reserve(total);
-    after.reserve(total);
+    weights.reserve(total);
     size_t a = 0;
     size_t b = 0;
     while (a < m_vertices.size() || b < later->m_vertices.size()) {
-        const bool takeMine = b == later->m_vertices.size() ||
-                              (a < m_vertices.size() && m_vertices[a] <= later->m_vertices[b]);
-        const bool both =
-            takeMine && b < later->m_vertices.size() && m_vertices[a] == later->m_vertices[b];
-        if (takeMine) {
-            vertices.push_back(m_vertices[a]);
-            before.push_back(m_before[a]);
-            after.push_back(both ? later->m_after[b] : m_after[a]);
-            ++a;
-            if (both)
+        if (b == later->m_vertices.size() ||
+            (a < m_vertices.size() && m_vertices[a] <= later->m_vertices[b])) {
+            if (b < later->m_vertices.size() && m_vertices[a] == later->m_vertices[b])
                 ++b;
+            vertices.push_back(m_vertices[a]);
+            weights.push_back(m_weights[a]);
+            ++a;
         } else {
             vertices.push_back(later->m_vertices[b]);
-            before.push_back(later->m_before[b]);
-            after.push_back(later->m_after[b]);
+            weights.push_back(later->m_weights[b]);
             ++b;
         }
     }
     m_vertices = std::move(vertices);
-    m_before = std::move(before);
-    m_after = std::move(after);
-    if (m_before == m_after)
+    m_weights = std::move(weights);
+    const std::span<const SkinInfluences> current = meshprops::weights(document()->mesh());
+    bool unchanged = true;
+    for (size_t i = 0; i < m_vertices.size() && unchanged; ++i)
+        unchanged = static_cast<size_t>(m_vertices[i]) < current.size() &&
+                    current[m_vertices[i]] == m_weights[i];
+    if (unchanged)
         setObsolete(true);
     return true;
 }

@@ -34,16 +34,18 @@ public:
     /// Source vertices this command changes, ascending.
     const std::vector<int> &vertices() const { return m_vertices; }
 
-    void redo() override;
-    void undo() override;
     int id() const override;
     bool mergeWith(const QUndoCommand *other) override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
     int m_strokeId;
     std::vector<int> m_vertices;
-    std::vector<SkinInfluences> m_before;
-    std::vector<SkinInfluences> m_after;
+    /// The weights the document does not hold: the new ones before redo, the old ones after.
+    std::vector<SkinInfluences> m_weights;
 };
 
 } // namespace marionette

@@ -2,9 +2,9 @@
 // Shared by the editor GUI tests: a private settings/data folder, generated test files, and a
 // recorder that answers the main window's dialogs so nothing modal blocks a test.
 
-#include "editor/application.h"
-#include "editor/mainwindow.h"
-#include "editor/userprompts.h"
+#include "editor/application/application.h"
+#include "editor/application/mainwindow.h"
+#include "editor/application/userprompts.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 

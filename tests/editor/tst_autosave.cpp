@@ -3,9 +3,9 @@
 // next start offers the autosaved work and recovers it exactly.
 #include "guitesthelpers.h"
 
-#include "editor/autosave.h"
-#include "editor/filecontroller.h"
-#include "editor/mainwindow.h"
+#include "editor/application/mainwindow.h"
+#include "editor/files/autosave.h"
+#include "editor/files/filecontroller.h"
 
 #include "model/commands/renamejointcommand.h"
 #include "model/document.h"

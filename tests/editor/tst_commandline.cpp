@@ -1,6 +1,6 @@
 // `marionette [--screenshot OUT.png] [--view V] [--size WxH] [FILE]`: parsing, and the real
 // binary's exit codes and screenshot output.
-#include "editor/commandline.h"
+#include "editor/application/commandline.h"
 
 #include <QImage>
 #include <QProcess>

@@ -4,7 +4,7 @@
 
 #include "../model/generatedmeshes.h"
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 

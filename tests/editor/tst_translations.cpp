@@ -2,16 +2,16 @@
 // complete Spanish translation of every string the user can meet.
 #include "guitesthelpers.h"
 
-#include "editor/editorstate.h"
-#include "editor/languagemanager.h"
-#include "editor/mainactions.h"
-#include "editor/mainwindow.h"
+#include "editor/application/editorstate.h"
+#include "editor/application/languagemanager.h"
+#include "editor/application/mainactions.h"
+#include "editor/application/mainwindow.h"
+#include "editor/application/preferences.h"
+#include "editor/files/recentfiles.h"
 #include "editor/panels/doflimitseditor.h"
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/outlinermodel.h"
 #include "editor/panels/outlinerpanel.h"
-#include "editor/preferences.h"
-#include "editor/recentfiles.h"
 #include "editor/tools/abstracttool.h"
 #include "editor/viewport/viewportwidget.h"
 

@@ -5,6 +5,8 @@
 
 #include "model/commands/addreferenceimagecommand.h"
 #include "model/commands/documentcommand.h"
+#include "model/commands/setposecommand.h"
+#include "model/commands/setreferenceimagecommand.h"
 #include "model/meshgeometry.h"
 
 #include <QBuffer>
@@ -331,7 +333,7 @@ void TestViewport::referenceImageBehindModelInItsViewOnly()
     const ReferenceImage *added = &f.document.referenceImages().front();
     ReferenceImage faint = *added;
     faint.opacity = 0.3;
-    f.document.setReferenceImage(faint);
+    QVERIFY(pushCommand(std::make_unique<SetReferenceImageCommand>(&f.document, faint)));
     const QImage faintFrame = f.capture();
     const QColor full(frame.pixel(beside));
     const QColor blended(faintFrame.pixel(beside));
@@ -341,7 +343,7 @@ void TestViewport::referenceImageBehindModelInItsViewOnly()
     QVERIFY(blended.red() < full.red() - 60);
     // Hidden: gone.
     faint.visible = false;
-    f.document.setReferenceImage(faint);
+    QVERIFY(pushCommand(std::make_unique<SetReferenceImageCommand>(&f.document, faint)));
     QVERIFY(colorDistance(f.capture().pixel(beside), background.pixel(beside)) < 8);
 }
 
@@ -424,7 +426,8 @@ void TestViewport::poseChangeMovesTheSkinnedMesh()
     // Raise the left arm: 150 degrees about Z turns the hanging arm (−Y) up and out (+X).
     RigJoint raised = *f.document.rig().joint(shoulder);
     raised.pose = Eigen::Vector3d(0.0, 0.0, 150.0 / 180.0 * std::numbers::pi);
-    f.document.setJoints({&raised, 1}, ChangeEvent::Pose);
+    QVERIFY(pushCommand(std::make_unique<SetPoseCommand>(
+        &f.document, std::vector<JointPose>{{shoulder, raised.pose}}, false)));
     const QImage posed = f.capture();
     f.widget->setBonesVisible(true);
     saveFrame(posed, QStringLiteral("arm-raised"));
@@ -492,13 +495,27 @@ void TestViewport::altShiftDragMovesAnUnlockedSketch()
     f.document.undoStack()->undo();
     QCOMPARE(f.document.referenceImage(id)->centre, QPointF(0.7, 1.0));
 
+    // Escape in the middle of a drag puts the sketch back and pushes nothing.
+    {
+        const QPoint from = f.pixel(ViewKind::Front, Eigen::Vector3d(0.7, 1.0, 0.0));
+        QTest::mousePress(window, Qt::LeftButton, keys, from);
+        QTest::mouseMove(window, from + QPoint(30, 0));
+        QVERIFY(f.document.isInteracting());
+        QVERIFY(f.document.referenceImage(id)->centre != QPointF(0.7, 1.0));
+        QTest::keyClick(window, Qt::Key_Escape);
+        QTest::mouseRelease(window, Qt::LeftButton, keys, from + QPoint(30, 0));
+        QVERIFY(!f.document.isInteracting());
+        QCOMPARE(f.document.referenceImage(id)->centre, QPointF(0.7, 1.0));
+        QCOMPARE(f.document.undoStack()->index(), commands);
+    }
+
     // A locked sketch does not move (the drag pans the view instead: no command).
     ReferenceImage locked = *f.document.referenceImage(id);
     locked.locked = true;
-    f.document.setReferenceImage(locked);
+    QVERIFY(pushCommand(std::make_unique<SetReferenceImageCommand>(&f.document, locked)));
+    const int withLock = f.document.undoStack()->count();
     dragBy(QPoint(50, 0));
-    QCOMPARE(f.document.undoStack()->index(), commands);
-    QVERIFY(f.document.undoStack()->canRedo()); // nothing pushed over the undone move
+    QCOMPARE(f.document.undoStack()->count(), withLock);
     QCOMPARE(f.document.referenceImage(id)->centre, QPointF(0.7, 1.0));
 }
 

@@ -4,11 +4,11 @@
 // the document untouched.
 #include "guitesthelpers.h"
 
-#include "editor/editorstate.h"
-#include "editor/mainactions.h"
-#include "editor/mainwindow.h"
+#include "editor/application/editorstate.h"
+#include "editor/application/mainactions.h"
+#include "editor/application/mainwindow.h"
+#include "editor/files/recentfiles.h"
 #include "editor/panels/referenceimagespanel.h"
-#include "editor/recentfiles.h"
 #include "editor/tools/abstracttool.h"
 #include "editor/viewport/viewportwidget.h"
 

@@ -3,7 +3,7 @@
 // Shared by the viewport GUI tests: a viewport on the sample humanoid, captures, and pixel
 // helpers. Header-only so each tst_*.cpp stays one self-contained QTest executable.
 
-#include "editor/editorstate.h"
+#include "editor/application/editorstate.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/hanim/samplehumanoid.h"

@@ -18,6 +18,7 @@
 #include "model/commands/setreferenceimagecommand.h"
 #include "model/commands/setrestrotationcommand.h"
 #include "model/commands/setweightscommand.h"
+#include "model/undohistory.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -295,12 +296,8 @@ void TestCommands::setPoseUnclampedAndDragMerge()
     const JointId hip = idOf(*doc, "l_hip");
     DofLimits limits;
     limits.axis[0] = AxisLimit{0.0, 1.0};
-    doc->setJoints(std::vector<RigJoint>{[&] {
-                       RigJoint j = *doc->rig().joint(knee);
-                       j.limits = limits;
-                       return j;
-                   }()},
-                   ChangeEvent::JointData);
+    PUSH(std::make_unique<SetDofLimitsCommand>(doc.get(), knee, limits));
+    doc->history()->clear(); // the limits are the starting point of this test
     const QByteArray limited = doc->fingerprint();
     for (int step = 1; step <= 4; ++step)
         PUSH(std::make_unique<SetPoseCommand>(
@@ -433,16 +430,23 @@ void TestCommands::changeEvents()
     auto lastEvent = [&spy] { return spy.takeLast().at(0).value<ChangeEvent>(); };
     const JointId knee = idOf(*doc, "l_knee");
 
+    // A rename is a name change only: nothing that rebuilds the mesh or the hierarchy.
     PUSH(std::make_unique<RenameJointCommand>(doc.get(), knee, QStringLiteral("knee")));
     QCOMPARE(spy.count(), 1);
     ChangeEvent e = lastEvent();
-    QVERIFY(e.touches(ChangeEvent::RigStructure) && e.touches(ChangeEvent::JointData));
+    QCOMPARE(int(e.parts), int(ChangeEvent::JointNames));
     QCOMPARE(e.joints, std::vector<JointId>{knee});
+    QVERIFY(!e.touchesAny(ChangeEvent::kRebindParts | ChangeEvent::Weights));
 
     PUSH(std::make_unique<MoveJointCommand>(doc.get(), knee, Eigen::Vector3d(0.1, 0.3, 0.0)));
     e = lastEvent();
-    QCOMPARE(int(e.parts), int(ChangeEvent::JointData));
+    QCOMPARE(int(e.parts), int(ChangeEvent::RestTransforms));
     QCOMPARE(e.joints, std::vector<JointId>{knee});
+
+    DofLimits limits;
+    limits.axis[0] = AxisLimit{0.0, 1.0};
+    PUSH(std::make_unique<SetDofLimitsCommand>(doc.get(), knee, limits));
+    QCOMPARE(int(lastEvent().parts), int(ChangeEvent::Limits));
 
     PUSH(std::make_unique<SetPoseCommand>(doc.get(), std::vector<JointPose>{{knee, {0.1, 0, 0}}}));
     e = lastEvent();
@@ -457,19 +461,19 @@ void TestCommands::changeEvents()
 
     PUSH(std::make_unique<AddJointCommand>(doc.get(), knee, Eigen::Vector3d(0, -0.4, 0)));
     e = lastEvent();
-    QVERIFY(e.touches(ChangeEvent::RigStructure));
+    QVERIFY(e.touches(ChangeEvent::Hierarchy));
 
     spy.clear();
     PUSH(std::make_unique<RemoveJointCommand>(doc.get(), knee));
-    // Weights moved, the animation keys went, then the rig changed: three events, rig last.
-    QCOMPARE(spy.count(), 3);
-    QVERIFY(spy.at(0).at(0).value<ChangeEvent>().touches(ChangeEvent::Weights));
-    QVERIFY(spy.at(1).at(0).value<ChangeEvent>().touches(ChangeEvent::Metadata));
-    QVERIFY(spy.at(2).at(0).value<ChangeEvent>().touches(ChangeEvent::RigStructure));
+    // Weights moved, the animation keys went and the rig changed: one transaction, one event.
+    QCOMPARE(spy.count(), 1);
+    e = spy.at(0).at(0).value<ChangeEvent>();
+    QVERIFY(e.touches(ChangeEvent::Weights) && e.touches(ChangeEvent::Animation) &&
+            e.touches(ChangeEvent::Hierarchy));
     spy.clear();
     doc->undoStack()->undo();
-    QCOMPARE(spy.count(), 3);
-    QVERIFY(spy.at(0).at(0).value<ChangeEvent>().touches(ChangeEvent::RigStructure));
+    QCOMPARE(spy.count(), 1);
+    QVERIFY(spy.at(0).at(0).value<ChangeEvent>().touches(ChangeEvent::Hierarchy));
 
     spy.clear();
     ReferenceImage image = doc->referenceImages().front();
@@ -482,7 +486,7 @@ void TestCommands::changeEvents()
     e = lastEvent();
     QVERIFY(e.touches(ChangeEvent::MeshTopology) && e.touches(ChangeEvent::Weights) &&
             e.touches(ChangeEvent::Materials));
-    QVERIFY(!e.touches(ChangeEvent::RigStructure));
+    QVERIFY(!e.touches(ChangeEvent::Hierarchy));
 
     // A refused command emits nothing.
     spy.clear();
@@ -492,13 +496,9 @@ void TestCommands::changeEvents()
 
 void TestCommands::obsoleteCommandPushedDirectly()
 {
-    // Pushing a refused command straight onto QUndoStack must not change the document either.
+    // Running a refused command directly must not change the document either.
     auto doc = makeDocument();
     const QByteArray a = doc->fingerprint();
-    doc->undoStack()->push(
-        new RenameJointCommand(doc.get(), idOf(*doc, "vl5"), QStringLiteral("l_hip")));
-    QVERIFY(doc->fingerprint() == a);
-    QCOMPARE(doc->undoStack()->count(), 0);
     RenameJointCommand direct(doc.get(), idOf(*doc, "vl5"), QString());
     direct.redo();
     direct.undo();

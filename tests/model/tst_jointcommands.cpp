@@ -63,7 +63,6 @@ private Q_SLOTS:
     void dofLimitRefusals_data();
     void dofLimitRefusals();
     void setJointProperties();
-    void setJointPropertiesWithPreviewedOldValues();
     void setJointPropertiesRefusals();
     void mirrorHelpers();
 };
@@ -588,24 +587,6 @@ void TestJointCommands::setJointProperties()
     QCOMPARE(after.name, before.name);
     QVERIFY(after.offset == before.offset);
     QCOMPARE(doc->undoStack()->undoText(), QStringLiteral("Edit joint l_knee"));
-    checkUndoRedo(*doc, a);
-}
-
-void TestJointCommands::setJointPropertiesWithPreviewedOldValues()
-{
-    auto doc = makeDocument();
-    const QByteArray a = doc->fingerprint();
-    const JointId knee = idOf(*doc, "l_knee");
-    const RigJoint old = *doc->rig().joint(knee);
-    RigJoint edited = old;
-    edited.comment = QStringLiteral("previewed");
-    // An inspector that applied the edit live (a preview) and then pushes old -> new.
-    doc->setJoints(std::vector<RigJoint>{edited}, ChangeEvent::JointData);
-    PUSH(std::make_unique<SetJointPropertiesCommand>(doc.get(), old, edited));
-    QCOMPARE(doc->rig().joint(knee)->comment, QStringLiteral("previewed"));
-    doc->undoStack()->undo();
-    QVERIFY(doc->fingerprint() == a);
-    doc->undoStack()->redo();
     checkUndoRedo(*doc, a);
 }
 

@@ -16,8 +16,8 @@
 #include "model/io/ms3dsamplegenerator.h"
 #include "model/io/ms3dwriter.h"
 
-#include "editor/application.h"
-#include "editor/editorstate.h"
+#include "editor/application/application.h"
+#include "editor/application/editorstate.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"

@@ -1,0 +1,118 @@
+#pragma once
+
+#include "model/jointid.h"
+
+#include <QColor>
+#include <QObject>
+#include <QPolygonF>
+#include <QString>
+
+#include <vector>
+
+namespace marionette {
+
+class Document;
+class AbstractTool;
+class PosedMesh;
+
+/// How the viewport draws the mesh.
+enum class ShadingMode { Solid, Wireframe, SolidWireframe, XRay };
+
+/// The four views of the quad layout.
+enum class ViewKind { Front, Side, Top, Perspective };
+
+/// What clicks and boxes select: joints (the skeleton), mesh vertices or mesh faces.
+enum class SelectionMode { Joints, Vertices, Faces };
+
+/// A shape a tool draws over one view in its pixel coordinates (origin top-left): the rubber
+/// band of a box or lasso selection, the weight brush's circle. Empty path: nothing.
+struct ToolOverlay
+{
+    ViewKind view = ViewKind::Perspective;
+    QPolygonF path;
+    bool closed = true;
+    QColor color = QColor(255, 255, 255);
+};
+
+/// Editor-wide state shared by the main window, the panels, the tools and the viewport: the
+/// current document, the joint selection, hover, mirror mode, shading and the active tool.
+/// Not part of the document (not saved, not undone).
+class EditorState : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit EditorState(QObject *parent = nullptr);
+
+    Document *document() const { return m_document; }
+    void setDocument(Document *document);
+    /// The document's mesh as drawn (skinned in the current pose): what tools pick and paint on.
+    PosedMesh *posedMesh() const { return m_posedMesh; }
+
+    const std::vector<JointId> &selectedJoints() const { return m_selection; }
+    /// The joint the inspector shows: the last one selected, or invalid.
+    JointId currentJoint() const { return m_selection.empty() ? JointId{} : m_selection.back(); }
+    bool isSelected(JointId id) const;
+    void setSelection(std::vector<JointId> joints);
+    void selectJoint(JointId id, bool addToSelection = false);
+    void clearSelection();
+
+    JointId hoveredJoint() const { return m_hovered; }
+    void setHoveredJoint(JointId id);
+
+    /// Mirror mode: edits of an l_ joint are applied, mirrored across X, to its r_ partner.
+    bool mirrorMode() const { return m_mirror; }
+    void setMirrorMode(bool on);
+
+    ShadingMode shadingMode() const { return m_shading; }
+    void setShadingMode(ShadingMode mode);
+
+    AbstractTool *activeTool() const { return m_tool; }
+    void setActiveTool(AbstractTool *tool);
+
+    SelectionMode selectionMode() const { return m_selectionMode; }
+    void setSelectionMode(SelectionMode mode);
+    /// Dragging selects with a free-hand lasso instead of a box.
+    bool lassoSelect() const { return m_lasso; }
+    void setLassoSelect(bool on);
+    /// Box, lasso and clicks skip vertices and faces that face away from the camera.
+    bool ignoreBackFaces() const { return m_ignoreBackFaces; }
+    void setIgnoreBackFaces(bool on);
+
+    const ToolOverlay &toolOverlay() const { return m_overlay; }
+    /// What the active tool draws over a view (an empty path clears it).
+    void setToolOverlay(const ToolOverlay &overlay);
+    void clearToolOverlay();
+
+    /// One line for the status bar: what is under the cursor / what the tool does.
+    QString statusMessage() const { return m_status; }
+    void setStatusMessage(const QString &message);
+
+Q_SIGNALS:
+    void documentChanged(marionette::Document *document);
+    void selectionChanged();
+    void hoveredJointChanged(marionette::JointId id);
+    void mirrorModeChanged(bool on);
+    void shadingModeChanged(marionette::ShadingMode mode);
+    void activeToolChanged(marionette::AbstractTool *tool);
+    void selectionModeChanged(marionette::SelectionMode mode);
+    void selectionOptionsChanged();
+    void toolOverlayChanged();
+    void statusMessageChanged(const QString &message);
+
+private:
+    Document *m_document = nullptr;
+    PosedMesh *m_posedMesh;
+    std::vector<JointId> m_selection;
+    JointId m_hovered;
+    bool m_mirror = false;
+    ShadingMode m_shading = ShadingMode::Solid;
+    AbstractTool *m_tool = nullptr;
+    QString m_status;
+    SelectionMode m_selectionMode = SelectionMode::Joints;
+    bool m_lasso = false;
+    bool m_ignoreBackFaces = true;
+    ToolOverlay m_overlay;
+};
+
+} // namespace marionette

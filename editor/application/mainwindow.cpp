@@ -1,0 +1,515 @@
+#include "editor/application/mainwindow.h"
+
+#include "editor/application/editorstate.h"
+#include "editor/application/languagemanager.h"
+#include "editor/application/mainactions.h"
+#include "editor/application/preferences.h"
+#include "editor/application/preferencesdialog.h"
+#include "editor/application/samplecontent.h"
+#include "editor/application/shortcutsdialog.h"
+#include "editor/application/skeletoncontroller.h"
+#include "editor/application/userprompts.h"
+#include "editor/files/autosave.h"
+#include "editor/files/filecontroller.h"
+#include "editor/files/recentfiles.h"
+#include "editor/panels/jointinspector.h"
+#include "editor/panels/outlinerpanel.h"
+#include "editor/panels/referenceimagespanel.h"
+#include "editor/tools/movejointtool.h"
+#include "editor/tools/selecttool.h"
+#include "editor/viewport/viewportwidget.h"
+
+#include "model/document.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QWindow>
+
+namespace marionette {
+
+MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
+    : QMainWindow(parent), m_document(new Document(this)), m_state(new EditorState(this)),
+      m_prompts(new UserPrompts(this, this)), m_recent(new RecentFiles(this)),
+      m_autosave(new Autosave(m_document, this)), m_languages(languages)
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    m_state->setDocument(m_document);
+    m_files = new FileController(m_document, m_state, m_prompts, m_recent, m_autosave, this);
+    m_skeleton = new SkeletonController(m_state, m_prompts, this);
+    // No file given: the editor opens on the built-in sample humanoid.
+    m_document->resetContent(SampleContent::make());
+
+    m_viewport = new ViewportWidget(m_state, this);
+    m_viewport->setObjectName(QStringLiteral("viewport"));
+    setCentralWidget(m_viewport);
+    m_selectTool = new SelectTool(m_state, this);
+    m_moveTool = new MoveJointTool(m_state, this);
+
+    m_actions = new MainActions(this);
+    m_actions->buildMenus();
+    createDocks();
+
+    m_hoverLabel = new QLabel(this);
+    m_hoverLabel->setObjectName(QStringLiteral("hoverLabel"));
+    m_toolLabel = new QLabel(this);
+    m_toolLabel->setObjectName(QStringLiteral("toolLabel"));
+    statusBar()->addWidget(m_hoverLabel, 1);
+    statusBar()->addPermanentWidget(m_toolLabel);
+
+    connectActions();
+    connectState();
+    setAcceptDrops(true);
+    activateTool(m_selectTool);
+    readSettings();
+    retranslateUi();
+    updateTitle();
+    updateRecentMenu();
+    updateActionStates();
+}
+
+MainWindow::~MainWindow()
+{
+    if (m_state->activeTool())
+        m_state->activeTool()->deactivate();
+    m_state->setActiveTool(nullptr);
+}
+
+void MainWindow::createDocks()
+{
+    m_outliner = new OutlinerPanel(m_state, this);
+    m_outliner->setContextActions(
+        {m_actions->addChildJoint, m_actions->renameJoint, m_actions->deleteJoint});
+    m_inspector = new JointInspector(m_state, this);
+    m_referencePanel = new ReferenceImagesPanel(m_document, this);
+    m_undoView = new QUndoView(m_document->undoStack(), this);
+    m_undoView->setObjectName(QStringLiteral("undoView"));
+    m_undoView->setCleanIcon(QIcon(QStringLiteral(":/icons/document-save.svg")));
+
+    auto dock = [this](QWidget *widget, const char *name) {
+        auto *d = new QDockWidget(this);
+        d->setObjectName(QLatin1String(name));
+        d->setWidget(widget);
+        d->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                       QDockWidget::DockWidgetFloatable);
+        m_actions->panelsMenu->addAction(d->toggleViewAction());
+        return d;
+    };
+    m_outlinerDock = dock(m_outliner, "outlinerDock");
+    m_inspectorDock = dock(m_inspector, "inspectorDock");
+    m_historyDock = dock(m_undoView, "historyDock");
+    m_referenceDock = dock(m_referencePanel, "referenceDock");
+    addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
+    splitDockWidget(m_inspectorDock, m_historyDock, Qt::Vertical);
+    tabifyDockWidget(m_historyDock, m_referenceDock);
+    m_historyDock->raise();
+    resizeDocks({m_outlinerDock, m_inspectorDock}, {310, 330}, Qt::Horizontal);
+    resizeDocks({m_inspectorDock, m_historyDock}, {520, 300}, Qt::Vertical);
+}
+
+void MainWindow::connectActions()
+{
+    MainActions *a = m_actions;
+    connect(a->newDocument, &QAction::triggered, m_files, &FileController::newDocument);
+    connect(a->open, &QAction::triggered, m_files, &FileController::openWithDialog);
+    connect(a->save, &QAction::triggered, m_files, &FileController::save);
+    connect(a->saveAs, &QAction::triggered, m_files, &FileController::saveAsWithDialog);
+    connect(a->importMesh, &QAction::triggered, m_files, &FileController::importMeshWithDialog);
+    connect(a->importReference, &QAction::triggered, m_files,
+            &FileController::importReferenceWithDialog);
+    auto exportAction = [this](QAction *action, const QString &format, WriteOptions options) {
+        connect(action, &QAction::triggered, this,
+                [this, format, options] { m_files->exportWithDialog(format, options); });
+    };
+    exportAction(a->exportMs3d, QStringLiteral("ms3d"), WriteOptions{true, false});
+    exportAction(a->exportObj, QStringLiteral("obj"), WriteOptions{});
+    exportAction(a->exportPly, QStringLiteral("ply"), WriteOptions{});
+    exportAction(a->exportObjPosed, QStringLiteral("obj"), WriteOptions{false, true});
+    exportAction(a->exportPlyPosed, QStringLiteral("ply"), WriteOptions{false, true});
+    connect(a->clearRecent, &QAction::triggered, m_recent, &RecentFiles::clear);
+    connect(a->quit, &QAction::triggered, this, &QWidget::close);
+
+    QUndoStack *stack = m_document->undoStack();
+    connect(a->undo, &QAction::triggered, stack, &QUndoStack::undo);
+    connect(a->redo, &QAction::triggered, stack, &QUndoStack::redo);
+    connect(stack, &QUndoStack::canUndoChanged, a->undo, &QAction::setEnabled);
+    connect(stack, &QUndoStack::canRedoChanged, a->redo, &QAction::setEnabled);
+    connect(stack, &QUndoStack::undoTextChanged, this, &MainWindow::updateUndoTexts);
+    connect(stack, &QUndoStack::redoTextChanged, this, &MainWindow::updateUndoTexts);
+    connect(a->deleteJoint, &QAction::triggered, m_skeleton,
+            &SkeletonController::deleteSelectedJoints);
+    connect(a->renameJoint, &QAction::triggered, this, [this] {
+        m_outlinerDock->show();
+        m_outlinerDock->raise();
+        m_outliner->editCurrentName();
+    });
+    connect(a->preferences, &QAction::triggered, this, &MainWindow::showPreferences);
+
+    connect(a->viewQuad, &QAction::triggered, m_viewport, &ViewportWidget::showQuad);
+    const std::pair<QAction *, ViewKind> views[] = {{a->viewFront, ViewKind::Front},
+                                                    {a->viewSide, ViewKind::Side},
+                                                    {a->viewTop, ViewKind::Top},
+                                                    {a->viewPerspective, ViewKind::Perspective}};
+    for (const auto &[action, kind] : views) {
+        const ViewKind view = kind;
+        connect(action, &QAction::triggered, this,
+                [this, view] { m_viewport->maximiseView(view); });
+    }
+    connect(a->maximiseView, &QAction::triggered, this, [this] {
+        m_viewport->toggleMaximised(m_viewport->viewUnderCursor());
+        updateActionStates();
+    });
+    connect(a->frameAll, &QAction::triggered, m_viewport, &ViewportWidget::frameAll);
+    connect(a->frameSelected, &QAction::triggered, m_viewport, &ViewportWidget::frameSelected);
+    connect(a->showGrid, &QAction::toggled, m_viewport, &ViewportWidget::setGridVisible);
+    connect(a->showBones, &QAction::toggled, m_viewport, &ViewportWidget::setBonesVisible);
+    connect(a->bonesInFront, &QAction::toggled, m_viewport, &ViewportWidget::setBonesInFront);
+    const std::pair<QAction *, ShadingMode> shadings[] = {
+        {a->shadingSolid, ShadingMode::Solid},
+        {a->shadingWireframe, ShadingMode::Wireframe},
+        {a->shadingSolidWireframe, ShadingMode::SolidWireframe},
+        {a->shadingXRay, ShadingMode::XRay}};
+    for (const auto &[action, kind] : shadings) {
+        const ShadingMode mode = kind;
+        connect(action, &QAction::triggered, this, [this, mode] { m_state->setShadingMode(mode); });
+    }
+
+    for (QAction *action : std::as_const(a->insertTemplate)) {
+        connect(action, &QAction::triggered, this,
+                [this, action] { m_skeleton->insertTemplate(action->data().toString()); });
+    }
+    connect(a->placeAtOrigin, &QAction::triggered, m_skeleton, &SkeletonController::placeAtOrigin);
+    connect(a->addChildJoint, &QAction::triggered, m_skeleton, &SkeletonController::addChildJoint);
+    connect(a->mirrorMode, &QAction::toggled, m_state, &EditorState::setMirrorMode);
+    connect(a->toolSelect, &QAction::triggered, this, [this] { activateTool(m_selectTool); });
+    connect(a->toolMove, &QAction::triggered, this, [this] { activateTool(m_moveTool); });
+    connect(a->about, &QAction::triggered, this, &MainWindow::showAbout);
+    connect(a->shortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
+}
+
+void MainWindow::connectState()
+{
+    connect(m_document, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &Document::changed, this, &MainWindow::updateActionStates);
+    connect(m_state, &EditorState::selectionChanged, this, &MainWindow::updateActionStates);
+    connect(m_state, &EditorState::mirrorModeChanged, m_actions->mirrorMode, &QAction::setChecked);
+    connect(m_state, &EditorState::shadingModeChanged, this, [this](ShadingMode mode) {
+        QAction *actions[] = {m_actions->shadingSolid, m_actions->shadingWireframe,
+                              m_actions->shadingSolidWireframe, m_actions->shadingXRay};
+        actions[int(mode)]->setChecked(true);
+    });
+    connect(m_state, &EditorState::activeToolChanged, this, [this](AbstractTool *tool) {
+        m_actions->toolSelect->setChecked(tool == m_selectTool);
+        m_actions->toolMove->setChecked(tool == m_moveTool);
+        updateToolText();
+    });
+    // Tools put what they are doing (a drag in progress, ...) in the state's status message.
+    connect(m_state, &EditorState::statusMessageChanged, this, &MainWindow::updateToolText);
+    connect(m_viewport, &ViewportWidget::hoverTextChanged, m_hoverLabel, &QLabel::setText);
+    // Most drops land on the 3D views (their own native window), not on the main window.
+    connect(m_viewport, &ViewportWidget::filesDropped, this, &MainWindow::importDroppedFiles);
+    connect(m_files, &FileController::statusMessage, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 4000); });
+    connect(m_skeleton, &SkeletonController::statusMessage, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 4000); });
+    auto refused = [this](const QString &message) {
+        m_prompts->message(UserPrompts::Severity::Warning, tr("Edit Refused"), message);
+    };
+    connect(m_outliner, &OutlinerPanel::editRefused, this, refused);
+    connect(m_referencePanel, &ReferenceImagesPanel::editRefused, this, refused);
+    connect(m_referencePanel, &ReferenceImagesPanel::importRequested, m_files,
+            &FileController::importReferenceWithDialog);
+    connect(m_recent, &RecentFiles::changed, this, &MainWindow::updateRecentMenu);
+    connect(m_autosave, &Autosave::autosaved, this, [this](bool ok, const QString &error) {
+        if (!ok)
+            statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
+    });
+}
+
+void MainWindow::activateTool(AbstractTool *tool)
+{
+    if (m_state->activeTool() == tool)
+        return;
+    if (AbstractTool *old = m_state->activeTool())
+        old->deactivate();
+    m_state->setActiveTool(tool);
+    if (tool)
+        tool->activate();
+}
+
+bool MainWindow::openFile(const QString &path)
+{
+    return m_files->openFile(path);
+}
+
+bool MainWindow::importFile(const QString &path)
+{
+    return m_files->importMesh(path);
+}
+
+bool MainWindow::importReferenceImage(const QString &path, ReferenceView view)
+{
+    return m_files->importReferenceImage(path, view);
+}
+
+bool MainWindow::saveAs(const QString &path)
+{
+    return m_files->saveAs(path);
+}
+
+bool MainWindow::exportAs(const QString &path, const WriteOptions &options)
+{
+    return m_files->exportAs(path, options);
+}
+
+void MainWindow::offerRecovery()
+{
+    m_files->offerRecovery();
+}
+
+void MainWindow::startAutosave()
+{
+    m_autosave->setInterval(Preferences::load().autosaveIntervalMs());
+    QString error;
+    if (!m_autosave->start(&error))
+        statusBar()->showMessage(tr("Autosave is off: %1").arg(error), 8000);
+}
+
+void MainWindow::setPreferences(const Preferences &preferences)
+{
+    const Preferences old = Preferences::load();
+    preferences.save();
+    if (m_languages && preferences.language != old.language)
+        m_languages->setLanguage(preferences.language); // every widget gets LanguageChange
+    m_autosave->setInterval(preferences.autosaveIntervalMs());
+}
+
+QString MainWindow::hoverText() const
+{
+    return m_hoverLabel->text();
+}
+
+QString MainWindow::toolText() const
+{
+    return m_toolLabel->text();
+}
+
+void MainWindow::updateToolText()
+{
+    QString text = m_state->statusMessage();
+    if (text.isEmpty() && m_state->activeTool())
+        text = m_state->activeTool()->statusText();
+    m_toolLabel->setText(text);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString path = m_document->filePath();
+    setWindowFilePath(path.isEmpty() ? tr("Untitled") : path);
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::updateUndoTexts()
+{
+    QUndoStack *stack = m_document->undoStack();
+    m_actions->undo->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText())
+                                              : tr("&Undo"));
+    m_actions->redo->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText())
+                                              : tr("&Redo"));
+    m_actions->undo->setEnabled(stack->canUndo());
+    m_actions->redo->setEnabled(stack->canRedo());
+}
+
+void MainWindow::updateRecentMenu()
+{
+    QMenu *menu = m_actions->recentMenu;
+    menu->clear();
+    const QStringList files = m_recent->files();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString path = files.at(i);
+        const QString name = QFileInfo(path).fileName();
+        // The first nine get an accelerator digit; a stray "&" would eat the name's first letter.
+        QAction *action =
+            menu->addAction(i + 1 < 10 ? tr("&%1 %2").arg(QString::number(i + 1), name) : name);
+        action->setToolTip(path);
+        action->setStatusTip(path);
+        action->setData(path);
+        connect(action, &QAction::triggered, this, [this, path] { m_files->openRecent(path); });
+    }
+    menu->addSeparator();
+    menu->addAction(m_actions->clearRecent);
+    m_actions->clearRecent->setEnabled(!files.isEmpty());
+    menu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::updateActionStates()
+{
+    const bool hasSelection = !m_state->selectedJoints().empty();
+    m_actions->deleteJoint->setEnabled(hasSelection);
+    m_actions->renameJoint->setEnabled(m_state->currentJoint().isValid());
+    m_actions->frameSelected->setEnabled(hasSelection);
+    m_actions->placeAtOrigin->setEnabled(!m_document->rig().isEmpty());
+    QAction *viewAction = m_actions->viewQuad;
+    if (m_viewport->isMaximised()) {
+        switch (m_viewport->maximisedView()) {
+        case ViewKind::Front:
+            viewAction = m_actions->viewFront;
+            break;
+        case ViewKind::Side:
+            viewAction = m_actions->viewSide;
+            break;
+        case ViewKind::Top:
+            viewAction = m_actions->viewTop;
+            break;
+        case ViewKind::Perspective:
+            viewAction = m_actions->viewPerspective;
+            break;
+        }
+    }
+    viewAction->setChecked(true);
+}
+
+void MainWindow::retranslateUi()
+{
+    m_actions->retranslate();
+    m_actions->toolSelect->setText(m_selectTool->name());
+    m_actions->toolMove->setText(m_moveTool->name());
+    m_actions->toolSelect->setStatusTip(m_selectTool->statusText());
+    m_actions->toolMove->setStatusTip(m_moveTool->statusText());
+    m_outlinerDock->setWindowTitle(tr("Skeleton"));
+    m_inspectorDock->setWindowTitle(tr("Joint"));
+    m_historyDock->setWindowTitle(tr("History"));
+    m_referenceDock->setWindowTitle(tr("Reference Images"));
+    m_undoView->setEmptyLabel(tr("<opened>"));
+    // The tool's description was put in the status in the language of its activation.
+    if (AbstractTool *tool = m_state->activeTool())
+        m_state->setStatusMessage(tool->statusText());
+    updateToolText();
+    updateUndoTexts();
+    updateRecentMenu();
+    updateTitle();
+}
+
+void MainWindow::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::showPreferences()
+{
+    PreferencesDialog dialog(Preferences::load(), this);
+    if (dialog.exec() == QDialog::Accepted)
+        setPreferences(dialog.preferences());
+}
+
+void MainWindow::showShortcuts()
+{
+    // What the 3D views do with the mouse and keys of their own (see ViewportWidget).
+    const QList<QPair<QString, QString>> viewInput = {
+        {tr("Frame the model in the view under the cursor"), tr("A")},
+        {tr("Frame the selection in the view under the cursor"), tr("F")},
+        {tr("Zoom"), tr("Mouse wheel")},
+        {tr("Pan"), tr("Middle or right drag; Alt+left drag in front, side and top")},
+        {tr("Orbit (perspective view)"), tr("Left drag or Alt+left drag")},
+        {tr("Add to or remove from the selection"), tr("Ctrl+click")},
+        {tr("Move a joint without its children (Move tool)"), tr("Shift+drag")},
+        {tr("Cancel a drag"), tr("Esc")}};
+    ShortcutsDialog dialog(m_actions->allActions(), viewInput, this);
+    dialog.exec();
+}
+
+void MainWindow::showAbout()
+{
+    m_prompts->message(
+        UserPrompts::Severity::Information, tr("About Marionette"),
+        tr("Marionette %1\n\nModelling and rigging editor for H-Anim humanoid virtual agents: "
+           "reference sketches, meshes, H-Anim skeletons, joint limits, MilkShape 3D projects.")
+            .arg(QCoreApplication::applicationVersion()));
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    if (!restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray()))
+        resize(1400, 880);
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    m_actions->showGrid->setChecked(settings.value(QStringLiteral("view/grid"), true).toBool());
+    m_actions->showBones->setChecked(settings.value(QStringLiteral("view/bones"), true).toBool());
+    m_actions->bonesInFront->setChecked(
+        settings.value(QStringLiteral("view/bonesInFront"), true).toBool());
+}
+
+void MainWindow::writeSettings()
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState());
+    settings.setValue(QStringLiteral("view/grid"), m_actions->showGrid->isChecked());
+    settings.setValue(QStringLiteral("view/bones"), m_actions->showBones->isChecked());
+    settings.setValue(QStringLiteral("view/bonesInFront"), m_actions->bonesInFront->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!m_files->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    // A clean exit: no recovery offer next time.
+    m_autosave->stop();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (!event->mimeData()->hasUrls())
+        return;
+    for (const QUrl &url : event->mimeData()->urls()) {
+        if (url.isLocalFile()) {
+            event->acceptProposedAction();
+            return;
+        }
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    QStringList paths;
+    for (const QUrl &url : event->mimeData()->urls()) {
+        if (url.isLocalFile())
+            paths << url.toLocalFile();
+    }
+    if (paths.isEmpty())
+        return;
+    event->acceptProposedAction();
+    importDroppedFiles(paths);
+}
+
+void MainWindow::importDroppedFiles(const QStringList &paths)
+{
+    // Import after the drop returns: questions and progress dialogs must not run inside the
+    // platform's drag-and-drop handling.
+    QTimer::singleShot(0, this, [this, paths] {
+        for (const QString &path : paths)
+            m_files->importDroppedFile(path);
+    });
+}
+
+} // namespace marionette

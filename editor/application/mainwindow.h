@@ -1,0 +1,132 @@
+#pragma once
+
+#include "editor/application/editorstate.h"
+#include "model/io/fileformat.h"
+#include "model/referenceimage.h"
+
+#include <QMainWindow>
+
+class QDockWidget;
+class QLabel;
+class QUndoView;
+
+namespace marionette {
+
+class AbstractTool;
+class Autosave;
+class Document;
+class EditorState;
+class FileController;
+class JointInspector;
+class LanguageManager;
+class MainActions;
+class OutlinerPanel;
+class RecentFiles;
+class ReferenceImagesPanel;
+class SkeletonController;
+class UserPrompts;
+class ViewportWidget;
+struct Preferences;
+
+/// The editor window: the 3D views in the middle, the skeleton outliner on the left, the joint
+/// inspector on the right, undo history and reference images tabbed below it; menus, toolbar,
+/// status bar; file handling, autosave and recovery, language switching. Layout and recent files
+/// persist in QSettings. Tests drive it through its actions and the seams below (file
+/// functions that take a path; prompts() to answer dialogs).
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    /// Opens with the sample humanoid. `languages` may be null (no language switching).
+    explicit MainWindow(LanguageManager *languages = nullptr, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    Document *document() const { return m_document; }
+    EditorState *editorState() const { return m_state; }
+    ViewportWidget *viewport() const { return m_viewport; }
+    MainActions *actions() const { return m_actions; }
+    OutlinerPanel *outliner() const { return m_outliner; }
+    JointInspector *inspector() const { return m_inspector; }
+    ReferenceImagesPanel *referenceImagesPanel() const { return m_referencePanel; }
+    QUndoView *undoView() const { return m_undoView; }
+    FileController *files() const { return m_files; }
+    SkeletonController *skeleton() const { return m_skeleton; }
+    Autosave *autosave() const { return m_autosave; }
+    RecentFiles *recentFiles() const { return m_recent; }
+    /// Dialogs go through this; tests install handlers to answer them.
+    UserPrompts *prompts() const { return m_prompts; }
+
+    // The file seams (the menu actions call these after their dialogs). All return success.
+    bool openFile(const QString &path);
+    bool importFile(const QString &path);
+    bool importReferenceImage(const QString &path, ReferenceView view);
+    bool saveAs(const QString &path);
+    bool exportAs(const QString &path, const WriteOptions &options);
+
+    /// Offers to recover what a crashed session autosaved (called once the window is shown).
+    void offerRecovery();
+    /// Starts autosaving with the interval from the preferences (once the window is shown).
+    void startAutosave();
+
+    /// Applies and stores new preferences (what the Preferences dialog does on OK): the language
+    /// switches live, the autosave interval changes.
+    void setPreferences(const Preferences &preferences);
+
+    /// The text of the status bar's hover and tool fields (for tests).
+    QString hoverText() const;
+    QString toolText() const;
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+    void changeEvent(QEvent *event) override;
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+
+private Q_SLOTS:
+    /// Imports dropped files (meshes, projects, images) once the drop has returned.
+    void importDroppedFiles(const QStringList &paths);
+
+private:
+    void createDocks();
+    void connectActions();
+    void connectState();
+    void retranslateUi();
+    void updateTitle();
+    void updateRecentMenu();
+    void updateActionStates();
+    void updateUndoTexts();
+    void updateToolText();
+    void activateTool(AbstractTool *tool);
+    void showPreferences();
+    void showShortcuts();
+    void showAbout();
+    void readSettings();
+    void writeSettings();
+    void applyPreferences();
+
+    Document *m_document;
+    EditorState *m_state;
+    UserPrompts *m_prompts;
+    RecentFiles *m_recent;
+    Autosave *m_autosave;
+    FileController *m_files;
+    SkeletonController *m_skeleton;
+    LanguageManager *m_languages;
+    MainActions *m_actions;
+    ViewportWidget *m_viewport;
+    OutlinerPanel *m_outliner;
+    JointInspector *m_inspector;
+    ReferenceImagesPanel *m_referencePanel;
+    QUndoView *m_undoView;
+    QDockWidget *m_outlinerDock;
+    QDockWidget *m_inspectorDock;
+    QDockWidget *m_historyDock;
+    QDockWidget *m_referenceDock;
+    QLabel *m_hoverLabel;
+    QLabel *m_toolLabel;
+    AbstractTool *m_selectTool;
+    AbstractTool *m_moveTool;
+};
+
+} // namespace marionette

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "editor/application/preferences.h"
+
+#include <QDialog>
+
+class QComboBox;
+class QDialogButtonBox;
+class QLabel;
+class QSpinBox;
+
+namespace marionette {
+
+/// Edit the preferences: interface language (applied live) and the autosave interval.
+class PreferencesDialog : public QDialog
+{
+    Q_OBJECT
+
+public:
+    explicit PreferencesDialog(const Preferences &preferences, QWidget *parent = nullptr);
+
+    /// The values as the user left them.
+    Preferences preferences() const;
+
+    QComboBox *languageBox() const { return m_language; }
+    QSpinBox *autosaveBox() const { return m_autosave; }
+    QDialogButtonBox *buttons() const { return m_buttons; }
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void retranslateUi();
+
+    QComboBox *m_language;
+    QSpinBox *m_autosave;
+    QLabel *m_languageLabel;
+    QLabel *m_autosaveLabel;
+    QDialogButtonBox *m_buttons;
+};
+
+} // namespace marionette

@@ -1,0 +1,130 @@
+#include "editor/application/screenshotrenderer.h"
+
+#include "editor/application/commandline.h"
+#include "editor/application/editorstate.h"
+#include "editor/application/mainwindow.h"
+#include "editor/application/samplecontent.h"
+#include "editor/application/userprompts.h"
+#include "editor/viewport/viewportwidget.h"
+
+#include "model/document.h"
+#include "model/io/formatregistry.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QScreen>
+#include <QTextStream>
+#include <QWindow>
+
+namespace marionette {
+
+namespace {
+
+int fail(const QString &message)
+{
+    QTextStream(stderr) << "marionette: " << message << "\n";
+    return 1;
+}
+
+/// Processes events until `window` is exposed (or `timeoutMs` passed).
+bool waitExposed(QWindow *window, int timeoutMs)
+{
+    QElapsedTimer timer;
+    timer.start();
+    while (window && !window->isExposed() && timer.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    return window && window->isExposed();
+}
+
+void showViews(ViewportWidget *viewport, const CommandLineOptions &options)
+{
+    if (options.view)
+        viewport->maximiseView(*options.view);
+    else
+        viewport->showQuad();
+    viewport->frameAll();
+}
+
+bool save(const QImage &image, const QString &path, QString *error)
+{
+    if (image.isNull()) {
+        *error = QCoreApplication::translate("ScreenshotRenderer",
+                                             "the views did not render (no frame in time)");
+        return false;
+    }
+    if (!image.save(path, "PNG")) {
+        *error = QCoreApplication::translate("ScreenshotRenderer", "cannot write %1")
+                     .arg(QDir::toNativeSeparators(path));
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int ScreenshotRenderer::run(const CommandLineOptions &options)
+{
+    DocumentContent content;
+    if (options.file.isEmpty()) {
+        content = SampleContent::make();
+    } else {
+        IoError error;
+        QStringList warnings;
+        if (!FormatRegistry::readFile(options.file, &content, &error, &warnings))
+            return fail(error.message());
+        for (const QString &warning : warnings)
+            QTextStream(stderr) << "marionette: " << options.file << ": " << warning << "\n";
+    }
+
+    QString error;
+    if (options.wholeWindow) {
+        // The whole editor, as a user sees it (menus, panels): for the README.
+        MainWindow window;
+        window.prompts()->setMessageHandler(
+            [](UserPrompts::Severity, const QString &, const QString &text) {
+                QTextStream(stderr) << "marionette: " << text << "\n";
+            });
+        window.document()->resetContent(std::move(content), options.file);
+        if (!options.importMesh.isEmpty() && !window.importFile(options.importMesh))
+            return 1;
+        window.editorState()->setShadingMode(options.shading);
+        window.resize(options.size);
+        window.show();
+        if (!waitExposed(window.windowHandle(), 10000))
+            return fail(
+                QCoreApplication::translate("ScreenshotRenderer", "the window was never shown"));
+        showViews(window.viewport(), options);
+        // One rendered frame proves the 3D views are drawn before the screen is grabbed.
+        if (window.viewport()->captureFrame().isNull())
+            return fail(QCoreApplication::translate("ScreenshotRenderer",
+                                                    "the views did not render (no frame in time)"));
+        QCoreApplication::processEvents();
+        const QImage image = window.screen()->grabWindow(window.winId()).toImage();
+        if (!save(image, options.screenshotPath, &error))
+            return fail(error);
+        return 0;
+    }
+
+    Document document;
+    document.resetContent(std::move(content), options.file);
+    EditorState state;
+    state.setDocument(&document);
+    state.setShadingMode(options.shading);
+    ViewportWidget viewport(&state);
+    viewport.resize(options.size);
+    viewport.show();
+    if (!waitExposed(viewport.windowHandle(), 10000))
+        return fail(
+            QCoreApplication::translate("ScreenshotRenderer", "the views were never shown"));
+    showViews(&viewport, options);
+    // The first frames after showing may come before the scene's buffers are uploaded: render
+    // one to warm up, then the one that is saved.
+    viewport.captureFrame();
+    if (!save(viewport.captureFrame(), options.screenshotPath, &error))
+        return fail(error);
+    return 0;
+}
+
+} // namespace marionette
