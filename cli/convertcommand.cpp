@@ -8,6 +8,7 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFileInfo>
 
 using namespace marionette;
 
@@ -50,6 +51,7 @@ int convertCommand(const QStringList &arguments)
         return CliBadInput;
     WriteOptions options;
     options.compatible = parser.isSet(compatibleOption);
+    options.sourceDirectory = QFileInfo(in).absolutePath(); // where textures are found
     if (options.compatible && !modelfiles::isProjectFile(out))
         modelfiles::printWarnings(out, {Text::tr("--compatible only changes MS3D output; "
                                                  "ignored")});

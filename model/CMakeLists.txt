@@ -12,6 +12,17 @@ target_compile_definitions(marionette_model PUBLIC _USE_MATH_DEFINES)
 set_target_properties(marionette_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 marionette_use_pch(marionette_model model)
 
+# glTF 2.0 through Debian's libtinygltf-dev. Its library code is compiled here, in
+# io/tinygltfimplementation.cpp only (TINYGLTF_IMPLEMENTATION), so that sanitizer and fuzz builds
+# instrument it too; it needs nlohmann-json3-dev. io/tinygltf.h sets the options every user shares.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+target_include_directories(marionette_model SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(marionette_model PRIVATE nlohmann_json::nlohmann_json)
+# Third-party code: its warnings are not ours to fix, and it is compiled without the PCH.
+set_source_files_properties(io/tinygltfimplementation.cpp PROPERTIES COMPILE_OPTIONS "-w"
+                            SKIP_PRECOMPILE_HEADERS ON)
+
 # Translations: English is the source language; translations/marionette_<lang>.ts are compiled
 # to .qm at build time and embedded here as :/i18n/marionette_<lang>.qm, so the editor and
 # marionette-cli (both link this library) load the same files. lupdate reads every layer that

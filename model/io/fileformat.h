@@ -28,7 +28,12 @@ struct WriteOptions
     /// MS3D: write what every MS3D reader accepts (no comment block; Assimp refuses comments).
     bool compatible = false;
     /// Mesh formats: write the skinned mesh in the current preview pose instead of the rest pose.
+    /// glTF, X3D: the skeleton in the current pose (the mesh stays in its bind pose); BVH: the
+    /// pose as the motion when there are no keys.
     bool posed = false;
+    /// Folder that materials' relative texture paths are found in (the project's folder);
+    /// empty = the folder written to.
+    QString sourceDirectory;
 };
 
 /// One file format (Tiled's FileFormat): capabilities, names, read into a DocumentContent, write
@@ -41,12 +46,18 @@ public:
         Write = 2,
         /// Holds a whole project (rig, weights, limits, sketches), not just a mesh.
         Project = 4,
+        /// Writes the skeleton (with the skin weights when the format has a mesh).
+        Skeleton = 8,
+        /// Writes the keyframe animation.
+        Motion = 16,
+        /// Writes no mesh at all (motion formats such as BVH).
+        NoMesh = 32,
     };
     Q_DECLARE_FLAGS(Capabilities, Capability)
 
     virtual ~FileFormat() = default;
 
-    /// Short stable id: "ms3d", "obj", "off", "ply", "stl", "om".
+    /// Short stable id: "ms3d", "obj", "off", "ply", "stl", "om", "glb", "gltf", "x3d", "bvh".
     virtual QString id() const = 0;
     /// Translated name for file dialogs, e.g. "MilkShape 3D".
     virtual QString displayName() const = 0;

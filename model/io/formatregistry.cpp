@@ -19,6 +19,9 @@ FormatRegistry::FormatRegistry()
 {
     registerMs3dFormats(m_formats);
     registerOpenMeshFormats(m_formats);
+    registerGltfFormats(m_formats);
+    registerX3dFormats(m_formats);
+    registerBvhFormats(m_formats);
 }
 
 const FormatRegistry &FormatRegistry::instance()

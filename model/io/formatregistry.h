@@ -33,9 +33,12 @@ private:
     std::vector<std::unique_ptr<FileFormat>> m_formats;
 };
 
-/// Defined by the format implementations (ms3dformat.cpp, openmeshformat.cpp); the registry
-/// calls them once. Each appends its formats.
+/// Defined by the format implementations (ms3dformat.cpp, openmeshformat.cpp, gltfformat.cpp,
+/// x3dformat.cpp, bvhformat.cpp); the registry calls them once. Each appends its formats.
 void registerMs3dFormats(std::vector<std::unique_ptr<FileFormat>> &formats);
 void registerOpenMeshFormats(std::vector<std::unique_ptr<FileFormat>> &formats);
+void registerGltfFormats(std::vector<std::unique_ptr<FileFormat>> &formats);
+void registerX3dFormats(std::vector<std::unique_ptr<FileFormat>> &formats);
+void registerBvhFormats(std::vector<std::unique_ptr<FileFormat>> &formats);
 
 } // namespace marionette

@@ -154,7 +154,7 @@ bool decodeImage(const QJsonObject &o, ReferenceImage *r, QString *problem)
 
 } // namespace
 
-QByteArray MarionetteBlock::encode() const
+QJsonObject MarionetteBlock::toJson() const
 {
     QJsonObject root;
     root[QStringLiteral("format")] = QStringLiteral("marionette");
@@ -170,6 +170,12 @@ QByteArray MarionetteBlock::encode() const
     for (const ReferenceImage &r : referenceImages)
         images.append(encodeImage(r));
     root[QStringLiteral("reference_images")] = images;
+    return root;
+}
+
+QByteArray MarionetteBlock::encode() const
+{
+    const QJsonObject root = toJson();
     // Compact JSON is plain ASCII except for non-ASCII names (UTF-8): the comment keeps bytes.
     QByteArray out = kBegin + QByteArray::number(kVersion) + kBeginEnd + '\n';
     out += QJsonDocument(root).toJson(QJsonDocument::Compact);
@@ -223,13 +229,23 @@ bool MarionetteBlock::extract(const QByteArray &comment, QByteArray *userText,
                  .arg(parseError.errorString()));
         return true;
     }
-    const QJsonObject root = json.object();
+    fromJson(json.object(), block, warnings);
+    return true;
+}
+
+bool MarionetteBlock::fromJson(const QJsonObject &root, MarionetteBlock *block,
+                               QStringList *warnings)
+{
+    auto warn = [warnings](const QString &message) {
+        if (warnings)
+            warnings->append(message);
+    };
     const int version = root.value(QStringLiteral("version")).toInt(0);
     if (version < 1) {
         warn(QCoreApplication::translate(
             "MarionetteBlock",
             "the Marionette data block has no valid version; only the MilkShape data was read"));
-        return true;
+        return false;
     }
     if (version > kVersion)
         warn(QCoreApplication::translate(

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <QByteArray>
+#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
@@ -40,6 +41,12 @@ struct MarionetteBlock
     double unitsPerMetre = 1.0;
     std::vector<MarionetteJointData> joints;
     std::vector<ReferenceImage> referenceImages;
+
+    /// The block's JSON object (also what glTF files carry in their asset extras).
+    QJsonObject toJson() const;
+    /// Reads a JSON object written by toJson() into *block (joints and images that are damaged
+    /// are left out, each with a warning). False, with a warning, when it has no valid version.
+    static bool fromJson(const QJsonObject &root, MarionetteBlock *block, QStringList *warnings);
 
     /// The delimited block, ready to append to a model comment.
     QByteArray encode() const;

@@ -13,7 +13,10 @@ public:
     QString id() const override { return QStringLiteral("ms3d"); }
     QString displayName() const override;
     QStringList extensions() const override { return {QStringLiteral("ms3d")}; }
-    Capabilities capabilities() const override { return Read | Write | Project; }
+    Capabilities capabilities() const override
+    {
+        return Read | Write | Project | Skeleton | Motion;
+    }
 
     bool read(const QString &path, DocumentContent *out, IoError *error, QStringList *warnings,
               const ReadOptions &options = {}) const override;
