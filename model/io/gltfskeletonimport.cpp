@@ -251,9 +251,17 @@ bool importGltfSkeleton(const tinygltf::Model &model, const GltfNodeGraph &graph
     std::vector<int> nodeOfJoint;
     std::vector<KeyFrame> frames;
     QSet<QString> names;
+    int extraJoints = 0;
     for (int node : graph.order) {
         if (!isJoint[std::size_t(node)])
             continue;
+        // The joint Marionette adds for unskinned vertices is no joint of the rig: vertices on
+        // it come back unskinned.
+        if (model.nodes[std::size_t(node)].name == "marionette_unskinned" &&
+            model.nodes[std::size_t(node)].children.empty()) {
+            ++extraJoints;
+            continue;
+        }
         int parentNode = graph.parent[std::size_t(node)];
         while (parentNode >= 0 && !isJoint[std::size_t(parentNode)])
             parentNode = graph.parent[std::size_t(parentNode)];
@@ -305,7 +313,7 @@ bool importGltfSkeleton(const tinygltf::Model &model, const GltfNodeGraph &graph
         f.offset = j.offset;
         frames.push_back(f);
     }
-    if (result.joints.size() < s.joints.size()) {
+    if (result.joints.size() + std::size_t(extraJoints) < s.joints.size()) {
         *problem = Text::tr("skin %1 has joints outside the node hierarchy").arg(skin);
         return false;
     }

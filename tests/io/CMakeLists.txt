@@ -20,7 +20,7 @@ endforeach()
 # tst_openmeshformat checks its exports with Assimp; tst_ms3dassimp checks the MS3D writer with
 # it (and skips itself without it).
 if(TARGET assimp::assimp)
-  foreach(name tst_openmeshformat tst_ms3dassimp)
+  foreach(name tst_openmeshformat tst_ms3dassimp tst_gltfinterop tst_bvhexport)
     if(TARGET ${name})
       target_link_libraries(${name} PRIVATE assimp::assimp)
     endif()
