@@ -44,6 +44,24 @@ install_deps() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# Node tools the tests use (tools/package.json, pinned by tools/package-lock.json): Khronos' glTF
+# validator, run by tools/validate-gltf.mjs. Installed with npm into tools/node_modules.
+install_node_tools() {
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "dev.sh: installing nodejs and npm"
+    local sudo=()
+    if [ "$(id -u)" -ne 0 ]; then
+      sudo=(sudo)
+    fi
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nodejs npm
+  fi
+  if [ ! -f tools/node_modules/gltf-validator/package.json ] ||
+     [ tools/package-lock.json -nt tools/node_modules/.package-lock.json ]; then
+    (cd tools && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+
 configure() {
   local preset=$1
   if [ ! -f "build/$preset/build.ninja" ]; then
@@ -72,6 +90,7 @@ shift || true
 case "$cmd" in
   deps)
     install_deps
+    install_node_tools
     ;;
   run)
     install_deps
@@ -87,6 +106,7 @@ case "$cmd" in
     ;;
   test)
     install_deps
+    install_node_tools
     build release
     status=0
     (cd build/release && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
@@ -96,7 +116,7 @@ case "$cmd" in
       # suites are built in the asan preset: the whole tree twice would not fit CI's time.
       asan_tests=(
         tst_ms3dreader tst_ms3dcorpus tst_ms3dformat tst_ms3dweights tst_ms3dwriter
-        tst_openmeshformat tst_openmeshhostile tst_deformedmesh tst_commandsequence
+        tst_openmeshformat tst_openmeshhostile tst_gltfhostile tst_deformedmesh tst_commandsequence
         tst_clifk tst_clidh tst_skeletonjson tst_cli_info
         tst_skeleton tst_doflimits tst_localtoworldjob tst_skinningjob tst_dhtable tst_ikjob
       )

@@ -1,4 +1,4 @@
-# libFuzzer target for the MS3D reader (tests/fuzz/fuzz_ms3dreader.cpp), built by clang++ in a
+# libFuzzer targets for the MS3D and glTF readers (tests/fuzz/fuzz_*.cpp), built by clang++ in a
 # separate small project (clang/) so that a g++ build is not affected. Skipped when no clang++
 # is found, and in sanitizer builds (the asan preset) which would only build it a second time.
 #   run: build/<dir>/tests/fuzz/clang/fuzz_ms3dreader -max_len=65536 NEW_DIR ../shared/testdata/ms3d
@@ -48,4 +48,11 @@ if(MARIONETTE_BUILD_TESTS)
                    -rss_limit_mb=2048 ${fuzz_corpus} ${fuzz_seeds})
   set_tests_properties(fuzz_ms3dreader_smoke PROPERTIES LABELS fuzz TIMEOUT 300
                        ENVIRONMENT "MARIONETTE_FUZZ_SEED_DIR=${fuzz_corpus}")
+  # The glTF reader: new inputs go to a fresh folder, the committed seeds are only read.
+  set(gltf_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus-gltf)
+  file(MAKE_DIRECTORY ${gltf_corpus})
+  add_test(NAME fuzz_gltfreader_smoke
+           COMMAND ${fuzz_binary_dir}/fuzz_gltfreader -seed=1 -runs=20000 -max_len=65536
+                   -rss_limit_mb=2048 ${gltf_corpus} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf)
+  set_tests_properties(fuzz_gltfreader_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 endif()
