@@ -110,15 +110,21 @@ void warnAboutMeshOnlyOutput(const QString &path, const DocumentContent &content
 {
     if (isProjectFile(path))
         return;
+    const FileFormat *writer = FormatRegistry::instance().formatForPath(path, FileFormat::Write);
+    const bool skeleton = writer && writer->can(FileFormat::Skeleton);
+    const bool motion = writer && writer->can(FileFormat::Motion);
+    const bool noMesh = writer && writer->can(FileFormat::NoMesh);
     QStringList lost;
-    if (!content.rig.isEmpty())
+    if (noMesh && content.mesh.n_faces() > 0)
+        lost << Text::tr("the mesh (%n triangles)", nullptr, int(content.mesh.n_faces()));
+    if (!content.rig.isEmpty() && !skeleton)
         lost << Text::tr("the rig (%n joints)", nullptr, content.rig.jointCount());
     const std::span<const SkinInfluences> weights = meshprops::weights(content.mesh);
-    if (std::any_of(weights.begin(), weights.end(),
-                    [](const SkinInfluences &w) { return !w.isEmpty(); }))
+    if ((!skeleton || noMesh) && std::any_of(weights.begin(), weights.end(),
+                                             [](const SkinInfluences &w) { return !w.isEmpty(); }))
         lost << Text::tr("the skin weights");
     const int keys = content.animation.rotationKeyCount() + content.animation.translationKeyCount();
-    if (keys > 0)
+    if (keys > 0 && !motion)
         lost << Text::tr("the animation (%n keys)", nullptr, keys);
     if (!content.referenceImages.empty())
         lost << Text::tr("the reference images (%n)", nullptr,
@@ -126,9 +132,13 @@ void warnAboutMeshOnlyOutput(const QString &path, const DocumentContent &content
     if (lost.isEmpty())
         return;
     const FileFormat *format = FormatRegistry::instance().formatForPath(path, FileFormat::Write);
-    printWarnings(path, {Text::tr("%1 files hold only the mesh; not written: %2")
-                             .arg(format ? format->displayName() : QFileInfo(path).suffix(),
-                                  lost.join(Text::tr(", ")))});
+    const QString formatName = format ? format->displayName() : QFileInfo(path).suffix();
+    if (skeleton)
+        printWarnings(path, {Text::tr("%1 files do not hold everything; not written: %2")
+                                 .arg(formatName, lost.join(Text::tr(", ")))});
+    else
+        printWarnings(path, {Text::tr("%1 files hold only the mesh; not written: %2")
+                                 .arg(formatName, lost.join(Text::tr(", ")))});
 }
 
 std::optional<Skeleton> readSkeleton(const QString &path, QString *error)

@@ -20,7 +20,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-3d-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-image-formats-plugins libqt6svg6
   libopenmesh-dev libeigen3-dev libnanoflann-dev libtinygltf-dev nlohmann-json3-dev
-  libassimp-dev liborocos-kdl-dev libbenchmark-dev
+  libassimp-dev assimp-testmodels liborocos-kdl-dev libbenchmark-dev
   libgl1-mesa-dri libglx-mesa0 xvfb xauth
   clang libclang-rt-14-dev
 )

@@ -411,10 +411,7 @@ QByteArray Writer::write(QStringList *warnings)
     x.writeEndElement(); // Scene
     x.writeEndElement(); // X3D
     x.writeEndDocument();
-    if (warnings &&
-        (m_content.animation.rotationKeyCount() + m_content.animation.translationKeyCount()) > 0)
-        warnings->append(Text::tr("the animation keys are not written to X3D (export BVH or glTF "
-                                  "for the motion)"));
+    Q_UNUSED(warnings); // the CLI and editor say what X3D does not hold (no keys)
     return bytes;
 }
 
