@@ -5,6 +5,8 @@
 #include "modelfiles.h"
 
 #include "model/documentcontent.h"
+#include "model/io/formatregistry.h"
+#include "model/meshproperties.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -58,6 +60,23 @@ int convertCommand(const QStringList &arguments)
     DocumentContent content;
     if (!modelfiles::read(in, &content))
         return CliBadInput;
+    // MS3D stores whole percents: weights from other formats (glTF's floats) are rounded the way
+    // the MS3D codec rounds them, and the user is told how many vertices changed.
+    const FileFormat *writer = FormatRegistry::instance().formatForPath(out, FileFormat::Write);
+    if (writer && writer->id() == QLatin1String("ms3d")) {
+        int rounded = 0;
+        for (SkinInfluences &w : meshprops::weights(content.mesh)) {
+            if (!w.isQuantisedToPercent()) {
+                w = w.quantisedToPercent();
+                ++rounded;
+            }
+        }
+        if (rounded > 0)
+            modelfiles::printWarnings(
+                out,
+                {Text::tr("%n vertices' weights rounded to whole percents, as MS3D stores them",
+                          nullptr, rounded)});
+    }
     if (!modelfiles::write(out, content, options))
         return CliBadInput;
     modelfiles::warnAboutMeshOnlyOutput(out, content);

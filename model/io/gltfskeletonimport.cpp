@@ -172,7 +172,7 @@ void importAnimation(const tinygltf::Model &model, const std::vector<KeyFrame> &
     }
     out->fps = 24.0f;
     out->currentTime = 1.0f;
-    out->totalFrames = std::max(1, int(std::ceil(double(lastTime) * out->fps)));
+    out->totalFrames = int(std::clamp(std::ceil(double(lastTime) * out->fps), 1.0, 1e7));
     if (ignored > 0)
         warn(Text::tr(
             "%n animation channel(s) not on a joint's rotation or translation were ignored",

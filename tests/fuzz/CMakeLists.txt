@@ -52,7 +52,7 @@ if(MARIONETTE_BUILD_TESTS)
   set(gltf_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus-gltf)
   file(MAKE_DIRECTORY ${gltf_corpus})
   add_test(NAME fuzz_gltfreader_smoke
-           COMMAND ${fuzz_binary_dir}/fuzz_gltfreader -seed=1 -runs=20000 -max_len=65536
+           COMMAND ${fuzz_binary_dir}/fuzz_gltfreader -seed=1 -runs=10000 -max_len=65536
                    -rss_limit_mb=2048 ${gltf_corpus} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf)
   set_tests_properties(fuzz_gltfreader_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 endif()

@@ -41,7 +41,7 @@ add_executable(fuzz_gltfreader
   ${model}/animation.cpp ${model}/documentfingerprint.cpp ${model}/meshbuilder.cpp
   ${model}/meshproperties.cpp ${model}/referenceimage.cpp ${model}/rig.cpp
   ${model}/skininfluences.cpp ${model}/skininfluencesquantise.cpp
-  ${model}/hanim/hanimnames.cpp
+  ${model}/hanim/hanimnames.cpp ${MARIONETTE_SOURCE_DIR}/resources/hanim/hanim.qrc
   ${kin}/doflimits.cpp ${kin}/jointlocalmatrix.cpp ${kin}/jointtype.cpp ${kin}/pose.cpp
   ${kin}/rotation.cpp ${kin}/skeleton.cpp)
 target_include_directories(fuzz_gltfreader PRIVATE ${MARIONETTE_SOURCE_DIR})
@@ -49,6 +49,6 @@ target_include_directories(fuzz_gltfreader SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR
 target_compile_definitions(fuzz_gltfreader PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(fuzz_gltfreader PRIVATE Qt6::Core Qt6::Gui OpenMeshCore Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
-set_target_properties(fuzz_gltfreader PROPERTIES AUTOMOC OFF)
+set_target_properties(fuzz_gltfreader PROPERTIES AUTOMOC OFF AUTORCC ON)
 target_compile_options(fuzz_gltfreader PRIVATE -g -O1 ${sanitizers})
 target_link_options(fuzz_gltfreader PRIVATE ${sanitizers})
