@@ -52,9 +52,8 @@ public:
         v.byteOffset = buffer.size();
         v.byteLength = bytes;
         v.target = target;
-        buffer.resize(buffer.size() + bytes);
-        if (bytes > 0)
-            std::memcpy(buffer.data() + v.byteOffset, data, bytes);
+        const auto *begin = static_cast<const unsigned char *>(data);
+        buffer.insert(buffer.end(), begin, begin + bytes); // no zero-fill before the copy
         m_model->bufferViews.push_back(v);
         return static_cast<int>(m_model->bufferViews.size()) - 1;
     }
@@ -461,33 +460,69 @@ bool writeGltf(const DocumentContent &content, const GltfWriteOptions &options, 
                                      })));
     model.asset.extras = tinygltf::Value(std::move(extras));
 
-    // Serialise. For .gltf the buffer goes to its own file: tinygltf's stream writer would embed
-    // it as base64, so it is written empty and the buffer entry is set afterwards.
+    // Serialise the JSON without the buffer (tinygltf's stream writer would copy it several
+    // times, or embed it as base64), then put the buffer entry in and, for .glb, the container
+    // around JSON and buffer in one allocation: at 65k vertices the copies and their page
+    // faults were most of the time.
     tinygltf::TinyGLTF writer;
     std::ostringstream stream;
     std::vector<unsigned char> bin;
-    if (!options.binary)
-        bin.swap(model.buffers[0].data);
-    if (!writer.WriteGltfSceneToStream(&model, stream, !options.binary, options.binary)) {
+    bin.swap(model.buffers[0].data);
+    if (!writer.WriteGltfSceneToStream(&model, stream, false, false)) {
         *problem = Text::tr("the glTF data could not be serialised");
         return false;
     }
-    if (options.binary) {
-        const std::string bytes = stream.str();
-        out->main = QByteArray(bytes.data(), qsizetype(bytes.size()));
-        out->bin.clear();
+    std::string json = stream.str();
+    const std::string emptyBuffer =
+        "{\"byteLength\":0,\"uri\":\"data:application/octet-stream;base64,\"}";
+    const size_t at = json.find(emptyBuffer);
+    if (at == std::string::npos) {
+        *problem = Text::tr("the glTF data could not be serialised");
+        return false;
+    }
+    const QByteArray uri = QUrl::toPercentEncoding(options.binFileName);
+    json.replace(at, emptyBuffer.size(),
+                 "{\"byteLength\":" + std::to_string(bin.size()) +
+                     (options.binary
+                          ? std::string("}")
+                          : ",\"uri\":" + nlohmann::json(uri.toStdString()).dump() + "}"));
+    if (!options.binary) {
+        // Indented for people who read .gltf files; not on the hot path of autosave (.glb).
+        const nlohmann::json parsed = nlohmann::json::parse(json, nullptr, false);
+        const std::string text =
+            parsed.is_discarded()
+                ? json
+                : parsed.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
+        out->main = QByteArray(text.data(), qsizetype(text.size()));
+        out->bin = QByteArray(reinterpret_cast<const char *>(bin.data()), qsizetype(bin.size()));
         return true;
     }
-    nlohmann::json json = nlohmann::json::parse(stream.str(), nullptr, false);
-    if (json.is_discarded() || !json.contains("buffers")) {
-        *problem = Text::tr("the glTF data could not be serialised");
+    // GLB (glTF 2.0 §4.4): header, JSON chunk padded with spaces, BIN chunk padded with zeros.
+    while (json.size() % 4)
+        json.push_back(' ');
+    const size_t binPadded = (bin.size() + 3) & ~size_t(3);
+    const size_t total = 12 + 8 + json.size() + (bin.empty() ? 0 : 8 + binPadded);
+    if (total > 0xffffffffu) {
+        *problem = Text::tr("the model is too large for a .glb file (4 GB)");
         return false;
     }
-    json["buffers"][0]["byteLength"] = bin.size();
-    json["buffers"][0]["uri"] = QUrl::toPercentEncoding(options.binFileName).toStdString();
-    const std::string text = json.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
-    out->main = QByteArray(text.data(), qsizetype(text.size()));
-    out->bin = QByteArray(reinterpret_cast<const char *>(bin.data()), qsizetype(bin.size()));
+    QByteArray &glb = out->main;
+    glb.clear();
+    glb.reserve(qsizetype(total));
+    auto u32 = [&glb](std::uint32_t v) { glb.append(reinterpret_cast<const char *>(&v), 4); };
+    glb.append("glTF", 4);
+    u32(2);
+    u32(std::uint32_t(total));
+    u32(std::uint32_t(json.size()));
+    u32(0x4E4F534A); // "JSON"
+    glb.append(json.data(), qsizetype(json.size()));
+    if (!bin.empty()) {
+        u32(std::uint32_t(binPadded));
+        u32(0x004E4942); // "BIN\0"
+        glb.append(reinterpret_cast<const char *>(bin.data()), qsizetype(bin.size()));
+        glb.append(QByteArray(qsizetype(binPadded - bin.size()), '\0'));
+    }
+    out->bin.clear();
     return true;
 }
 
