@@ -5,9 +5,12 @@
 #include "modelfiles.h"
 
 #include "model/documentcontent.h"
+#include "model/io/formatregistry.h"
+#include "model/meshproperties.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFileInfo>
 
 using namespace marionette;
 
@@ -50,12 +53,30 @@ int convertCommand(const QStringList &arguments)
         return CliBadInput;
     WriteOptions options;
     options.compatible = parser.isSet(compatibleOption);
+    options.sourceDirectory = QFileInfo(in).absolutePath(); // where textures are found
     if (options.compatible && !modelfiles::isProjectFile(out))
         modelfiles::printWarnings(out, {Text::tr("--compatible only changes MS3D output; "
                                                  "ignored")});
     DocumentContent content;
     if (!modelfiles::read(in, &content))
         return CliBadInput;
+    // MS3D stores whole percents: weights from other formats (glTF's floats) are rounded the way
+    // the MS3D codec rounds them, and the user is told how many vertices changed.
+    const FileFormat *writer = FormatRegistry::instance().formatForPath(out, FileFormat::Write);
+    if (writer && writer->id() == QLatin1String("ms3d")) {
+        int rounded = 0;
+        for (SkinInfluences &w : meshprops::weights(content.mesh)) {
+            if (!w.isQuantisedToPercent()) {
+                w = w.quantisedToPercent();
+                ++rounded;
+            }
+        }
+        if (rounded > 0)
+            modelfiles::printWarnings(
+                out,
+                {Text::tr("%n vertices' weights rounded to whole percents, as MS3D stores them",
+                          nullptr, rounded)});
+    }
     if (!modelfiles::write(out, content, options))
         return CliBadInput;
     modelfiles::warnAboutMeshOnlyOutput(out, content);
