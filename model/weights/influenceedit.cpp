@@ -1,0 +1,380 @@
+#include "influenceedit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace marionette {
+namespace {
+
+// A weight a bit below zero or above one left over by float sums is still "full" or "empty".
+constexpr double kFullEpsilon = 1e-6;
+
+struct Slot
+{
+    JointId joint;
+    double weight = 0.0;
+    bool locked = false;
+    bool pinned = false;
+};
+
+// One vertex's influences while an edit works on them: the 4 items, plus room for joints on
+// their way in (pinned joints, smoothing candidates) before the four-slot budget is enforced.
+struct Work
+{
+    static constexpr int kCapacity = 64;
+    Slot items[kCapacity];
+    int n = 0;
+
+    int find(JointId joint) const
+    {
+        for (int i = 0; i < n; ++i)
+            if (items[i].joint == joint)
+                return i;
+        return -1;
+    }
+    void erase(int i)
+    {
+        for (int k = i + 1; k < n; ++k)
+            items[k - 1] = items[k];
+        --n;
+    }
+    bool append(const Slot &slot)
+    {
+        if (n == kCapacity)
+            return false;
+        items[n++] = slot;
+        return true;
+    }
+    template <typename Pred> void eraseIf(Pred pred)
+    {
+        int kept = 0;
+        for (int i = 0; i < n; ++i)
+            if (!pred(items[i]))
+                items[kept++] = items[i];
+        n = kept;
+    }
+};
+
+JointId tieKey(JointId joint, const JointTable &joints, bool mirrorSide)
+{
+    return mirrorSide ? joints.mirrored(joint) : joint;
+}
+
+// True when `a` sorts before `b`: the stronger first, equal weights by (mirrored) joint id.
+bool sortsBefore(const Slot &a, const Slot &b, const JointTable &joints, bool mirrorSide)
+{
+    if (a.weight != b.weight)
+        return a.weight > b.weight;
+    return tieKey(a.joint, joints, mirrorSide) < tieKey(b.joint, joints, mirrorSide);
+}
+
+void load(Work &work, const SkinInfluences &influences, const JointTable &joints)
+{
+    work.n = 0;
+    const int count = influences.count();
+    for (int i = 0; i < count; ++i)
+        work.append(Slot{influences.joints[i], double(influences.weights[i]),
+                         joints.isLocked(influences.joints[i]), false});
+}
+
+// The unlocked, unpinned slot that sorts last (the one the four-slot budget drops), or -1.
+int weakestFree(const Work &work, const JointTable &joints, bool mirrorSide)
+{
+    int weakest = -1;
+    for (int i = 0; i < work.n; ++i) {
+        const Slot &s = work.items[i];
+        if (s.locked || s.pinned)
+            continue;
+        if (weakest < 0 || sortsBefore(work.items[weakest], s, joints, mirrorSide))
+            weakest = i;
+    }
+    return weakest;
+}
+
+bool enforceBudget(Work &work, int maxInfluences, const JointTable &joints, bool mirrorSide)
+{
+    while (work.n > maxInfluences) {
+        const int weakest = weakestFree(work, joints, mirrorSide);
+        if (weakest < 0)
+            return false;
+        work.erase(weakest);
+    }
+    return true;
+}
+
+// Rescales the unlocked weights so that the vertex sums to 1 (see setJointWeights() for the
+// two modes). False when the locks leave no way to do it.
+bool fill(Work &work, bool keepPinned)
+{
+    double locked = 0.0, pinned = 0.0, other = 0.0;
+    for (int i = 0; i < work.n; ++i) {
+        const Slot &s = work.items[i];
+        (s.locked ? locked : s.pinned ? pinned : other) += s.weight;
+    }
+    const double available = 1.0 - locked;
+    if (available < -kFullEpsilon)
+        return false; // locked weights above 1: damaged data the locks forbid repairing
+    if (available <= kFullEpsilon) {
+        if (pinned > 0.0 || other > 0.0)
+            return false;
+        return true;
+    }
+    double pinnedScale = 1.0, otherScale = 1.0;
+    if (keepPinned) {
+        if (pinned >= available) {
+            pinnedScale = available / pinned;
+            otherScale = 0.0;
+        } else if (other > 0.0) {
+            otherScale = (available - pinned) / other;
+        } else if (pinned > 0.0) {
+            pinnedScale = available / pinned; // nothing else can take the rest (Blender's way)
+        } else {
+            return false;
+        }
+    } else {
+        const double unlocked = pinned + other;
+        if (unlocked > 0.0) {
+            pinnedScale = otherScale = available / unlocked;
+        } else if (locked > 0.0) {
+            return false;
+        }
+        // else: nothing left at all, the vertex becomes empty.
+    }
+    for (int i = 0; i < work.n; ++i) {
+        Slot &s = work.items[i];
+        if (!s.locked)
+            s.weight *= s.pinned ? pinnedScale : otherScale;
+    }
+    return true;
+}
+
+// The items as SkinInfluences: zero weights dropped, canonical order (weight, then joint id).
+// Locked weights come back exactly as they were loaded (float -> double -> float).
+SkinInfluences store(const Work &work)
+{
+    std::pair<JointId, float> items[SkinInfluences::kMaxInfluences];
+    int n = 0;
+    for (int i = 0; i < work.n && n < SkinInfluences::kMaxInfluences; ++i) {
+        const float w = float(work.items[i].weight);
+        if (w > 0.0f)
+            items[n++] = {work.items[i].joint, w};
+    }
+    for (int i = 1; i < n; ++i)
+        for (int k = i; k > 0; --k) {
+            const bool swap =
+                items[k].second > items[k - 1].second ||
+                (items[k].second == items[k - 1].second && items[k].first < items[k - 1].first);
+            if (!swap)
+                break;
+            std::swap(items[k], items[k - 1]);
+        }
+    SkinInfluences out;
+    for (int i = 0; i < n; ++i) {
+        out.joints[i] = items[i].first;
+        out.weights[i] = items[i].second;
+    }
+    return out;
+}
+
+} // namespace
+
+bool setJointWeights(SkinInfluences &influences, std::span<const PinnedWeight> pinned,
+                     const JointTable &joints, bool autoNormalize, bool mirrorSide)
+{
+    Work work;
+    load(work, influences, joints);
+    for (const PinnedWeight &p : pinned) {
+        if (!p.joint.isValid() || !std::isfinite(p.weight) || joints.isLocked(p.joint))
+            return false;
+        const double value = std::clamp(double(p.weight), 0.0, 1.0);
+        const int i = work.find(p.joint);
+        if (i >= 0) {
+            work.items[i].weight = value;
+            work.items[i].pinned = true;
+        } else if (value > 0.0 && !work.append(Slot{p.joint, value, false, true})) {
+            return false;
+        }
+    }
+    work.eraseIf([](const Slot &s) { return s.pinned && !(s.weight > 0.0); });
+    if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, mirrorSide))
+        return false;
+    if (!fill(work, autoNormalize))
+        return false;
+    influences = store(work);
+    return true;
+}
+
+bool normalizeInfluences(SkinInfluences &influences, const JointTable &joints)
+{
+    Work work;
+    load(work, influences, joints);
+    work.eraseIf([&](const Slot &s) {
+        return !joints.contains(s.joint) || !std::isfinite(s.weight) || !(s.weight > 0.0);
+    });
+    if (!fill(work, false))
+        return false;
+    influences = store(work);
+    return true;
+}
+
+bool limitInfluences(SkinInfluences &influences, int maxInfluences, const JointTable &joints,
+                     bool mirrorSide)
+{
+    if (maxInfluences < 1 || maxInfluences > SkinInfluences::kMaxInfluences)
+        return false;
+    Work work;
+    load(work, influences, joints);
+    if (!enforceBudget(work, maxInfluences, joints, mirrorSide) || !fill(work, false))
+        return false;
+    influences = store(work);
+    return true;
+}
+
+bool cleanInfluences(SkinInfluences &influences, float threshold, const JointTable &joints,
+                     bool mirrorSide)
+{
+    if (!std::isfinite(threshold))
+        return false;
+    Work work;
+    load(work, influences, joints);
+    double locked = 0.0;
+    int strongestUnlocked = -1;
+    bool anyAbove = false;
+    for (int i = 0; i < work.n; ++i) {
+        const Slot &s = work.items[i];
+        if (s.locked) {
+            locked += s.weight;
+            continue;
+        }
+        if (s.weight > threshold)
+            anyAbove = true;
+        if (strongestUnlocked < 0 ||
+            sortsBefore(s, work.items[strongestUnlocked], joints, mirrorSide))
+            strongestUnlocked = i;
+    }
+    const bool lockedFill = locked >= 1.0 - kFullEpsilon;
+    const JointId keep = !anyAbove && !lockedFill && strongestUnlocked >= 0
+                             ? work.items[strongestUnlocked].joint
+                             : JointId{};
+    work.eraseIf([&](const Slot &s) {
+        return !s.locked && s.weight <= threshold && !(keep.isValid() && s.joint == keep);
+    });
+    if (!fill(work, false))
+        return false;
+    influences = store(work);
+    return true;
+}
+
+bool composeWithLocks(SkinInfluences &influences,
+                      std::span<const std::pair<JointId, float>> unlocked, const JointTable &joints,
+                      bool mirrorSide)
+{
+    Work work;
+    load(work, influences, joints);
+    work.eraseIf([](const Slot &s) { return !s.locked; });
+    for (const auto &[joint, weight] : unlocked) {
+        if (!joint.isValid() || joints.isLocked(joint) || !std::isfinite(weight) ||
+            !(weight > 0.0f))
+            continue;
+        const int i = work.find(joint);
+        if (i >= 0)
+            work.items[i].weight += weight;
+        else if (!work.append(Slot{joint, double(weight), false, false}))
+            return false;
+    }
+    if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, mirrorSide) ||
+        !fill(work, false))
+        return false;
+    influences = store(work);
+    return true;
+}
+
+SkinInfluences quantisedKeepingLocks(const SkinInfluences &influences, const JointTable &joints,
+                                     bool mirrorSide)
+{
+    Work work;
+    load(work, influences, joints);
+    if (work.n == 0)
+        return {};
+    struct Share
+    {
+        Slot slot;
+        int percent = 0;
+        double remainder = 0.0;
+    };
+    Share locked[SkinInfluences::kMaxInfluences], other[SkinInfluences::kMaxInfluences];
+    int lockedCount = 0, otherCount = 0, lockedPercent = 0;
+    for (int i = 0; i < work.n; ++i) {
+        if (work.items[i].locked) {
+            const int percent = int(std::lround(work.items[i].weight * 100.0));
+            locked[lockedCount++] = Share{work.items[i], percent, 0.0};
+            lockedPercent += percent;
+        } else {
+            other[otherCount++] = Share{work.items[i], 0, 0.0};
+        }
+    }
+    const int budget = 100 - lockedPercent;
+    if (budget < 0 || (otherCount == 0 && budget != 0))
+        return influences.quantisedToPercent(); // the locks cannot hold: MS3D's own rounding
+    // Largest-remainder rounding of the other shares to `budget`, the strongest first on ties;
+    // a share rounding to 0 is dropped and the rest rounded again (the MS3D encoder's rule).
+    // Insertion sort: at most four shares (std::sort trips GCC's array-bounds analysis here).
+    for (int i = 1; i < otherCount; ++i)
+        for (int k = i; k > 0 && sortsBefore(other[k].slot, other[k - 1].slot, joints, mirrorSide);
+             --k)
+            std::swap(other[k], other[k - 1]);
+    while (otherCount > 0) {
+        double total = 0.0;
+        for (int i = 0; i < otherCount; ++i)
+            total += other[i].slot.weight;
+        if (!(total > 0.0))
+            return influences.quantisedToPercent();
+        int sum = 0;
+        for (int i = 0; i < otherCount; ++i) {
+            const double exact = other[i].slot.weight * budget / total;
+            const double floor = std::floor(exact);
+            other[i].percent = int(floor);
+            other[i].remainder = exact - floor;
+            sum += other[i].percent;
+        }
+        for (int deficit = budget - sum; deficit > 0; --deficit) {
+            int best = 0;
+            for (int i = 1; i < otherCount; ++i)
+                if (other[i].remainder > other[best].remainder)
+                    best = i;
+            ++other[best].percent;
+            other[best].remainder = -1.0;
+        }
+        int kept = 0;
+        for (int i = 0; i < otherCount; ++i)
+            if (other[i].percent > 0)
+                other[kept++] = other[i];
+        if (kept == otherCount)
+            break;
+        otherCount = kept;
+    }
+    Work out;
+    for (int i = 0; i < lockedCount; ++i)
+        out.append(Slot{locked[i].slot.joint, double(float(locked[i].percent) / 100.0f)});
+    for (int i = 0; i < otherCount; ++i)
+        out.append(Slot{other[i].slot.joint, double(float(other[i].percent) / 100.0f)});
+    return store(out);
+}
+
+SkinInfluences mirroredInfluences(const SkinInfluences &influences, const JointTable &joints)
+{
+    Work work;
+    const int count = influences.count();
+    for (int i = 0; i < count; ++i) {
+        const JointId joint = joints.mirrored(influences.joints[i]);
+        const int k = work.find(joint);
+        if (k >= 0)
+            work.items[k].weight += influences.weights[i]; // inconsistent names: merge
+        else
+            work.append(Slot{joint, double(influences.weights[i])});
+    }
+    return store(work);
+}
+
+} // namespace marionette
