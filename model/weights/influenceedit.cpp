@@ -56,17 +56,17 @@ struct Work
     }
 };
 
-JointId tieKey(JointId joint, const JointTable &joints, bool mirrorSide)
+JointId tieKey(JointId joint, const JointTable &joints, MirrorRole role)
 {
-    return mirrorSide ? joints.mirrored(joint) : joint;
+    return role == MirrorRole::NegativeSide ? joints.mirrored(joint) : joint;
 }
 
 // True when `a` sorts before `b`: the stronger first, equal weights by (mirrored) joint id.
-bool sortsBefore(const Slot &a, const Slot &b, const JointTable &joints, bool mirrorSide)
+bool sortsBefore(const Slot &a, const Slot &b, const JointTable &joints, MirrorRole role)
 {
     if (a.weight != b.weight)
         return a.weight > b.weight;
-    return tieKey(a.joint, joints, mirrorSide) < tieKey(b.joint, joints, mirrorSide);
+    return tieKey(a.joint, joints, role) < tieKey(b.joint, joints, role);
 }
 
 void load(Work &work, const SkinInfluences &influences, const JointTable &joints)
@@ -79,26 +79,47 @@ void load(Work &work, const SkinInfluences &influences, const JointTable &joints
 }
 
 // The unlocked, unpinned slot that sorts last (the one the four-slot budget drops), or -1.
-int weakestFree(const Work &work, const JointTable &joints, bool mirrorSide)
+int weakestFree(const Work &work, const JointTable &joints, MirrorRole role)
 {
     int weakest = -1;
     for (int i = 0; i < work.n; ++i) {
         const Slot &s = work.items[i];
         if (s.locked || s.pinned)
             continue;
-        if (weakest < 0 || sortsBefore(work.items[weakest], s, joints, mirrorSide))
+        if (weakest < 0 || sortsBefore(work.items[weakest], s, joints, role))
             weakest = i;
     }
     return weakest;
 }
 
-bool enforceBudget(Work &work, int maxInfluences, const JointTable &joints, bool mirrorSide)
+// The slot of `joint`'s l_/r_ partner when it is there with exactly the same weight and as free
+// to change (a balanced pair on a centre vertex), or -1.
+int balancedPartner(const Work &work, int i, const JointTable &joints)
+{
+    const Slot &s = work.items[i];
+    const JointId partner = joints.partner(s.joint);
+    const int k = partner.isValid() ? work.find(partner) : -1;
+    if (k < 0)
+        return -1;
+    const Slot &p = work.items[k];
+    return p.weight == s.weight && p.locked == s.locked && p.pinned == s.pinned ? k : -1;
+}
+
+bool enforceBudget(Work &work, int maxInfluences, const JointTable &joints, MirrorRole role)
 {
     while (work.n > maxInfluences) {
-        const int weakest = weakestFree(work, joints, mirrorSide);
+        const int weakest = weakestFree(work, joints, role);
         if (weakest < 0)
             return false;
-        work.erase(weakest);
+        const int partner =
+            role == MirrorRole::Centre ? balancedPartner(work, weakest, joints) : -1;
+        if (partner >= 0) {
+            // A centre vertex loses a balanced l_/r_ pair together, or it would stop mirroring.
+            work.erase(std::max(weakest, partner));
+            work.erase(std::min(weakest, partner));
+        } else {
+            work.erase(weakest);
+        }
     }
     return true;
 }
@@ -180,7 +201,7 @@ SkinInfluences store(const Work &work)
 } // namespace
 
 bool setJointWeights(SkinInfluences &influences, std::span<const PinnedWeight> pinned,
-                     const JointTable &joints, bool autoNormalize, bool mirrorSide)
+                     const JointTable &joints, bool autoNormalize, MirrorRole role)
 {
     Work work;
     load(work, influences, joints);
@@ -197,7 +218,7 @@ bool setJointWeights(SkinInfluences &influences, std::span<const PinnedWeight> p
         }
     }
     work.eraseIf([](const Slot &s) { return s.pinned && !(s.weight > 0.0); });
-    if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, mirrorSide))
+    if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, role))
         return false;
     if (!fill(work, autoNormalize))
         return false;
@@ -219,20 +240,20 @@ bool normalizeInfluences(SkinInfluences &influences, const JointTable &joints)
 }
 
 bool limitInfluences(SkinInfluences &influences, int maxInfluences, const JointTable &joints,
-                     bool mirrorSide)
+                     MirrorRole role)
 {
     if (maxInfluences < 1 || maxInfluences > SkinInfluences::kMaxInfluences)
         return false;
     Work work;
     load(work, influences, joints);
-    if (!enforceBudget(work, maxInfluences, joints, mirrorSide) || !fill(work, false))
+    if (!enforceBudget(work, maxInfluences, joints, role) || !fill(work, false))
         return false;
     influences = store(work);
     return true;
 }
 
 bool cleanInfluences(SkinInfluences &influences, float threshold, const JointTable &joints,
-                     bool mirrorSide)
+                     MirrorRole role)
 {
     if (!std::isfinite(threshold))
         return false;
@@ -249,8 +270,7 @@ bool cleanInfluences(SkinInfluences &influences, float threshold, const JointTab
         }
         if (s.weight > threshold)
             anyAbove = true;
-        if (strongestUnlocked < 0 ||
-            sortsBefore(s, work.items[strongestUnlocked], joints, mirrorSide))
+        if (strongestUnlocked < 0 || sortsBefore(s, work.items[strongestUnlocked], joints, role))
             strongestUnlocked = i;
     }
     const bool lockedFill = locked >= 1.0 - kFullEpsilon;
@@ -268,7 +288,7 @@ bool cleanInfluences(SkinInfluences &influences, float threshold, const JointTab
 
 bool composeWithLocks(SkinInfluences &influences,
                       std::span<const std::pair<JointId, float>> unlocked, const JointTable &joints,
-                      bool mirrorSide)
+                      MirrorRole role)
 {
     Work work;
     load(work, influences, joints);
@@ -283,82 +303,114 @@ bool composeWithLocks(SkinInfluences &influences,
         else if (!work.append(Slot{joint, double(weight), false, false}))
             return false;
     }
-    if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, mirrorSide) ||
-        !fill(work, false))
+    if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, role) || !fill(work, false))
         return false;
     influences = store(work);
     return true;
 }
 
 SkinInfluences quantisedKeepingLocks(const SkinInfluences &influences, const JointTable &joints,
-                                     bool mirrorSide)
+                                     MirrorRole role)
 {
     Work work;
     load(work, influences, joints);
     if (work.n == 0)
         return {};
-    struct Share
+    // The unlocked weights round as units: one joint, or on a centre vertex a balanced l_/r_
+    // pair, which must end on the same percent and so rounds in steps of two.
+    struct Unit
     {
-        Slot slot;
-        int percent = 0;
+        Slot slot;       // weight: the unit's total
+        JointId partner; // the pair's second joint, or invalid
+        int percent = 0; // the unit's total
         double remainder = 0.0;
+        int step() const { return partner.isValid() ? 2 : 1; }
     };
-    Share locked[SkinInfluences::kMaxInfluences], other[SkinInfluences::kMaxInfluences];
-    int lockedCount = 0, otherCount = 0, lockedPercent = 0;
+    Unit units[SkinInfluences::kMaxInfluences];
+    int unitCount = 0, lockedPercent = 0;
+    Work out;
+    bool consumed[Work::kCapacity] = {};
     for (int i = 0; i < work.n; ++i) {
-        if (work.items[i].locked) {
-            const int percent = int(std::lround(work.items[i].weight * 100.0));
-            locked[lockedCount++] = Share{work.items[i], percent, 0.0};
+        const Slot &slot = work.items[i];
+        if (slot.locked) {
+            const int percent = int(std::lround(slot.weight * 100.0));
+            out.append(Slot{slot.joint, double(float(percent) / 100.0f)});
             lockedPercent += percent;
-        } else {
-            other[otherCount++] = Share{work.items[i], 0, 0.0};
+            continue;
         }
+        if (consumed[i])
+            continue;
+        Unit unit{slot, {}, 0, 0.0};
+        const int partner = role == MirrorRole::Centre ? balancedPartner(work, i, joints) : -1;
+        if (partner > i) {
+            unit.partner = work.items[partner].joint;
+            unit.slot.weight += work.items[partner].weight;
+            consumed[partner] = true;
+        }
+        units[unitCount++] = unit;
     }
     const int budget = 100 - lockedPercent;
-    if (budget < 0 || (otherCount == 0 && budget != 0))
+    if (budget < 0 || (unitCount == 0 && budget != 0))
         return influences.quantisedToPercent(); // the locks cannot hold: MS3D's own rounding
-    // Largest-remainder rounding of the other shares to `budget`, the strongest first on ties;
-    // a share rounding to 0 is dropped and the rest rounded again (the MS3D encoder's rule).
-    // Insertion sort: at most four shares (std::sort trips GCC's array-bounds analysis here).
-    for (int i = 1; i < otherCount; ++i)
-        for (int k = i; k > 0 && sortsBefore(other[k].slot, other[k - 1].slot, joints, mirrorSide);
-             --k)
-            std::swap(other[k], other[k - 1]);
-    while (otherCount > 0) {
+    // Largest-remainder rounding of the units to `budget`, the strongest first on ties; a unit
+    // rounding to 0 is dropped and the rest rounded again (the MS3D encoder's rule). Insertion
+    // sort: at most four units (std::sort trips GCC's array-bounds analysis here).
+    for (int i = 1; i < unitCount; ++i)
+        for (int k = i; k > 0 && sortsBefore(units[k].slot, units[k - 1].slot, joints, role); --k)
+            std::swap(units[k], units[k - 1]);
+    while (unitCount > 0) {
         double total = 0.0;
-        for (int i = 0; i < otherCount; ++i)
-            total += other[i].slot.weight;
+        for (int i = 0; i < unitCount; ++i)
+            total += units[i].slot.weight;
         if (!(total > 0.0))
             return influences.quantisedToPercent();
         int sum = 0;
-        for (int i = 0; i < otherCount; ++i) {
-            const double exact = other[i].slot.weight * budget / total;
-            const double floor = std::floor(exact);
-            other[i].percent = int(floor);
-            other[i].remainder = exact - floor;
-            sum += other[i].percent;
+        for (int i = 0; i < unitCount; ++i) {
+            const double exact = units[i].slot.weight * budget / total;
+            const int step = units[i].step();
+            const double floor = std::floor(exact / step) * step;
+            units[i].percent = int(floor);
+            units[i].remainder = exact - floor;
+            sum += units[i].percent;
         }
-        for (int deficit = budget - sum; deficit > 0; --deficit) {
-            int best = 0;
-            for (int i = 1; i < otherCount; ++i)
-                if (other[i].remainder > other[best].remainder)
+        for (int deficit = budget - sum; deficit > 0;) {
+            int best = -1;
+            for (int i = 0; i < unitCount; ++i)
+                if (units[i].remainder >= 0.0 && units[i].step() <= deficit &&
+                    (best < 0 || units[i].remainder > units[best].remainder))
                     best = i;
-            ++other[best].percent;
-            other[best].remainder = -1.0;
+            if (best < 0) {
+                // Only pairs are left for a single percent: one side gets it (off by 1 %).
+                for (int i = 0; i < unitCount; ++i)
+                    if (best < 0 || units[i].remainder > units[best].remainder)
+                        best = i;
+                units[best].percent += 1;
+                break;
+            }
+            units[best].percent += units[best].step();
+            deficit -= units[best].step();
+            units[best].remainder = -1.0;
         }
         int kept = 0;
-        for (int i = 0; i < otherCount; ++i)
-            if (other[i].percent > 0)
-                other[kept++] = other[i];
-        if (kept == otherCount)
+        for (int i = 0; i < unitCount; ++i)
+            if (units[i].percent > 0)
+                units[kept++] = units[i];
+        if (kept == unitCount)
             break;
-        otherCount = kept;
+        unitCount = kept;
     }
-    Work out;
-    for (int i = 0; i < lockedCount; ++i)
-        out.append(Slot{locked[i].slot.joint, double(float(locked[i].percent) / 100.0f)});
-    for (int i = 0; i < otherCount; ++i)
-        out.append(Slot{other[i].slot.joint, double(float(other[i].percent) / 100.0f)});
+    for (int i = 0; i < unitCount; ++i) {
+        const Unit &u = units[i];
+        if (!u.partner.isValid()) {
+            out.append(Slot{u.slot.joint, double(float(u.percent) / 100.0f)});
+            continue;
+        }
+        const int second = u.percent / 2;
+        const int first = u.percent - second; // a single percent a pair had to take
+        out.append(Slot{u.slot.joint, double(float(first) / 100.0f)});
+        if (second > 0)
+            out.append(Slot{u.partner, double(float(second) / 100.0f)});
+    }
     return store(out);
 }
 

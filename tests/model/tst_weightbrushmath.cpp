@@ -347,6 +347,44 @@ private slots:
         }
     }
 
+    void centreVerticesKeepBalancedPairsEqual()
+    {
+        // l_x and r_x, equal on a vertex that is its own mirror image.
+        Rig rig;
+        RigJoint joint;
+        joint.name = QStringLiteral("l_x");
+        const JointId l = rig.addJoint(joint);
+        joint.name = QStringLiteral("r_x");
+        const JointId r = rig.addJoint(joint);
+        joint.name = QStringLiteral("c");
+        const JointId c = rig.addJoint(joint);
+        joint.name = QStringLiteral("d");
+        const JointId d = rig.addJoint(joint);
+        joint.name = QStringLiteral("e");
+        const JointId e = rig.addJoint(joint);
+        const JointTable table(rig);
+        const SkinInfluences s = make({{l, 0.335f}, {r, 0.335f}, {c, 0.33f}});
+        // Plain largest remainder gives one side the extra percent: 34 / 33 / 33.
+        QVERIFY(s.quantisedToPercent().weightOf(l) != s.quantisedToPercent().weightOf(r));
+        // A balanced pair rounds in steps of two: 33 / 33 and the single percent goes to c.
+        const SkinInfluences q = quantisedKeepingLocks(s, table, MirrorRole::Centre);
+        QCOMPARE(q.weightOf(l), 0.33f);
+        QCOMPARE(q.weightOf(r), 0.33f);
+        QCOMPARE(q.weightOf(c), 0.34f);
+        QVERIFY(q.isQuantisedToPercent());
+        // The four-slot budget drops a balanced pair together on a centre vertex.
+        SkinInfluences full = make({{c, 0.4f}, {d, 0.3f}, {l, 0.15f}, {r, 0.15f}});
+        const PinnedWeight pin{e, 0.2f};
+        SkinInfluences plain = full;
+        QVERIFY(setJointWeights(plain, {&pin, 1}, table, true));
+        QCOMPARE(plain.count(), 4);
+        QVERIFY(setJointWeights(full, {&pin, 1}, table, true, MirrorRole::Centre));
+        QCOMPARE(full.count(), 3);
+        QCOMPARE(full.weightOf(l), 0.0f);
+        QCOMPARE(full.weightOf(r), 0.0f);
+        QCOMPARE(full.weightOf(e), 0.2f);
+    }
+
     void cleanNeverEmptiesAWeightedVertex()
     {
         Joints j;
