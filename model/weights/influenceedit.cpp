@@ -293,6 +293,11 @@ bool composeWithLocks(SkinInfluences &influences,
     Work work;
     load(work, influences, joints);
     work.eraseIf([](const Slot &s) { return !s.locked; });
+    double locked = 0.0;
+    for (int i = 0; i < work.n; ++i)
+        locked += work.items[i].weight;
+    if (locked >= 1.0 - kFullEpsilon)
+        unlocked = {}; // the locked joints hold the whole vertex: nothing else gets a share
     for (const auto &[joint, weight] : unlocked) {
         if (!joint.isValid() || joints.isLocked(joint) || !std::isfinite(weight) ||
             !(weight > 0.0f))

@@ -59,7 +59,8 @@ bool cleanInfluences(SkinInfluences &influences, float threshold, const JointTab
 
 /// The locked joints of `original` unchanged plus the strongest of the `unlocked` candidates
 /// (joint, raw weight ≥ 0; the same joint twice is summed; locked joints among them are ignored)
-/// that fit in the four slots, rescaled to fill what the locked joints leave.
+/// that fit in the four slots, rescaled to fill what the locked joints leave (nothing, when they
+/// hold the whole vertex).
 bool composeWithLocks(SkinInfluences &influences,
                       std::span<const std::pair<JointId, float>> unlocked, const JointTable &joints,
                       MirrorRole role = MirrorRole::None);
