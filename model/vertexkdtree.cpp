@@ -72,7 +72,7 @@ int VertexKdTree::nearest(const Eigen::Vector3d &point, double *distance) const
 }
 
 void VertexKdTree::withinRadius(const Eigen::Vector3d &centre, double radius,
-                                std::vector<std::pair<int, double>> &out) const
+                                std::vector<std::pair<int, double>> &out, bool sorted) const
 {
     out.clear();
     if (isEmpty() || !(radius >= 0.0))
@@ -80,7 +80,7 @@ void VertexKdTree::withinRadius(const Eigen::Vector3d &centre, double radius,
     const float query[3] = {static_cast<float>(centre.x()), static_cast<float>(centre.y()),
                             static_cast<float>(centre.z())};
     nanoflann::SearchParams params;
-    params.sorted = true;
+    params.sorted = sorted;
     // L2_Simple_Adaptor measures squared distances.
     m_index->tree->radiusSearch(query, static_cast<float>(radius * radius), m_index->matches,
                                 params);

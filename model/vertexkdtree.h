@@ -26,10 +26,11 @@ public:
 
     /// Vertex nearest to `point` (-1 when empty); its distance in `*distance`.
     int nearest(const Eigen::Vector3d &point, double *distance = nullptr) const;
-    /// Every vertex within `radius` of `centre` as (vertex, distance), nearest first. Replaces
-    /// the content of `out` (reuse it across calls to avoid allocating).
+    /// Every vertex within `radius` of `centre` as (vertex, distance), nearest first (in no
+    /// particular order when `sorted` is false: the weight brush, for which the sort was most of
+    /// a dab). Replaces the content of `out` (reuse it across calls to avoid allocating).
     void withinRadius(const Eigen::Vector3d &centre, double radius,
-                      std::vector<std::pair<int, double>> &out) const;
+                      std::vector<std::pair<int, double>> &out, bool sorted = true) const;
 
 private:
     struct Index;

@@ -18,11 +18,13 @@ struct Slot
     bool pinned = false;
 };
 
-// One vertex's influences while an edit works on them: the 4 items, plus room for joints on
-// their way in (pinned joints, smoothing candidates) before the four-slot budget is enforced.
-struct Work
+// One vertex's influences while an edit works on them: the 4 slots, plus room for joints on
+// their way in (pinned joints; smoothing candidates need the wide one) before the four-slot
+// budget is enforced. Small by default: the brush builds one per painted vertex, and every
+// element is initialised.
+template <int Capacity> struct WorkT
 {
-    static constexpr int kCapacity = 64;
+    static constexpr int kCapacity = Capacity;
     Slot items[kCapacity];
     int n = 0;
 
@@ -55,6 +57,8 @@ struct Work
         n = kept;
     }
 };
+using Work = WorkT<8>;
+using WideWork = WorkT<64>;
 
 JointId tieKey(JointId joint, const JointTable &joints, MirrorRole role)
 {
@@ -69,7 +73,7 @@ bool sortsBefore(const Slot &a, const Slot &b, const JointTable &joints, MirrorR
     return tieKey(a.joint, joints, role) < tieKey(b.joint, joints, role);
 }
 
-void load(Work &work, const SkinInfluences &influences, const JointTable &joints)
+template <typename W> void load(W &work, const SkinInfluences &influences, const JointTable &joints)
 {
     work.n = 0;
     const int count = influences.count();
@@ -79,7 +83,7 @@ void load(Work &work, const SkinInfluences &influences, const JointTable &joints
 }
 
 // The unlocked, unpinned slot that sorts last (the one the four-slot budget drops), or -1.
-int weakestFree(const Work &work, const JointTable &joints, MirrorRole role)
+template <typename W> int weakestFree(const W &work, const JointTable &joints, MirrorRole role)
 {
     int weakest = -1;
     for (int i = 0; i < work.n; ++i) {
@@ -94,7 +98,7 @@ int weakestFree(const Work &work, const JointTable &joints, MirrorRole role)
 
 // The slot of `joint`'s l_/r_ partner when it is there with exactly the same weight and as free
 // to change (a balanced pair on a centre vertex), or -1.
-int balancedPartner(const Work &work, int i, const JointTable &joints)
+template <typename W> int balancedPartner(const W &work, int i, const JointTable &joints)
 {
     const Slot &s = work.items[i];
     const JointId partner = joints.partner(s.joint);
@@ -105,7 +109,8 @@ int balancedPartner(const Work &work, int i, const JointTable &joints)
     return p.weight == s.weight && p.locked == s.locked && p.pinned == s.pinned ? k : -1;
 }
 
-bool enforceBudget(Work &work, int maxInfluences, const JointTable &joints, MirrorRole role)
+template <typename W>
+bool enforceBudget(W &work, int maxInfluences, const JointTable &joints, MirrorRole role)
 {
     while (work.n > maxInfluences) {
         const int weakest = weakestFree(work, joints, role);
@@ -126,7 +131,7 @@ bool enforceBudget(Work &work, int maxInfluences, const JointTable &joints, Mirr
 
 // Rescales the unlocked weights so that the vertex sums to 1 (see setJointWeights() for the
 // two modes). False when the locks leave no way to do it.
-bool fill(Work &work, bool keepPinned)
+template <typename W> bool fill(W &work, bool keepPinned)
 {
     double locked = 0.0, pinned = 0.0, other = 0.0;
     for (int i = 0; i < work.n; ++i) {
@@ -172,7 +177,7 @@ bool fill(Work &work, bool keepPinned)
 
 // The items as SkinInfluences: zero weights dropped, canonical order (weight, then joint id).
 // Locked weights come back exactly as they were loaded (float -> double -> float).
-SkinInfluences store(const Work &work)
+template <typename W> SkinInfluences store(const W &work)
 {
     std::pair<JointId, float> items[SkinInfluences::kMaxInfluences];
     int n = 0;
@@ -290,7 +295,7 @@ bool composeWithLocks(SkinInfluences &influences,
                       std::span<const std::pair<JointId, float>> unlocked, const JointTable &joints,
                       MirrorRole role)
 {
-    Work work;
+    WideWork work;
     load(work, influences, joints);
     work.eraseIf([](const Slot &s) { return !s.locked; });
     double locked = 0.0;

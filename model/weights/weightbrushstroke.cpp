@@ -271,7 +271,9 @@ const WeightEdit &WeightBrushStroke::dab(const Eigen::Vector3d &centre,
         view = viewDirection.normalized().cast<float>();
     }
     const double radius = m_settings.radius;
-    m_tree.withinRadius(centre, radius, m_hits);
+    // Unsorted: every vertex is painted on its own (the order only matters for blur, whose
+    // averages are all taken before any vertex changes).
+    m_tree.withinRadius(centre, radius, m_hits, false);
     m_ops.clear();
     const bool mirrored = m_mirror && m_mirrorJoint.isValid();
     const int mirrorChannel = m_mirrorJoint == m_joint ? 0 : 1;
