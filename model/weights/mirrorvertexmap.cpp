@@ -106,78 +106,97 @@ MirrorVertexMap MirrorVertexMap::build(std::span<const float> positions,
 
     // Pass 2: topology. A vertex proposes the unpaired vertex adjacent to the partners of most
     // of its paired neighbours; mutual proposals (or a vertex proposing itself: a centre vertex)
-    // are accepted, round after round while that pairs more.
+    // are accepted. Each round looks only at the frontier: unpaired vertices next to the ones
+    // paired the round before (and the vertices they propose), so propagating through a large
+    // asymmetric region costs its size, not its size times the mesh.
     if (neighbours && options.topologyFallback) {
-        std::vector<int> proposal(n, -1);
+        std::vector<int> proposal(n, -1), evaluatedIn(n, -1), queuedIn(n, -1);
         std::vector<std::pair<int, int>> scores; // (candidate, score)
-        std::vector<int> active;
-        for (;;) {
-            active.clear();
-            for (int v = 0; v < n; ++v) {
-                if (partner[v] >= 0 || !finite[v])
+        auto propose = [&](int v) {
+            scores.clear();
+            int pairedNeighbours = 0;
+            for (const int nb : neighbours->neighbours(v)) {
+                const int p = partner[nb];
+                if (p < 0)
                     continue;
-                for (const int u : neighbours->neighbours(v))
-                    if (partner[u] >= 0) {
-                        active.push_back(v);
-                        break;
-                    }
-            }
-            for (const int v : active) {
-                scores.clear();
-                int pairedNeighbours = 0;
-                for (const int nb : neighbours->neighbours(v)) {
-                    const int p = partner[nb];
-                    if (p < 0)
+                ++pairedNeighbours;
+                for (const int u : neighbours->neighbours(p)) {
+                    if (partner[u] >= 0 || !finite[u])
                         continue;
-                    ++pairedNeighbours;
-                    for (const int u : neighbours->neighbours(p)) {
-                        if (partner[u] >= 0 || !finite[u])
-                            continue;
-                        auto it = std::find_if(scores.begin(), scores.end(),
-                                               [u](const auto &s) { return s.first == u; });
-                        if (it == scores.end())
-                            scores.emplace_back(u, 1);
-                        else
-                            ++it->second;
-                    }
+                    auto it = std::find_if(scores.begin(), scores.end(),
+                                           [u](const auto &s) { return s.first == u; });
+                    if (it == scores.end())
+                        scores.emplace_back(u, 1);
+                    else
+                        ++it->second;
                 }
-                // When positions offer candidates, only those count.
-                const auto spatial = candidatesOf(v);
-                const Eigen::Vector3d image = mirrored(pointOf(xyz, v));
-                int best = -1, bestScore = 0;
-                double bestDistance = std::numeric_limits<double>::infinity();
-                for (const auto &[u, score] : scores) {
-                    if (!spatial.empty() &&
-                        std::find(spatial.begin(), spatial.end(), u) == spatial.end())
-                        continue;
-                    const double distance = (pointOf(xyz, u) - image).norm();
-                    if (score > bestScore || (score == bestScore && distance < bestDistance) ||
-                        (score == bestScore && distance == bestDistance && u < best)) {
-                        best = u;
-                        bestScore = score;
-                        bestDistance = distance;
-                    }
-                }
-                // One shared neighbour is evidence enough only when it is all there is.
-                const int needed = spatial.empty() ? std::min(2, pairedNeighbours) : 1;
-                proposal[v] = bestScore >= needed ? best : -1;
             }
-            int paired = 0;
-            for (const int v : active) {
+            // When positions offer candidates, only those count.
+            const auto spatial = candidatesOf(v);
+            const Eigen::Vector3d image = mirrored(pointOf(xyz, v));
+            int best = -1, bestScore = 0;
+            double bestDistance = std::numeric_limits<double>::infinity();
+            for (const auto &[u, score] : scores) {
+                if (!spatial.empty() &&
+                    std::find(spatial.begin(), spatial.end(), u) == spatial.end())
+                    continue;
+                const double distance = (pointOf(xyz, u) - image).norm();
+                if (score > bestScore || (score == bestScore && distance < bestDistance) ||
+                    (score == bestScore && distance == bestDistance && u < best)) {
+                    best = u;
+                    bestScore = score;
+                    bestDistance = distance;
+                }
+            }
+            // One shared neighbour is evidence enough only when it is all there is.
+            const int needed = spatial.empty() ? std::min(2, pairedNeighbours) : 1;
+            return bestScore >= needed ? best : -1;
+        };
+        std::vector<int> frontier, evaluated, paired;
+        for (int v = 0; v < n; ++v) {
+            if (partner[v] >= 0 || !finite[v])
+                continue;
+            for (const int u : neighbours->neighbours(v))
+                if (partner[u] >= 0) {
+                    frontier.push_back(v);
+                    break;
+                }
+        }
+        for (int round = 0; !frontier.empty(); ++round) {
+            evaluated.clear();
+            auto evaluate = [&](int v) {
+                if (evaluatedIn[v] == round)
+                    return;
+                evaluatedIn[v] = round;
+                proposal[v] = propose(v);
+                evaluated.push_back(v);
+            };
+            for (const int v : frontier)
+                evaluate(v);
+            for (const int v : frontier)
+                if (proposal[v] >= 0)
+                    evaluate(proposal[v]); // so that both ends of a pair are asked together
+            paired.clear();
+            for (const int v : evaluated) {
                 const int u = proposal[v];
-                if (u < 0 || partner[v] >= 0 || partner[u] >= 0)
+                if (u < 0 || partner[v] >= 0 || partner[u] >= 0 || evaluatedIn[u] != round)
                     continue;
                 if (u == v || proposal[u] == v) {
                     partner[v] = u;
                     partner[u] = v;
-                    ++paired;
+                    paired.push_back(v);
+                    if (u != v)
+                        paired.push_back(u);
+                    ++map.m_topologyPairs;
                 }
             }
-            for (const int v : active)
-                proposal[v] = -1;
-            map.m_topologyPairs += paired;
-            if (paired == 0)
-                break;
+            frontier.clear();
+            for (const int v : paired)
+                for (const int u : neighbours->neighbours(v))
+                    if (partner[u] < 0 && finite[u] && queuedIn[u] != round) {
+                        queuedIn[u] = round;
+                        frontier.push_back(u);
+                    }
         }
     }
 

@@ -58,6 +58,8 @@ bool WeightBrushStroke::begin(const WeightStrokeTarget &target, JointId joint,
                               const WeightBrushSettings &settings, QString *error)
 {
     end();
+    m_neighbours.reset();
+    m_mirror.reset();
     if (!target.mesh || !target.rig || target.mesh->n_vertices() == 0)
         return fail(error,
                     QCoreApplication::translate("WeightBrush", "There is no mesh to paint."));
@@ -156,8 +158,6 @@ void WeightBrushStroke::end()
     m_moveSlot = {};
     m_normals = {};
     m_tree = VertexKdTree();
-    m_neighbours.reset();
-    m_mirror.reset();
     m_lastDab.reset();
     m_dabEdit.clear();
     m_moveEdit.clear();

@@ -40,7 +40,8 @@ struct WeightStrokeTarget
     std::span<const float> normals;
     /// Caches the editor may keep between strokes (rebuilt when the topology or rest positions
     /// change); begin() builds what is missing and needed (neighbours for blur, the mirror map
-    /// for x-mirror), and neighbours()/mirror() hand them back.
+    /// for x-mirror), and neighbours()/mirror() hand them back (also after end(), until the next
+    /// begin()).
     std::shared_ptr<const VertexNeighbours> neighbours;
     std::shared_ptr<const MirrorVertexMap> mirror;
 };

@@ -97,6 +97,26 @@ private slots:
         QVERIFY(map.isCentre(centre));
     }
 
+    void topologyPropagatesThroughALargeAsymmetricRegion()
+    {
+        // Half the right side of the sheet (rows 10-30, every vertex with x < 0) is off
+        // symmetry: pairs come from the neighbourhoods, ring after ring.
+        weighttest::SymmetricMesh subject = weighttest::symmetricMesh();
+        int moved = 0;
+        for (int r = 10; r <= 30; ++r)
+            for (int c = 0; c < 20; ++c) {
+                const OpenMesh::VertexHandle vh(r * 41 + c);
+                OpenMesh::Vec3f p = subject.mesh.point(vh);
+                p[1] += 1e-3f * std::sin(0.7f * float(c)) + 2e-3f; // beyond the 2.8e-4 tolerance
+                subject.mesh.set_point(vh, p);
+                ++moved;
+            }
+        const VertexNeighbours neighbours = VertexNeighbours::build(subject.mesh);
+        const MirrorVertexMap map = MirrorVertexMap::build(subject.mesh, &neighbours);
+        QCOMPARE(std::vector<int>(map.partners().begin(), map.partners().end()), subject.mirrorOf);
+        QCOMPARE(map.topologyPairs(), moved);
+    }
+
     void coincidentSeamVerticesAreToldApart()
     {
         // A sheet cut along x = 0: each half has its own copy of the centre column, so every
