@@ -197,7 +197,6 @@ void DeformedMesh::updateWeights(const DocumentContent &content, std::span<const
     m_influences = maxUsed;
     if (!m_cornersFollowVertices)
         copyCornerInfluences();
-    update(content.rig);
 }
 
 void DeformedMesh::update(const Rig &rig)

@@ -26,9 +26,10 @@ public:
     bool rebuild(const DocumentContent &content);
     /// Re-poses from the rig's joints (same structure as at rebuild()). Cheap.
     void update(const Rig &rig);
-    /// Re-reads the weights of `vertices` (source vertices; their corner copies follow) and
-    /// re-poses: what a brush dab costs instead of a rebuild(). Same mesh and rig structure as
-    /// at rebuild(); an empty list re-reads every vertex.
+    /// Re-reads the weights of `vertices` (source vertices; their corner copies follow): what a
+    /// brush dab costs instead of a rebuild(). Same mesh and rig structure as at rebuild(); an
+    /// empty list re-reads every vertex. Call update() after it when the rig is posed (in the
+    /// rest pose weights move nothing).
     void updateWeights(const DocumentContent &content, std::span<const int> vertices);
 
     bool isEmpty() const { return m_vertexCount == 0; }

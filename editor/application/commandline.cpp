@@ -89,8 +89,15 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
         QStringLiteral("import"),
         QCoreApplication::translate("CommandLine", "Import the mesh <mesh> after opening."),
         QStringLiteral("mesh"));
-    parser.addOptions(
-        {screenshotOption, viewOption, sizeOption, shadingOption, windowOption, importOption});
+    const QCommandLineOption weightsOption(
+        QStringLiteral("weights"),
+        QCoreApplication::translate(
+            "CommandLine",
+            "Colour the mesh by the weights of <joint> (joint or H-Anim name; \"influences\": by "
+            "influence count)."),
+        QStringLiteral("joint"));
+    parser.addOptions({screenshotOption, viewOption, sizeOption, shadingOption, windowOption,
+                       importOption, weightsOption});
     parser.addPositionalArgument(
         QStringLiteral("FILE"),
         QCoreApplication::translate("CommandLine",
@@ -149,6 +156,11 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
     }
     options.wholeWindow = parser.isSet(windowOption);
     options.importMesh = parser.value(importOption);
+    options.weightsJoint = parser.value(weightsOption);
+    if (parser.isSet(weightsOption) && options.weightsJoint.isEmpty()) {
+        *message = QCoreApplication::translate("CommandLine", "--weights needs a joint name.");
+        return Outcome::UsageError;
+    }
     *out = options;
     return Outcome::Run;
 }

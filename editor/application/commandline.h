@@ -26,6 +26,9 @@ struct CommandLineOptions
     bool wholeWindow = false;
     /// --shading: how the mesh is drawn in the screenshot.
     ShadingMode shading = ShadingMode::Solid;
+    /// --weights JOINT: colour the mesh by JOINT's weights (the heat map); "influences" colours by
+    /// influence count instead. Empty: no weight colours.
+    QString weightsJoint;
 
     bool screenshot() const { return !screenshotPath.isEmpty(); }
 };

@@ -106,6 +106,48 @@ void EditorState::setIgnoreBackFaces(bool on)
     Q_EMIT selectionOptionsChanged();
 }
 
+void EditorState::setWeightDisplay(WeightDisplay display)
+{
+    if (m_weightDisplay == display)
+        return;
+    m_weightDisplay = display;
+    Q_EMIT weightDisplayChanged(display);
+}
+
+void EditorState::setBrushSettings(const WeightBrushSettings &settings)
+{
+    m_brush = settings;
+    Q_EMIT brushSettingsChanged();
+}
+
+void EditorState::setBrushPixelRadius(double pixels)
+{
+    pixels = std::clamp(pixels, 2.0, 2000.0);
+    if (m_brushPixels == pixels)
+        return;
+    m_brushPixels = pixels;
+    Q_EMIT brushSettingsChanged();
+}
+
+void EditorState::setJointLocked(JointId joint, bool locked)
+{
+    if (m_locked.contains(joint) == locked)
+        return;
+    if (locked)
+        m_locked.insert(joint);
+    else
+        m_locked.remove(joint);
+    Q_EMIT lockedJointsChanged();
+}
+
+void EditorState::setWeightThreshold(double threshold)
+{
+    if (m_weightThreshold == threshold)
+        return;
+    m_weightThreshold = threshold;
+    Q_EMIT selectionOptionsChanged();
+}
+
 void EditorState::setToolOverlay(const ToolOverlay &overlay)
 {
     m_overlay = overlay;

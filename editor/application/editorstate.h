@@ -1,10 +1,12 @@
 #pragma once
 
 #include "model/jointid.h"
+#include "model/weights/weightbrushsettings.h"
 
 #include <QColor>
 #include <QObject>
 #include <QPolygonF>
+#include <QSet>
 #include <QString>
 
 #include <vector>
@@ -20,6 +22,10 @@ enum class ShadingMode { Solid, Wireframe, SolidWireframe, XRay };
 
 /// The four views of the quad layout.
 enum class ViewKind { Front, Side, Top, Perspective };
+
+/// What the views colour the mesh with: nothing, the heat map of the current joint's weights
+/// (blue 0 → red 1, unweighted vertices magenta), or how many joints influence each vertex.
+enum class WeightDisplay { Off, ActiveJoint, InfluenceCount };
 
 /// What clicks and boxes select: joints (the skeleton), mesh vertices or mesh faces.
 enum class SelectionMode { Joints, Vertices, Faces };
@@ -79,6 +85,25 @@ public:
     bool ignoreBackFaces() const { return m_ignoreBackFaces; }
     void setIgnoreBackFaces(bool on);
 
+    WeightDisplay weightDisplay() const { return m_weightDisplay; }
+    void setWeightDisplay(WeightDisplay display);
+
+    /// The weight brush: its settings (radius in model units is set per stroke) and its radius
+    /// in screen pixels, what the user chooses.
+    const WeightBrushSettings &brushSettings() const { return m_brush; }
+    void setBrushSettings(const WeightBrushSettings &settings);
+    double brushPixelRadius() const { return m_brushPixels; }
+    void setBrushPixelRadius(double pixels);
+
+    /// Joints whose weights the brush and the weight tools leave alone (not saved).
+    const QSet<JointId> &lockedJoints() const { return m_locked; }
+    bool isJointLocked(JointId joint) const { return m_locked.contains(joint); }
+    void setJointLocked(JointId joint, bool locked);
+
+    /// The weight from which a vertex counts as a joint's (Select Assigned, select by joint).
+    double weightThreshold() const { return m_weightThreshold; }
+    void setWeightThreshold(double threshold);
+
     const ToolOverlay &toolOverlay() const { return m_overlay; }
     /// What the active tool draws over a view (an empty path clears it).
     void setToolOverlay(const ToolOverlay &overlay);
@@ -98,6 +123,9 @@ Q_SIGNALS:
     void selectionModeChanged(marionette::SelectionMode mode);
     void selectionOptionsChanged();
     void toolOverlayChanged();
+    void lockedJointsChanged();
+    void weightDisplayChanged(marionette::WeightDisplay display);
+    void brushSettingsChanged();
     void statusMessageChanged(const QString &message);
 
 private:
@@ -112,6 +140,11 @@ private:
     SelectionMode m_selectionMode = SelectionMode::Joints;
     bool m_lasso = false;
     bool m_ignoreBackFaces = true;
+    double m_weightThreshold = 0.0;
+    QSet<JointId> m_locked;
+    WeightDisplay m_weightDisplay = WeightDisplay::Off;
+    WeightBrushSettings m_brush;
+    double m_brushPixels = 40.0;
     ToolOverlay m_overlay;
 };
 

@@ -117,12 +117,25 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
 
     toolSelect = make("actionToolSelect", "tool-select", QKeySequence(Qt::Key_Q));
     toolMove = make("actionToolMove", "tool-move", QKeySequence(Qt::Key_W));
+    toolPaint = make("actionToolPaintWeights", "tool-paint-weights", QKeySequence(Qt::Key_B));
     toolGroup = new QActionGroup(this);
-    for (QAction *a : {toolSelect, toolMove}) {
+    for (QAction *a : {toolSelect, toolMove, toolPaint}) {
         a->setCheckable(true);
         toolGroup->addAction(a);
     }
     toolSelect->setChecked(true);
+
+    weightsOff = make("actionWeightsOff", nullptr, QKeySequence(QStringLiteral("Alt+0")));
+    weightsActiveJoint =
+        make("actionWeightsActiveJoint", nullptr, QKeySequence(QStringLiteral("Alt+1")));
+    weightsInfluenceCount =
+        make("actionWeightsInfluenceCount", nullptr, QKeySequence(QStringLiteral("Alt+2")));
+    weightDisplayGroup = new QActionGroup(this);
+    for (QAction *a : {weightsOff, weightsActiveJoint, weightsInfluenceCount}) {
+        a->setCheckable(true);
+        weightDisplayGroup->addAction(a);
+    }
+    weightsOff->setChecked(true);
 
     about = make("actionAbout", "help-about", {});
     about->setMenuRole(QAction::AboutRole);
@@ -187,6 +200,9 @@ void MainActions::buildMenus()
     shadingMenu->setObjectName(QStringLiteral("menuShading"));
     shadingMenu->addActions({shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay});
     viewMenu->addActions({showGrid, showBones, bonesInFront});
+    weightDisplayMenu = viewMenu->addMenu(QString());
+    weightDisplayMenu->setObjectName(QStringLiteral("menuWeightDisplay"));
+    weightDisplayMenu->addActions({weightsOff, weightsActiveJoint, weightsInfluenceCount});
     viewMenu->addSeparator();
     panelsMenu = viewMenu->addMenu(QString());
     panelsMenu->setObjectName(QStringLiteral("menuPanels"));
@@ -215,7 +231,7 @@ void MainActions::buildMenus()
 
     toolsMenu = bar->addMenu(QString());
     toolsMenu->setObjectName(QStringLiteral("menuTools"));
-    toolsMenu->addActions({toolSelect, toolMove});
+    toolsMenu->addActions({toolSelect, toolMove, toolPaint});
 
     helpMenu = bar->addMenu(QString());
     helpMenu->setObjectName(QStringLiteral("menuHelp"));
@@ -230,7 +246,7 @@ void MainActions::buildMenus()
     mainToolBar->addSeparator();
     mainToolBar->addActions({importMesh, importReference});
     mainToolBar->addSeparator();
-    mainToolBar->addActions({toolSelect, toolMove});
+    mainToolBar->addActions({toolSelect, toolMove, toolPaint});
     mainToolBar->addSeparator();
     mainToolBar->addActions({modeJoints, modeVertices, modeFaces, lassoSelect});
     mainToolBar->addSeparator();
@@ -333,6 +349,15 @@ void MainActions::retranslate()
     selectByJoint->setStatusTip(
         tr("Select the vertices the active joint influences above the threshold of the "
            "Weights panel"));
+    weightsOff->setText(tr("&No Weights"));
+    weightsActiveJoint->setText(tr("Weights of the &Current Joint"));
+    weightsActiveJoint->setStatusTip(
+        tr("Colour the mesh by the current joint's weights: blue 0 %, red 100 %, magenta "
+           "unweighted"));
+    weightsInfluenceCount->setText(tr("&Influence Count"));
+    weightsInfluenceCount->setStatusTip(
+        tr("Colour each vertex by how many joints move it: blue 1, green 2, yellow 3, red 4, "
+           "magenta none"));
     lassoSelect->setText(tr("&Lasso"));
     lassoSelect->setStatusTip(tr("Drag a free-hand outline instead of a box to select"));
     ignoreBackFaces->setText(tr("Ignore &Back Faces"));
@@ -362,6 +387,7 @@ void MainActions::retranslate()
     skeletonMenu->setTitle(tr("&Skeleton"));
     templateMenu->setTitle(tr("&Insert H-Anim Template"));
     selectMenu->setTitle(tr("Se&lect"));
+    weightDisplayMenu->setTitle(tr("&Weights"));
     toolsMenu->setTitle(tr("&Tools"));
     helpMenu->setTitle(tr("&Help"));
     mainToolBar->setWindowTitle(tr("Main Toolbar"));

@@ -48,7 +48,10 @@ public:
     QAction *selectAll, *selectNone, *selectInvert, *selectGrow, *selectShrink, *selectLinked;
     QAction *selectByJoint, *lassoSelect, *ignoreBackFaces;
     // Tools (texts come from the tools; the window sets them).
-    QAction *toolSelect, *toolMove;
+    QAction *toolSelect, *toolMove, *toolPaint;
+    // View ▸ Weights
+    QAction *weightsOff, *weightsActiveJoint, *weightsInfluenceCount;
+    QActionGroup *weightDisplayGroup;
     QActionGroup *toolGroup;
     // Help
     QAction *about, *shortcuts;
@@ -56,7 +59,7 @@ public:
     QMenu *fileMenu = nullptr, *recentMenu = nullptr, *exportMenu = nullptr, *editMenu = nullptr;
     QMenu *viewMenu = nullptr, *shadingMenu = nullptr, *panelsMenu = nullptr;
     QMenu *skeletonMenu = nullptr, *templateMenu = nullptr, *toolsMenu = nullptr;
-    QMenu *selectMenu = nullptr;
+    QMenu *selectMenu = nullptr, *weightDisplayMenu = nullptr;
     QMenu *helpMenu = nullptr;
     QToolBar *mainToolBar = nullptr;
 

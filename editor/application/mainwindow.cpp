@@ -17,9 +17,15 @@
 #include "editor/panels/referenceimagespanel.h"
 #include "editor/tools/movejointtool.h"
 #include "editor/tools/selecttool.h"
+#include "editor/tools/weightpainttool.h"
 #include "editor/viewport/viewportwidget.h"
 
+#include "editor/application/selectioncontroller.h"
+#include "editor/application/weightscontroller.h"
+#include "editor/panels/brushpanel.h"
+#include "editor/panels/weightspanel.h"
 #include "model/document.h"
+#include "model/undohistory.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -27,6 +33,7 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMimeData>
 #include <QSettings>
@@ -35,6 +42,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUndoView>
+#include <QVBoxLayout>
 #include <QWindow>
 
 namespace marionette {
@@ -48,6 +56,8 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_state->setDocument(m_document);
     m_files = new FileController(m_document, m_state, m_prompts, m_recent, m_autosave, this);
     m_skeleton = new SkeletonController(m_state, m_prompts, this);
+    m_selection = new SelectionController(m_state, this);
+    m_weights = new WeightsController(m_state, this);
     // No file given: the editor opens on the built-in sample humanoid.
     m_document->resetContent(SampleContent::make());
 
@@ -56,6 +66,7 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     setCentralWidget(m_viewport);
     m_selectTool = new SelectTool(m_state, this);
     m_moveTool = new MoveJointTool(m_state, this);
+    m_paintTool = new WeightPaintTool(m_state, this);
 
     m_actions = new MainActions(this);
     m_actions->buildMenus();
@@ -65,7 +76,10 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_hoverLabel->setObjectName(QStringLiteral("hoverLabel"));
     m_toolLabel = new QLabel(this);
     m_toolLabel->setObjectName(QStringLiteral("toolLabel"));
+    m_selectionLabel = new QLabel(this);
+    m_selectionLabel->setObjectName(QStringLiteral("selectionLabel"));
     statusBar()->addWidget(m_hoverLabel, 1);
+    statusBar()->addPermanentWidget(m_selectionLabel);
     statusBar()->addPermanentWidget(m_toolLabel);
 
     connectActions();
@@ -93,9 +107,22 @@ void MainWindow::createDocks()
         {m_actions->addChildJoint, m_actions->renameJoint, m_actions->deleteJoint});
     m_inspector = new JointInspector(m_state, this);
     m_referencePanel = new ReferenceImagesPanel(m_document, this);
+    m_weightsPanel = new WeightsPanel(m_state, m_weights, this);
+    m_brushPanel = new BrushPanel(m_state, this);
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setObjectName(QStringLiteral("undoView"));
     m_undoView->setCleanIcon(QIcon(QStringLiteral(":/icons/document-save.svg")));
+    // The history panel: the steps, and a note when the memory budget dropped the oldest.
+    m_historyPanel = new QWidget(this);
+    auto *historyLayout = new QVBoxLayout(m_historyPanel);
+    historyLayout->setContentsMargins(0, 0, 0, 0);
+    historyLayout->setSpacing(2);
+    m_historyNote = new QLabel(m_historyPanel);
+    m_historyNote->setObjectName(QStringLiteral("historyNote"));
+    m_historyNote->setWordWrap(true);
+    m_historyNote->setVisible(false);
+    historyLayout->addWidget(m_historyNote);
+    historyLayout->addWidget(m_undoView, 1);
 
     auto dock = [this](QWidget *widget, const char *name) {
         auto *d = new QDockWidget(this);
@@ -108,13 +135,19 @@ void MainWindow::createDocks()
     };
     m_outlinerDock = dock(m_outliner, "outlinerDock");
     m_inspectorDock = dock(m_inspector, "inspectorDock");
-    m_historyDock = dock(m_undoView, "historyDock");
+    m_historyDock = dock(m_historyPanel, "historyDock");
     m_referenceDock = dock(m_referencePanel, "referenceDock");
+    m_weightsDock = dock(m_weightsPanel, "weightsDock");
+    m_brushDock = dock(m_brushPanel, "brushDock");
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_inspectorDock, m_historyDock, Qt::Vertical);
     tabifyDockWidget(m_historyDock, m_referenceDock);
+    // Rigging: the weights and the brush sit with the joint inspector.
+    tabifyDockWidget(m_inspectorDock, m_weightsDock);
+    tabifyDockWidget(m_weightsDock, m_brushDock);
+    m_inspectorDock->raise();
     m_historyDock->raise();
     resizeDocks({m_outlinerDock, m_inspectorDock}, {310, 330}, Qt::Horizontal);
     resizeDocks({m_inspectorDock, m_historyDock}, {520, 300}, Qt::Vertical);
@@ -194,8 +227,37 @@ void MainWindow::connectActions()
     connect(a->placeAtOrigin, &QAction::triggered, m_skeleton, &SkeletonController::placeAtOrigin);
     connect(a->addChildJoint, &QAction::triggered, m_skeleton, &SkeletonController::addChildJoint);
     connect(a->mirrorMode, &QAction::toggled, m_state, &EditorState::setMirrorMode);
+    connect(a->modeJoints, &QAction::triggered, this,
+            [this] { m_state->setSelectionMode(SelectionMode::Joints); });
+    connect(a->modeVertices, &QAction::triggered, this,
+            [this] { m_state->setSelectionMode(SelectionMode::Vertices); });
+    connect(a->modeFaces, &QAction::triggered, this,
+            [this] { m_state->setSelectionMode(SelectionMode::Faces); });
+    connect(a->selectAll, &QAction::triggered, m_selection, &SelectionController::selectAll);
+    connect(a->selectNone, &QAction::triggered, m_selection, &SelectionController::selectNone);
+    connect(a->selectInvert, &QAction::triggered, m_selection, &SelectionController::invert);
+    connect(a->selectGrow, &QAction::triggered, m_selection, &SelectionController::grow);
+    connect(a->selectShrink, &QAction::triggered, m_selection, &SelectionController::shrink);
+    connect(a->selectLinked, &QAction::triggered, m_selection,
+            &SelectionController::selectLinked);
+    connect(a->selectByJoint, &QAction::triggered, this,
+            [this] { m_selection->selectByJoint(m_state->weightThreshold()); });
+    connect(a->lassoSelect, &QAction::toggled, m_state, &EditorState::setLassoSelect);
+    connect(a->ignoreBackFaces, &QAction::toggled, m_state, &EditorState::setIgnoreBackFaces);
     connect(a->toolSelect, &QAction::triggered, this, [this] { activateTool(m_selectTool); });
     connect(a->toolMove, &QAction::triggered, this, [this] { activateTool(m_moveTool); });
+    connect(a->toolPaint, &QAction::triggered, this, [this] { activateTool(m_paintTool); });
+    connect(a->weightsOff, &QAction::triggered, this,
+            [this] { m_state->setWeightDisplay(WeightDisplay::Off); });
+    connect(a->weightsActiveJoint, &QAction::triggered, this,
+            [this] { m_state->setWeightDisplay(WeightDisplay::ActiveJoint); });
+    connect(a->weightsInfluenceCount, &QAction::triggered, this,
+            [this] { m_state->setWeightDisplay(WeightDisplay::InfluenceCount); });
+    connect(m_paintTool, &WeightPaintTool::refused, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    connect(m_weights, &WeightsController::message, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    connect(a->toolPaint, &QAction::triggered, this, [this] { m_brushDock->raise(); });
     connect(a->about, &QAction::triggered, this, &MainWindow::showAbout);
     connect(a->shortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
 }
@@ -207,6 +269,22 @@ void MainWindow::connectState()
     connect(m_document, &Document::changed, this, &MainWindow::updateActionStates);
     connect(m_state, &EditorState::selectionChanged, this, &MainWindow::updateActionStates);
     connect(m_state, &EditorState::mirrorModeChanged, m_actions->mirrorMode, &QAction::setChecked);
+    connect(m_state, &EditorState::selectionModeChanged, this, [this](SelectionMode mode) {
+        QAction *actions[] = {m_actions->modeJoints, m_actions->modeVertices, m_actions->modeFaces};
+        actions[int(mode)]->setChecked(true);
+        if (AbstractTool *tool = m_state->activeTool())
+            m_state->setStatusMessage(tool->statusText());
+        updateActionStates();
+    });
+    connect(m_state, &EditorState::weightDisplayChanged, this, [this](WeightDisplay display) {
+        QAction *actions[] = {m_actions->weightsOff, m_actions->weightsActiveJoint,
+                              m_actions->weightsInfluenceCount};
+        actions[int(display)]->setChecked(true);
+    });
+    connect(m_selection, &SelectionController::summaryChanged, m_selectionLabel, &QLabel::setText);
+    m_selectionLabel->setText(m_selection->summary());
+    connect(m_document, &Document::interactionChanged, this, &MainWindow::updateInteractionLock);
+    connect(m_document->history(), &UndoHistory::stepsDropped, this, &MainWindow::updateHistoryNote);
     connect(m_state, &EditorState::shadingModeChanged, this, [this](ShadingMode mode) {
         QAction *actions[] = {m_actions->shadingSolid, m_actions->shadingWireframe,
                               m_actions->shadingSolidWireframe, m_actions->shadingXRay};
@@ -215,6 +293,7 @@ void MainWindow::connectState()
     connect(m_state, &EditorState::activeToolChanged, this, [this](AbstractTool *tool) {
         m_actions->toolSelect->setChecked(tool == m_selectTool);
         m_actions->toolMove->setChecked(tool == m_moveTool);
+        m_actions->toolPaint->setChecked(tool == m_paintTool);
         updateToolText();
     });
     // Tools put what they are doing (a drag in progress, ...) in the state's status message.
@@ -330,8 +409,50 @@ void MainWindow::updateUndoTexts()
                                               : tr("&Undo"));
     m_actions->redo->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText())
                                               : tr("&Redo"));
-    m_actions->undo->setEnabled(stack->canUndo());
-    m_actions->redo->setEnabled(stack->canRedo());
+    const bool idle = !m_document->isInteracting();
+    m_actions->undo->setEnabled(idle && stack->canUndo());
+    m_actions->redo->setEnabled(idle && stack->canRedo());
+}
+
+void MainWindow::updateInteractionLock()
+{
+    // A drag or brush stroke is an open preview on the document: nothing that replaces,
+    // saves, undoes or asks may run until it ends (its release, or Escape).
+    const bool idle = !m_document->isInteracting();
+    const MainActions *a = m_actions;
+    for (QAction *action :
+         {a->newDocument, a->open, a->save, a->saveAs, a->importMesh, a->importReference,
+          a->exportMs3d, a->exportObj, a->exportPly, a->exportObjPosed, a->exportPlyPosed,
+          a->preferences, a->placeAtOrigin, a->addChildJoint, a->quit})
+        action->setEnabled(idle);
+    for (QAction *action : a->insertTemplate)
+        action->setEnabled(idle);
+    m_actions->recentMenu->setEnabled(idle && !m_recent->files().isEmpty());
+    m_undoView->setEnabled(idle);
+    updateUndoTexts();
+    if (idle)
+        updateActionStates();
+    else {
+        m_actions->deleteJoint->setEnabled(false);
+        m_actions->renameJoint->setEnabled(false);
+    }
+}
+
+void MainWindow::updateHistoryNote()
+{
+    const UndoHistory *history = m_document->history();
+    const int dropped = history->droppedSteps();
+    m_historyNote->setVisible(dropped > 0);
+    if (dropped > 0)
+        m_historyNote->setText(
+            tr("The %n oldest steps were dropped to keep the history under %1 MB.", nullptr,
+               dropped)
+                .arg(QLocale().toString(double(history->budget()) / (1 << 20), 'f', 0)));
+}
+
+QString MainWindow::selectionText() const
+{
+    return m_selectionLabel->text();
 }
 
 void MainWindow::updateRecentMenu()
@@ -388,12 +509,16 @@ void MainWindow::retranslateUi()
     m_actions->retranslate();
     m_actions->toolSelect->setText(m_selectTool->name());
     m_actions->toolMove->setText(m_moveTool->name());
+    m_actions->toolPaint->setText(m_paintTool->name());
+    m_actions->toolPaint->setStatusTip(m_paintTool->statusText());
     m_actions->toolSelect->setStatusTip(m_selectTool->statusText());
     m_actions->toolMove->setStatusTip(m_moveTool->statusText());
     m_outlinerDock->setWindowTitle(tr("Skeleton"));
     m_inspectorDock->setWindowTitle(tr("Joint"));
     m_historyDock->setWindowTitle(tr("History"));
     m_referenceDock->setWindowTitle(tr("Reference Images"));
+    m_weightsDock->setWindowTitle(tr("Weights"));
+    m_brushDock->setWindowTitle(tr("Brush"));
     m_undoView->setEmptyLabel(tr("<opened>"));
     // The tool's description was put in the status in the language of its activation.
     if (AbstractTool *tool = m_state->activeTool())
@@ -402,6 +527,7 @@ void MainWindow::retranslateUi()
     updateUndoTexts();
     updateRecentMenu();
     updateTitle();
+    updateHistoryNote();
 }
 
 void MainWindow::changeEvent(QEvent *event)

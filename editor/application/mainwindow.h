@@ -23,8 +23,13 @@ class MainActions;
 class OutlinerPanel;
 class RecentFiles;
 class ReferenceImagesPanel;
+class SelectionController;
 class SkeletonController;
 class UserPrompts;
+class WeightPaintTool;
+class WeightsController;
+class WeightsPanel;
+class BrushPanel;
 class ViewportWidget;
 struct Preferences;
 
@@ -52,6 +57,10 @@ public:
     QUndoView *undoView() const { return m_undoView; }
     FileController *files() const { return m_files; }
     SkeletonController *skeleton() const { return m_skeleton; }
+    SelectionController *selection() const { return m_selection; }
+    WeightsController *weights() const { return m_weights; }
+    WeightsPanel *weightsPanel() const { return m_weightsPanel; }
+    BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
     RecentFiles *recentFiles() const { return m_recent; }
     /// Dialogs go through this; tests install handlers to answer them.
@@ -76,6 +85,8 @@ public:
     /// The text of the status bar's hover and tool fields (for tests).
     QString hoverText() const;
     QString toolText() const;
+    /// The status bar's selection summary ("3 of 18 joints selected").
+    QString selectionText() const;
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -97,6 +108,9 @@ private:
     void updateActionStates();
     void updateUndoTexts();
     void updateToolText();
+    /// Undo, redo, save, open and the rest wait while a tool drags (Document::isInteracting).
+    void updateInteractionLock();
+    void updateHistoryNote();
     void activateTool(AbstractTool *tool);
     void showPreferences();
     void showShortcuts();
@@ -112,6 +126,12 @@ private:
     Autosave *m_autosave;
     FileController *m_files;
     SkeletonController *m_skeleton;
+    SelectionController *m_selection;
+    WeightsController *m_weights;
+    WeightsPanel *m_weightsPanel;
+    BrushPanel *m_brushPanel;
+    QDockWidget *m_weightsDock;
+    QDockWidget *m_brushDock;
     LanguageManager *m_languages;
     MainActions *m_actions;
     ViewportWidget *m_viewport;
@@ -119,14 +139,18 @@ private:
     JointInspector *m_inspector;
     ReferenceImagesPanel *m_referencePanel;
     QUndoView *m_undoView;
+    QWidget *m_historyPanel;
     QDockWidget *m_outlinerDock;
     QDockWidget *m_inspectorDock;
     QDockWidget *m_historyDock;
     QDockWidget *m_referenceDock;
     QLabel *m_hoverLabel;
     QLabel *m_toolLabel;
+    QLabel *m_selectionLabel;
+    QLabel *m_historyNote;
     AbstractTool *m_selectTool;
     AbstractTool *m_moveTool;
+    WeightPaintTool *m_paintTool;
 };
 
 } // namespace marionette

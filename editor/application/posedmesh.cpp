@@ -37,11 +37,13 @@ void PosedMesh::documentChanged(const ChangeEvent &event)
         out.parts |= ChangeEvent::MeshTopology | ChangeEvent::MeshGeometry;
     } else {
         bool moved = false;
-        if (event.touches(ChangeEvent::Weights) && m_skinned && m_document) {
-            // Posed vertices move with their weights; in the rest pose they stay put.
+        if (event.touches(ChangeEvent::Weights) && m_skinned && m_document)
             m_deformed.updateWeights(m_document->content(), event.vertices);
-            moved = true;
-        } else if (event.touches(ChangeEvent::Pose) && m_skinned && m_document) {
+        // Posed vertices move with their weights; in the rest pose nothing moves (and a brush
+        // stroke on a mesh in its rest pose costs no re-skinning).
+        const bool reskin = event.touches(ChangeEvent::Pose) ||
+                            (event.touches(ChangeEvent::Weights) && isPosed());
+        if (reskin && m_skinned && m_document) {
             m_deformed.update(m_document->rig());
             moved = true;
         }
@@ -97,6 +99,17 @@ void PosedMesh::readRestMesh()
             m_cornerNormals.insert(m_cornerNormals.end(), {n[0], n[1], n[2]});
         }
     }
+}
+
+bool PosedMesh::isPosed() const
+{
+    if (!m_document)
+        return false;
+    for (const RigJoint &joint : m_document->rig().joints()) {
+        if (!joint.pose.isZero())
+            return true;
+    }
+    return false;
 }
 
 TriangleHit PosedMesh::raycast(const Ray &ray) const

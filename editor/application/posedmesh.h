@@ -49,6 +49,8 @@ public:
     int triangleCount() const { return static_cast<int>(triangles().size() / 3); }
     /// True when the arrays come from skinning (false: the rest mesh).
     bool isSkinned() const { return m_skinned; }
+    /// True when some joint has a pose (the drawn mesh then differs from the rest mesh).
+    bool isPosed() const;
     /// Joint world matrices in the current pose (rig order; empty when not skinned).
     std::span<const Eigen::Matrix4d> jointWorld() const { return m_deformed.jointWorld(); }
 

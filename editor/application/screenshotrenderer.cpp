@@ -62,6 +62,33 @@ bool save(const QImage &image, const QString &path, QString *error)
     return true;
 }
 
+/// Applies --weights to `state`: the heat map of a joint (by name or H-Anim name) selected as
+/// the current one, or the influence counts. False with a message for an unknown joint.
+bool showWeights(const CommandLineOptions &options, EditorState *state, QString *error)
+{
+    if (options.weightsJoint.isEmpty())
+        return true;
+    if (options.weightsJoint == QLatin1String("influences")) {
+        state->setWeightDisplay(WeightDisplay::InfluenceCount);
+        return true;
+    }
+    const Rig &rig = state->document()->rig();
+    JointId joint = rig.findByName(options.weightsJoint);
+    if (!joint.isValid())
+        joint = rig.findByHanimName(options.weightsJoint);
+    if (!joint.isValid()) {
+        *error = QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
+                     .arg(options.file.isEmpty() ? QCoreApplication::translate(
+                                                       "ScreenshotRenderer", "the sample humanoid")
+                                                 : QDir::toNativeSeparators(options.file),
+                          options.weightsJoint);
+        return false;
+    }
+    state->selectJoint(joint);
+    state->setWeightDisplay(WeightDisplay::ActiveJoint);
+    return true;
+}
+
 } // namespace
 
 int ScreenshotRenderer::run(const CommandLineOptions &options)
@@ -90,6 +117,8 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
         if (!options.importMesh.isEmpty() && !window.importFile(options.importMesh))
             return 1;
         window.editorState()->setShadingMode(options.shading);
+        if (!showWeights(options, window.editorState(), &error))
+            return fail(error);
         window.resize(options.size);
         window.show();
         if (!waitExposed(window.windowHandle(), 10000))
@@ -112,6 +141,8 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
     EditorState state;
     state.setDocument(&document);
     state.setShadingMode(options.shading);
+    if (!showWeights(options, &state, &error))
+        return fail(error);
     ViewportWidget viewport(&state);
     viewport.resize(options.size);
     viewport.show();

@@ -30,6 +30,19 @@ Autosave::Autosave(Document *document, QObject *parent)
                     .arg(QDateTime::currentMSecsSinceEpoch());
     connect(document, &Document::changed, this, [this] { m_dirty = true; });
     connect(&m_timer, &QTimer::timeout, this, [this] {
+        // In the middle of a drag the document holds a preview, not an edit: wait for its end.
+        if (m_document->isInteracting()) {
+            m_deferred = true;
+            return;
+        }
+        QString error;
+        const bool ok = saveNow(&error);
+        Q_EMIT autosaved(ok, error);
+    });
+    connect(document, &Document::interactionChanged, this, [this](bool interacting) {
+        if (interacting || !m_deferred)
+            return;
+        m_deferred = false;
         QString error;
         const bool ok = saveNow(&error);
         Q_EMIT autosaved(ok, error);

@@ -86,6 +86,7 @@ private:
     int m_interval = 0;
     /// The document changed since the recovery file was last written.
     bool m_dirty = true;
+    bool m_deferred = false; // a timer tick fell in a drag
     bool m_written = false;
 };
 

@@ -8,10 +8,12 @@
 #include "model/commands/reparentjointcommand.h"
 #include "model/commands/setjointpropertiescommand.h"
 #include "model/document.h"
+#include "model/weights/vertexgroups.h"
 
 #include <QGuiApplication>
 #include <QMimeData>
 #include <QPalette>
+#include <QTimer>
 #include <QUndoStack>
 
 namespace marionette {
@@ -25,10 +27,37 @@ OutlinerModel::OutlinerModel(EditorState *state, QObject *parent)
     : QAbstractItemModel(parent), m_state(state), m_document(state->document()),
       m_ballIcon(QStringLiteral(":/icons/joint-ball.svg")),
       m_hingeIcon(QStringLiteral(":/icons/joint-hinge.svg")),
-      m_fixedIcon(QStringLiteral(":/icons/joint-fixed.svg"))
+      m_fixedIcon(QStringLiteral(":/icons/joint-fixed.svg")), m_recount(new QTimer(this))
 {
+    // A brush stroke changes weights many times a second: count once it pauses.
+    m_recount->setSingleShot(true);
+    m_recount->setInterval(150);
+    connect(m_recount, &QTimer::timeout, this, &OutlinerModel::recountVertices);
     rebuild();
+    recountVertices();
     connect(m_document, &Document::changed, this, &OutlinerModel::onDocumentChanged);
+    connect(state, &EditorState::lockedJointsChanged, this, [this] {
+        for (const RigJoint &joint : m_document->rig().joints()) {
+            const QModelIndex cell = indexOf(joint.id, LockColumn);
+            Q_EMIT dataChanged(cell, cell, {Qt::CheckStateRole});
+        }
+    });
+}
+
+void OutlinerModel::recountVertices()
+{
+    const QHash<quint32, int> old = m_vertexCounts;
+    m_vertexCounts.clear();
+    const QHash<JointId, int> counts = jointVertexCounts(m_document->mesh());
+    for (auto it = counts.begin(); it != counts.end(); ++it)
+        m_vertexCounts.insert(it.key().value, it.value());
+    for (const RigJoint &joint : m_document->rig().joints()) {
+        if (old.value(joint.id.value, -1) != m_vertexCounts.value(joint.id.value, 0)) {
+            const QModelIndex cell = indexOf(joint.id, VerticesColumn);
+            if (cell.isValid())
+                Q_EMIT dataChanged(cell, cell);
+        }
+    }
 }
 
 void OutlinerModel::rebuild()
@@ -45,6 +74,9 @@ void OutlinerModel::rebuild()
 
 void OutlinerModel::onDocumentChanged(const ChangeEvent &event)
 {
+    if (event.touchesAny(ChangeEvent::Weights | ChangeEvent::MeshTopology |
+                         ChangeEvent::Hierarchy))
+        m_recount->start();
     if (event.touches(ChangeEvent::Hierarchy)) {
         beginResetModel();
         rebuild();
@@ -121,6 +153,25 @@ QVariant OutlinerModel::data(const QModelIndex &index, int role) const
     const RigJoint *joint = m_document->rig().joint(jointAt(index));
     if (!joint)
         return {};
+    if (index.column() == VerticesColumn) {
+        if (role == Qt::DisplayRole)
+            return m_vertexCounts.value(joint->id.value, 0);
+        if (role == Qt::TextAlignmentRole)
+            return int(Qt::AlignRight | Qt::AlignVCenter);
+        if (role == Qt::ToolTipRole)
+            return tr("%n vertices influenced by %1", nullptr,
+                      m_vertexCounts.value(joint->id.value, 0))
+                .arg(joint->name);
+        return {};
+    }
+    if (index.column() == LockColumn) {
+        if (role == Qt::CheckStateRole)
+            return m_state->isJointLocked(joint->id) ? Qt::Checked : Qt::Unchecked;
+        if (role == Qt::ToolTipRole)
+            return tr("Lock the weights of %1: the brush and the weight tools leave them alone")
+                .arg(joint->name);
+        return {};
+    }
     switch (role) {
     case Qt::DisplayRole:
     case Qt::EditRole:
@@ -167,7 +218,11 @@ QVariant OutlinerModel::data(const QModelIndex &index, int role) const
 bool OutlinerModel::setData(const QModelIndex &index, const QVariant &value, int role)
 {
     const RigJoint *joint = m_document->rig().joint(jointAt(index));
-    if (!joint || role != Qt::EditRole)
+    if (joint && index.column() == LockColumn && role == Qt::CheckStateRole) {
+        m_state->setJointLocked(joint->id, value.toInt() == Qt::Checked);
+        return true;
+    }
+    if (!joint || role != Qt::EditRole || index.column() > HanimNameColumn)
         return false;
     const QString text = value.toString().trimmed();
     QString error;
@@ -190,15 +245,34 @@ Qt::ItemFlags OutlinerModel::flags(const QModelIndex &index) const
 {
     if (!index.isValid())
         return Qt::ItemIsDropEnabled; // dropping on the empty area makes roots
+    if (index.column() == LockColumn)
+        return Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable;
+    if (index.column() == VerticesColumn)
+        return Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled |
+               Qt::ItemIsDropEnabled;
     return Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable | Qt::ItemIsDragEnabled |
            Qt::ItemIsDropEnabled;
 }
 
 QVariant OutlinerModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (orientation != Qt::Horizontal)
         return {};
-    return section == NameColumn ? tr("Joint") : tr("H-Anim name");
+    if (role == Qt::ToolTipRole && section == LockColumn)
+        return tr("Locked weights");
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case NameColumn:
+        return tr("Joint");
+    case HanimNameColumn:
+        return tr("H-Anim name");
+    case VerticesColumn:
+        return tr("Vertices");
+    case LockColumn:
+        return tr("Lock");
+    }
+    return {};
 }
 
 Qt::DropActions OutlinerModel::supportedDragActions() const

@@ -6,6 +6,8 @@
 #include <QHash>
 #include <QIcon>
 
+class QTimer;
+
 #include <vector>
 
 namespace marionette {
@@ -14,8 +16,8 @@ class Document;
 class EditorState;
 struct ChangeEvent;
 
-/// The rig as a tree (by parent) for the outliner: columns joint name and H-Anim name, an icon
-/// per joint type. Editing a name renames the joint (RenameJointCommand); editing the H-Anim
+/// The rig as a tree (by parent) for the outliner: columns joint name, H-Anim name, vertex count
+/// and weight lock, an icon per joint type. Editing a name renames the joint (RenameJointCommand); editing the H-Anim
 /// name sets it (SetJointPropertiesCommand); dropping joints on another reparents them
 /// (ReparentJointCommand; cycles refused), on the empty area makes them roots. Every edit is
 /// one undo step; refusals are reported through editRefused().
@@ -24,7 +26,9 @@ class OutlinerModel : public QAbstractItemModel
     Q_OBJECT
 
 public:
-    enum Column { NameColumn, HanimNameColumn, ColumnCount };
+    /// Vertices: how many vertices the joint influences. Lock: the weight brush and the weight
+    /// tools leave the joint's weights alone (a check box).
+    enum Column { NameColumn, HanimNameColumn, VerticesColumn, LockColumn, ColumnCount };
     /// MIME type of dragged joints: their ids, one per line.
     static QString mimeType();
 
@@ -64,6 +68,7 @@ Q_SIGNALS:
 private:
     void onDocumentChanged(const ChangeEvent &event);
     void rebuild();
+    void recountVertices();
     static std::vector<JointId> decode(const QMimeData *data);
 
     EditorState *m_state;
@@ -71,6 +76,8 @@ private:
     /// Children of each joint (key 0: the roots), and each joint's row among its siblings.
     QHash<quint32, std::vector<JointId>> m_children;
     QHash<quint32, int> m_row;
+    QHash<quint32, int> m_vertexCounts;
+    QTimer *m_recount;
     QIcon m_ballIcon, m_hingeIcon, m_fixedIcon;
 };
 

@@ -41,6 +41,8 @@ OutlinerPanel::OutlinerPanel(EditorState *state, QWidget *parent)
     m_view->header()->setSectionResizeMode(OutlinerModel::HanimNameColumn,
                                            QHeaderView::Interactive);
     m_view->header()->resizeSection(OutlinerModel::HanimNameColumn, 110);
+    for (int column : {int(OutlinerModel::VerticesColumn), int(OutlinerModel::LockColumn)})
+        m_view->header()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     m_view->expandAll();
 
     auto *layout = new QVBoxLayout(this);

@@ -14,6 +14,7 @@
 
 #include "editor/tools/jointpicker.h"
 #include "model/document.h"
+#include "model/meshproperties.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QCamera>
@@ -135,6 +136,13 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     connect(state, &EditorState::selectionModeChanged, this,
             &ViewportScene::updateSelectionOverlay);
     connect(state, &EditorState::toolOverlayChanged, this, &ViewportScene::updateToolOverlay);
+    connect(state, &EditorState::weightDisplayChanged, this, [this] { updateWeightColors(); });
+    connect(state, &EditorState::selectionChanged, this, [this] {
+        // The heat map shows the current joint: only a change of that joint recolours.
+        if (m_state->weightDisplay() == WeightDisplay::ActiveJoint &&
+            m_state->currentJoint() != m_heatJoint)
+            updateWeightColors();
+    });
     connect(state, &EditorState::selectionChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::hoveredJointChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::shadingModeChanged, this, &ViewportScene::updateShading);
@@ -189,14 +197,51 @@ void ViewportScene::meshChanged(const ChangeEvent &event)
 {
     // PosedMesh has already followed the document; only the buffers that changed are sent.
     const MeshArrays arrays = m_state->posedMesh()->arrays();
-    if (event.isEverything() || event.touches(ChangeEvent::MeshTopology))
+    if (event.isEverything() || event.touches(ChangeEvent::MeshTopology)) {
         m_mesh->setMesh(arrays);
-    else if (event.touches(ChangeEvent::MeshGeometry))
-        m_mesh->updateGeometry(arrays);
+        updateWeightColors();
+    } else {
+        if (event.touches(ChangeEvent::MeshGeometry))
+            m_mesh->updateGeometry(arrays);
+        if (event.touches(ChangeEvent::Weights))
+            updateWeightColors(event.vertices, event.vertices.empty());
+    }
     if (event.isEverything() ||
         event.touchesAny(ChangeEvent::MeshTopology | ChangeEvent::MeshGeometry |
                          ChangeEvent::Selection))
         updateSelectionOverlay();
+}
+
+void ViewportScene::updateWeightColors(std::span<const int> vertices, bool all)
+{
+    const WeightDisplay display = m_state->weightDisplay();
+    const Document *document = m_state->document();
+    if (display == WeightDisplay::Off || !document || document->mesh().n_vertices() == 0) {
+        m_heatJoint = {};
+        m_mesh->setVertexColors({});
+        return;
+    }
+    const WeightHeatMap::Mode mode = display == WeightDisplay::ActiveJoint
+                                         ? WeightHeatMap::Mode::JointWeight
+                                         : WeightHeatMap::Mode::InfluenceCount;
+    const JointId joint = m_state->currentJoint();
+    const Mesh &mesh = document->mesh();
+    const bool same = m_heatMap.mode() == mode && m_heatMap.joint() == joint &&
+                      m_heatMap.colors().size() == mesh.n_vertices();
+    if (all || !same) {
+        m_heatMap.rebuild(mesh, mode, joint);
+    } else {
+        // A brush dab: recolour only what it touched.
+        const std::span<const SkinInfluences> weights = meshprops::weights(mesh);
+        std::vector<SkinInfluences> changed;
+        changed.reserve(vertices.size());
+        for (int v : vertices)
+            changed.push_back(static_cast<size_t>(v) < weights.size() ? weights[v]
+                                                                       : SkinInfluences{});
+        m_heatMap.update(vertices, changed);
+    }
+    m_heatJoint = joint;
+    m_mesh->setVertexColors(m_heatMap.colors());
 }
 
 void ViewportScene::updateSelectionOverlay()

@@ -5,6 +5,7 @@
 
 #include "editor/application/editorstate.h"
 #include "model/changeevent.h"
+#include "model/weights/weightheatmap.h"
 
 #include <Eigen/Geometry>
 #include <QImage>
@@ -111,6 +112,8 @@ private:
     void documentChanged(const ChangeEvent &event);
     void meshChanged(const ChangeEvent &event);
     void updateSelectionOverlay();
+    /// Recolours the mesh for the weight display: everything, or just `vertices`.
+    void updateWeightColors(std::span<const int> vertices = {}, bool all = true);
     void updateToolOverlay();
     void updateSkeleton();
     void updateModelSize();
@@ -127,6 +130,8 @@ private:
     SkeletonEntity *m_skeleton;
     ReferencePlanes *m_references;
     SelectionOverlay *m_selection;
+    WeightHeatMap m_heatMap;
+    JointId m_heatJoint;
     std::array<GridEntity *, kViewCount> m_grids{};
     std::array<GeometryEntity *, kViewCount> m_backgrounds{};
     std::array<ViewHud *, kViewCount> m_huds{};
