@@ -19,19 +19,11 @@ int clampToLimits(const Skeleton &skeleton, Pose &pose, std::vector<int> *clampe
     const int count = std::min<int>(skeleton.jointCount(), static_cast<int>(pose.angles.size()));
     int clamped = 0;
     for (int i = 0; i < count; ++i) {
-        const DofLimits &limits = skeleton.limits()[i];
         Eigen::Vector3d &a = pose.angles[i];
-        const int dofs = degreesOfFreedom(skeleton.types()[i]);
-        bool changed = false;
-        // Only the angles the joint type uses are clamped (a hinge's y and z are ignored).
-        for (int k = 0; k < dofs; ++k) {
-            const double c = limits.axis[k].clamp(a[k]);
-            if (c != a[k]) {
-                a[k] = c;
-                changed = true;
-            }
-        }
-        if (changed) {
+        // Only the angles the joint type uses change (a hinge's y and z are left alone).
+        const Eigen::Vector3d legal = skeleton.limits()[i].project(a, skeleton.types()[i]);
+        if (legal != a) {
+            a = legal;
             ++clamped;
             if (clampedJoints)
                 clampedJoints->push_back(i);

@@ -20,8 +20,9 @@ struct Pose
     static Pose rest(const Skeleton &skeleton);
 };
 
-/// Clamps every angle to its joint's DOF limits. Appends to `clampedJoints` (when given) the index
-/// of each joint whose angles changed. Returns the number of joints clamped.
+/// Moves every joint's angles into its DOF limits (DofLimits::project()). Appends to
+/// `clampedJoints` (when given) the index of each joint whose angles changed. Returns the number of
+/// joints clamped.
 int clampToLimits(const Skeleton &skeleton, Pose &pose, std::vector<int> *clampedJoints = nullptr);
 
 /// L = T(offset)·R(rest)·R(pose) for one joint given by its parts (implemented in

@@ -77,4 +77,33 @@ Eigen::Vector3d ballAnglesFromRotation(const Eigen::Matrix3d &r)
     return {std::atan2(r(2, 1), r(2, 2)), y, std::atan2(r(1, 0), r(0, 0))};
 }
 
+std::array<Eigen::Vector3d, 2> ballAngleSolutions(const Eigen::Matrix3d &rotation)
+{
+    const Eigen::Vector3d a = ballAnglesFromRotation(rotation);
+    // Rz(z + π)·Ry(π − y)·Rx(x + π) = Rz·Rz(π)·Ry(π)·Ry(−y)·Rx(π)·Rx(x), and
+    // Rz(π)·Ry(π)·(…)·Rx(π) folds back to Rz·Ry(y)·Rx (Rz(π)·Ry(π) = Rx(π), which conjugates
+    // Ry(−y) into Ry(y)).
+    const Eigen::Vector3d b(std::remainder(a.x() + std::numbers::pi, 2.0 * std::numbers::pi),
+                            std::remainder(std::numbers::pi - a.y(), 2.0 * std::numbers::pi),
+                            std::remainder(a.z() + std::numbers::pi, 2.0 * std::numbers::pi));
+    return {a, b};
+}
+
+double nearestTurn(double angle, double reference)
+{
+    return reference + std::remainder(angle - reference, 2.0 * std::numbers::pi);
+}
+
+Eigen::Matrix3d ballAngleAxes(const Eigen::Vector3d &anglesRad)
+{
+    const double sy = std::sin(anglesRad.y()), cy = std::cos(anglesRad.y());
+    const double sz = std::sin(anglesRad.z()), cz = std::cos(anglesRad.z());
+    Eigen::Matrix3d axes;
+    // Rz·Ry·e_x = (cy·cz, cy·sz, −sy), Rz·e_y = (−sz, cz, 0), e_z.
+    axes << cy * cz, -sz, 0.0, //
+        cy * sz, cz, 0.0,      //
+        -sy, 0.0, 1.0;
+    return axes;
+}
+
 } // namespace marionette

@@ -45,7 +45,7 @@ SetPoseCommand::SetPoseCommand(Document *document, const std::vector<JointPose> 
     for (const JointPose &pose : poses) {
         const RigJoint &current = *rig.joint(pose.joint);
         const Eigen::Vector3d angles =
-            clampToLimits ? current.limits.clamp(pose.angles) : pose.angles;
+            clampToLimits ? current.limits.project(pose.angles, current.type) : pose.angles;
         auto it = std::find_if(after.begin(), after.end(),
                                [&](const RigJoint &j) { return j.id == pose.joint; });
         if (it != after.end()) {

@@ -17,7 +17,8 @@ struct JointPose
     Eigen::Vector3d angles = Eigen::Vector3d::Zero();
 };
 
-/// Sets the preview pose angles of some joints, clamped to each joint's DOF limits or not.
+/// Sets the preview pose angles of some joints, moved into each joint's DOF limits
+/// (DofLimits::project()) or not.
 /// Commands with the same non-zero `dragId` merge (one slider drag is one undo step).
 /// Refused when a joint does not exist or an angle is not finite.
 class SetPoseCommand : public JointEditCommand

@@ -69,7 +69,7 @@ private slots:
         QCOMPARE(limit.clamp(-1.0), degreesToRadians(30));
     }
 
-    void clampAndContains()
+    void clampProjectAndContains()
     {
         const AxisLimit limit{-0.5, 1.0};
         QVERIFY(limit.contains(-0.5));
@@ -85,8 +85,8 @@ private slots:
         limits.axis[1] = limit;
         const Eigen::Vector3d a(10.0, 2.0, -10.0);
         QVERIFY(!limits.contains(a));
-        QCOMPARE(limits.clamp(a), Eigen::Vector3d(10.0, 1.0, -10.0)); // x, z are free
-        QVERIFY(limits.contains(limits.clamp(a)));
+        QCOMPARE(limits.project(a), Eigen::Vector3d(10.0, 1.0, -10.0)); // x, z are free
+        QVERIFY(limits.contains(limits.project(a)));
         QVERIFY(DofLimits().isFree());
         QVERIFY(!limits.isFree());
     }
