@@ -1,8 +1,10 @@
 #include "ikjob.h"
 
 #include "ikdata.h"
+#include "kinematicchain.h"
 #include "localtoworldjob.h"
 #include "pose.h"
+#include "randompose.h"
 #include "rotation.h"
 #include "skeleton.h"
 
@@ -10,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -22,12 +25,18 @@ void IkData::resize(const Skeleton &skeleton)
     world.assign(n, Eigen::Matrix4d::Identity());
     chain.assign(n, -1);
     chainLength = 0;
+    axes.assign(n, Eigen::Matrix3d::Identity());
     dofJoint.assign(3 * n, -1);
     dofAxis.assign(3 * n, 0);
     jacobian.assign(3 * n, Eigen::Vector3d::Zero());
     step.assign(3 * n, 0.0);
     locked.assign(3 * n, 0);
     bestAngles.assign(n, Eigen::Vector3d::Zero());
+    previousAngles.assign(n, Eigen::Vector3d::Zero());
+    swingTwist.assign(n, Eigen::Vector3d::Zero());
+    bestSwingTwist.assign(n, Eigen::Vector3d::Zero());
+    previousSwingTwist.assign(n, Eigen::Vector3d::Zero());
+    tangent.assign(n, Eigen::Vector2d::Zero());
 }
 
 namespace {
@@ -43,79 +52,141 @@ public:
     IkResult solve()
     {
         buildChain();
-        clampChain();
+        for (int j : chain())
+            projectJoint(j); // also reads a swing-twist joint's coordinates
         LocalToWorldJob fk;
         fk.skeleton = &m_skeleton;
         fk.angles = m_angles;
         fk.root = m_job.root;
         fk.world = m_data.world;
         fk.run();
+        forwardChain();
 
-        const double reach = chainReach();
+        const double reach = std::max(chainReach(), m_job.tolerance);
         // DLS moves towards a clamped sub-target so one step never asks for more than a
         // fraction of the chain's length (Buss & Kim's target clamping).
-        const double maxStep = std::max(m_job.tolerance, 0.2 * reach);
+        const double maxStep = 0.2 * reach;
+        const double lambdaMin = 1e-5 * reach;
+        const double lambdaMax = 10.0 * reach;
 
         IkResult result;
-        double best = (effector() - m_job.target).norm();
+        double error = distance();
+        double best = error;
         saveBest();
-        int sinceImprovement = 0;
-        int escapes = 0;
+        const bool ccdOnly = m_job.method == IkMethod::Ccd;
+        bool ccdPhase = ccdOnly;
+        double lambda = m_job.damping;
+        int stalled = 0, ccdPhaseSweeps = 0;
+        double bestAtPhaseStart = best;
         for (int it = 1; it <= m_job.maxIterations && best > m_job.tolerance; ++it) {
-            if (m_job.method == IkMethod::Ccd)
-                ccdSweep();
-            else
-                dlsStep(maxStep);
-            forwardChain();
             result.iterations = it;
-            const double err = (effector() - m_job.target).norm();
-            if (err < best * (1.0 - 1e-9) - 1e-15) {
-                best = err;
-                saveBest();
-                sinceImprovement = 0;
-            } else if (err <= best) {
-                best = err;
-                saveBest();
-                ++sinceImprovement;
-            } else {
-                ++sinceImprovement;
-            }
-            if (sinceImprovement >= 5) {
-                // Stalled: out of reach, blocked by limits, or stuck on a saddle such as a
-                // straight arm whose elbow may only bend one way (both methods see a zero
-                // gradient there). Restart from another legal pose a few times; the best
-                // pose is kept either way, so an unreachable target still reports its true
-                // remaining distance.
-                if (escapes == kMaxEscapes)
-                    break;
-                nudge(++escapes);
+            if (ccdPhase) {
+                ccdSweep();
+                ++result.ccdSweeps;
+                ++ccdPhaseSweeps;
                 forwardChain();
-                sinceImprovement = 0;
+                error = distance();
+            } else {
+                // Levenberg-Marquardt damping: a step that does not help is undone and the
+                // next one damped more; one that helps lets the damping shrink again.
+                savePrevious();
+                dlsStep(maxStep, lambda);
+                forwardChain();
+                const double next = distance();
+                if (next < error) {
+                    error = next;
+                    lambda = std::max(0.5 * lambda, lambdaMin);
+                } else {
+                    restorePrevious();
+                    forwardChain();
+                    lambda = std::min(4.0 * lambda, lambdaMax);
+                }
             }
+            // Stalled: less than 10 % better than a window of iterations ago (a slow crawl
+            // along a limit counts as a stall too), or no better at all for as long.
+            m_history[m_historyCount % m_history.size()] = error;
+            ++m_historyCount;
+            if (m_historyCount > kWindow &&
+                error > 0.9 * m_history[(m_historyCount - 1 - kWindow) % m_history.size()])
+                stalled = kWindow;
+            else
+                stalled = 0;
+            if (error < best) {
+                best = error;
+                saveBest();
+            }
+            if (best <= m_job.tolerance)
+                break;
+
+            if (!ccdOnly && ccdPhase && ccdPhaseSweeps >= kCcdPhaseSweeps) {
+                if (best < bestAtPhaseStart * 0.9) {
+                    // CCD got things moving again: damped least squares converges faster from
+                    // here.
+                    ccdPhase = false;
+                    lambda = m_job.damping;
+                    stalled = 0;
+                    m_historyCount = 0;
+                    continue;
+                }
+                stalled = kWindow; // CCD did not help either: restart
+            }
+            if (stalled < kWindow)
+                continue;
+            stalled = 0;
+            m_historyCount = 0;
+            if (!ccdPhase && m_job.ccdFallback) {
+                // Stalled on a saddle or against the limits: CCD turns one axis at a time and
+                // gets out of many of those.
+                ccdPhase = true;
+                ccdPhaseSweeps = 0;
+                bestAtPhaseStart = best;
+                continue;
+            }
+            // Both stalled: out of reach, blocked by limits, or stuck in a local minimum (a
+            // straight arm whose elbow may only bend one way has a zero gradient). Restart from
+            // another legal pose a few times; the best pose is kept either way, so an
+            // unreachable target still reports its true remaining distance.
+            if (result.restarts == kMaxRestarts)
+                break;
+            nudge(++result.restarts);
+            forwardChain();
+            error = distance();
+            if (error < best) {
+                best = error;
+                saveBest();
+            }
+            ccdPhase = ccdOnly;
+            lambda = m_job.damping;
         }
         restoreBest();
         forwardChain();
-        result.error = best;
-        result.converged = best <= m_job.tolerance;
+        result.error = distance();
+        result.converged = result.error <= m_job.tolerance;
         return result;
     }
 
 private:
     void buildChain()
     {
-        int n = 0;
-        for (int k = m_job.endEffector; k >= 0; k = m_skeleton.parent(k)) {
-            m_data.chain[n++] = k;
-            if (k == m_job.chainRoot)
-                break;
-        }
-        std::reverse(m_data.chain.begin(), m_data.chain.begin() + n);
-        m_data.chainLength = n;
+        ChainSelection selection;
+        selection.endEffector = m_job.endEffector;
+        selection.chainRoot = m_job.chainRoot;
+        selection.chainLength = m_job.chainLength;
+        selection.pinned = m_job.pinned;
+        m_data.chainLength = buildMovingChain(m_skeleton, selection, m_data.chain);
 
+        // The effector's own angles cannot move its pivot: they are degrees of freedom only
+        // when the target point is offset from it.
+        const bool effectorMoves = !m_job.effectorOffset.isZero(0.0);
         int dofs = 0;
-        for (int c = 0; c < n; ++c) {
+        for (int c = 0; c < m_data.chainLength; ++c) {
             const int j = m_data.chain[c];
+            if (j == m_job.endEffector && !effectorMoves)
+                continue;
+            const DofLimits &limits = m_skeleton.limits()[j];
             for (int a = 0; a < degreesOfFreedom(m_skeleton.types()[j]); ++a) {
+                if (isCoupled(j) ? isLockedSwingTwist(limits.swingTwist, a) : limits.locked[a])
+                    continue; // a locked axis is not a degree of freedom
                 m_data.dofJoint[dofs] = j;
                 m_data.dofAxis[dofs] = a;
                 ++dofs;
@@ -129,18 +200,61 @@ private:
         return {m_data.chain.data(), static_cast<std::size_t>(m_data.chainLength)};
     }
 
-    void clampChain()
+    /// A joint whose angles are limited together (swing-twist) rather than one by one.
+    bool isCoupled(int j) const
     {
-        for (int j : chain()) {
-            const int dofs = degreesOfFreedom(m_skeleton.types()[j]);
-            for (int a = 0; a < dofs; ++a)
-                m_angles[j][a] = m_skeleton.limits()[j].axis[a].clamp(m_angles[j][a]);
+        const DofLimits &limits = m_skeleton.limits()[j];
+        return m_skeleton.types()[j] == JointType::Ball && limits.mode == LimitMode::SwingTwist;
+    }
+
+    bool movesEffector(int j) const
+    {
+        return j != m_job.endEffector || !m_job.effectorOffset.isZero(0.0);
+    }
+
+    static bool isLockedSwingTwist(const SwingTwistLimit &st, int coordinate)
+    {
+        return coordinate == 2 ? st.twistLocked : st.swingLocked;
+    }
+
+    /// Moves joint j's angles into its limits. A swing-twist joint's coordinates are read from
+    /// its (projected) rotation.
+    void projectJoint(int j)
+    {
+        const DofLimits &limits = m_skeleton.limits()[j];
+        m_angles[j] = limits.project(m_angles[j], m_skeleton.types()[j]);
+        if (isCoupled(j)) {
+            const SwingTwistLimit &st = limits.swingTwist;
+            const SwingTwist parts =
+                st.project(st.decompose(Eigen::Quaterniond(ballRotation(m_angles[j]))));
+            m_data.swingTwist[j] = {parts.swing.x(), parts.swing.y(), parts.twist};
+        }
+    }
+
+    /// Sets a swing-twist joint's coordinates (projected into its limits) and the Euler angles of
+    /// that rotation nearest to the current ones.
+    void setSwingTwist(int j, const Eigen::Vector3d &coordinates)
+    {
+        const SwingTwistLimit &st = m_skeleton.limits()[j].swingTwist;
+        const SwingTwist parts =
+            st.project(SwingTwist{{coordinates.x(), coordinates.y()}, coordinates.z()});
+        m_data.swingTwist[j] = {parts.swing.x(), parts.swing.y(), parts.twist};
+        const Eigen::Matrix3d r = st.compose(parts).toRotationMatrix();
+        const Eigen::Vector3d near = m_angles[j];
+        double best = INFINITY;
+        for (Eigen::Vector3d a : ballAngleSolutions(r)) {
+            for (int k = 0; k < 3; ++k)
+                a[k] = nearestTurn(a[k], near[k]);
+            if ((a - near).squaredNorm() < best) {
+                best = (a - near).squaredNorm();
+                m_angles[j] = a;
+            }
         }
     }
 
     double chainReach() const
     {
-        // Length of the chain stretched out, from the first moving joint's pivot.
+        // Length of the chain stretched out, from the top joint's pivot.
         double reach = 0.0;
         for (int c = 1; c < m_data.chainLength; ++c)
             reach += m_skeleton.offsets()[m_data.chain[c]].norm();
@@ -153,10 +267,60 @@ private:
         return p < 0 ? m_job.root : m_data.world[p];
     }
 
+    /// World matrices and pose axes of the chain joints, top first.
     void forwardChain()
     {
-        for (int j : chain())
-            m_data.world[j] = parentWorld(j) * localMatrix(m_skeleton, j, m_angles[j]);
+        for (int j : chain()) {
+            const Eigen::Matrix4d frame = parentWorld(j) * m_skeleton.restLocalMatrices()[j];
+            const Eigen::Matrix3d p = frame.topLeftCorner<3, 3>();
+            const Eigen::Vector3d &a = m_angles[j];
+            Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+            switch (m_skeleton.types()[j]) {
+            case JointType::Ball:
+                if (isCoupled(j)) {
+                    swingTwistFrame(j, p, &r);
+                } else {
+                    r = ballRotation(a);
+                    m_data.axes[j].noalias() = p * ballAngleAxes(a);
+                }
+                break;
+            case JointType::Hinge:
+                r = axisAngleRotation(m_skeleton.axes()[j], a.x());
+                m_data.axes[j].col(0).noalias() = p * m_skeleton.axes()[j];
+                break;
+            case JointType::Fixed:
+                break;
+            }
+            Eigen::Matrix4d &w = m_data.world[j];
+            w = frame;
+            w.topLeftCorner<3, 3>().noalias() = p * r;
+        }
+    }
+
+    // A swing-twist joint's rotation S(s)·T(τ) and the world axes its coordinates turn about:
+    // d(P·S·T) = [P·J(s)·ṡ]× (P·S·T) for the swing, with J the left Jacobian of the exponential
+    // map, and [P·S·t·τ̇]× (P·S·T) for the twist.
+    void swingTwistFrame(int j, const Eigen::Matrix3d &p, Eigen::Matrix3d *r)
+    {
+        const SwingTwistLimit &st = m_skeleton.limits()[j].swingTwist;
+        const Eigen::Vector3d &c = m_data.swingTwist[j];
+        const Eigen::Vector3d s = c.x() * st.swingAxis + c.y() * st.swingAxisV();
+        const double theta = s.norm();
+        const Eigen::Matrix3d swing = theta > 0.0
+                                          ? Eigen::AngleAxisd(theta, s / theta).toRotationMatrix()
+                                          : Eigen::Matrix3d::Identity().eval();
+        *r = swing * Eigen::AngleAxisd(c.z(), st.twistAxis).toRotationMatrix();
+        // J(s) = I + (1 − cos θ)/θ²·[s]× + (θ − sin θ)/θ³·[s]×² (series near 0).
+        const double t2 = theta * theta;
+        const double a = theta < 1e-4 ? 0.5 - t2 / 24.0 : (1.0 - std::cos(theta)) / t2;
+        const double b =
+            theta < 1e-4 ? 1.0 / 6.0 - t2 / 120.0 : (theta - std::sin(theta)) / (t2 * theta);
+        Eigen::Matrix3d cross;
+        cross << 0, -s.z(), s.y(), s.z(), 0, -s.x(), -s.y(), s.x(), 0;
+        const Eigen::Matrix3d jl = Eigen::Matrix3d::Identity() + a * cross + b * cross * cross;
+        m_data.axes[j].col(0).noalias() = p * (jl * st.swingAxis);
+        m_data.axes[j].col(1).noalias() = p * (jl * st.swingAxisV());
+        m_data.axes[j].col(2).noalias() = p * (swing * st.twistAxis);
     }
 
     Eigen::Vector3d effector() const
@@ -165,44 +329,34 @@ private:
         return w.topLeftCorner<3, 3>() * m_job.effectorOffset + w.topRightCorner<3, 1>();
     }
 
-    Eigen::Vector3d pivot(int j) const { return m_data.world[j].topRightCorner<3, 1>(); }
+    double distance() const { return (effector() - m_job.target).norm(); }
 
-    // World direction of pose axis `axis` of joint j, for R(pose) = Rz·Ry·Rx (ball) or the
-    // hinge axis: z is P·ez, y is P·Rz·ey, x is P·Rz·Ry·ex with P the frame the pose rotation
-    // applies in (parent world · rest local).
-    Eigen::Vector3d worldAxis(int j, int axis) const
-    {
-        const Eigen::Matrix3d frame = parentWorld(j).topLeftCorner<3, 3>() *
-                                      m_skeleton.restLocalMatrices()[j].topLeftCorner<3, 3>();
-        Eigen::Vector3d u;
-        if (m_skeleton.types()[j] == JointType::Hinge) {
-            u = frame * m_skeleton.axes()[j];
-        } else {
-            const Eigen::Vector3d &a = m_angles[j];
-            if (axis == 2)
-                u = frame.col(2);
-            else if (axis == 1)
-                u = frame * (rotationZ(a.z()) * Eigen::Vector3d::UnitY());
-            else
-                u = frame * (rotationZ(a.z()) * (rotationY(a.y()) * Eigen::Vector3d::UnitX()));
-        }
-        return u.normalized();
-    }
+    Eigen::Vector3d pivot(int j) const { return m_data.world[j].topRightCorner<3, 1>(); }
 
     // CCD: each axis turns the effector towards the target about that axis, end effector
     // first. Within a joint the axes go x, y, z: turning about x does not move the y and z axes,
-    // turning about y does not move z, so each axis is computed once from the current angles.
-    // Turning a joint does not move its own pivot or any joint closer to the root, so only the
-    // effector position needs updating during a sweep.
+    // turning about y does not move z, so the axes of the last forward pass stay valid; turning
+    // a joint does not move its own pivot or any joint closer to the root either, so only the
+    // effector position needs updating during a sweep. A swing-twist joint is projected once its
+    // three axes have turned, and the effector follows that correction.
     void ccdSweep()
     {
         Eigen::Vector3d x = effector();
         for (int c = m_data.chainLength - 1; c >= 0; --c) {
             const int j = m_data.chain[c];
+            if (!movesEffector(j))
+                continue;
             const Eigen::Vector3d p = pivot(j);
+            if (isCoupled(j)) {
+                x = ccdBallStep(j, p, x);
+                continue;
+            }
+            const DofLimits &limits = m_skeleton.limits()[j];
             const int dofs = degreesOfFreedom(m_skeleton.types()[j]);
             for (int axis = 0; axis < dofs; ++axis) {
-                const Eigen::Vector3d u = worldAxis(j, axis);
+                if (limits.locked[axis])
+                    continue;
+                const Eigen::Vector3d u = m_data.axes[j].col(axis).normalized();
                 const Eigen::Vector3d e = x - p, t = m_job.target - p;
                 const Eigen::Vector3d ep = e - e.dot(u) * u, tp = t - t.dot(u) * u;
                 if (ep.squaredNorm() < 1e-24 || tp.squaredNorm() < 1e-24)
@@ -210,7 +364,7 @@ private:
                 const double delta = std::clamp(std::atan2(u.dot(ep.cross(tp)), ep.dot(tp)),
                                                 -kCcdMaxStep, kCcdMaxStep);
                 double &angle = m_angles[j][axis];
-                const double next = m_skeleton.limits()[j].axis[axis].clamp(angle + delta);
+                const double next = limits.axis[axis].project(angle + delta);
                 const double applied = next - angle;
                 angle = next;
                 x = p + axisAngleRotation(u, applied) * e;
@@ -218,9 +372,32 @@ private:
         }
     }
 
-    // One damped least squares step. DOFs that would cross a limit are moved to it, taken out of
-    // the Jacobian and the step is solved again for the others (at most three passes).
-    void dlsStep(double maxStep)
+    // CCD for a swing-twist joint: the shortest turn of the effector towards the target (capped
+    // like an axis), then the nearest legal rotation. Returns the effector's new position.
+    Eigen::Vector3d ccdBallStep(int j, const Eigen::Vector3d &p, const Eigen::Vector3d &x)
+    {
+        const Eigen::Vector3d e = x - p, t = m_job.target - p;
+        const Eigen::Vector3d axis = e.cross(t);
+        if (axis.squaredNorm() < 1e-24)
+            return x;
+        const double angle = std::min(std::atan2(axis.norm(), e.dot(t)), kCcdMaxStep);
+        const Eigen::Matrix3d frame = parentWorld(j).topLeftCorner<3, 3>() *
+                                      m_skeleton.restLocalMatrices()[j].topLeftCorner<3, 3>();
+        const Eigen::Matrix3d before = ballRotation(m_angles[j]);
+        const Eigen::Matrix3d turned =
+            frame.transpose() * axisAngleRotation(axis.normalized(), angle) * frame * before;
+        m_angles[j] = m_skeleton.limits()[j].projectRotation(turned, &m_angles[j]);
+        projectJoint(j);
+        return p + frame * ballRotation(m_angles[j]) * before.transpose() * frame.transpose() * e;
+    }
+
+    // One damped least squares step, with an active set for the limits: box and hinge DOFs that
+    // would cross a limit are moved to it, taken out of the Jacobian, and the step is solved
+    // again for the others (at most three passes). A swing-twist joint's twist is treated the
+    // same way; its swing, when it would leave the region from the rim, keeps one degree of
+    // freedom along the rim's tangent (so the solver slides along the limit instead of crawling
+    // by projection), and when it would leave it from inside it stops at the nearest rim point.
+    void dlsStep(double maxStep, double lambda)
     {
         const Eigen::Vector3d x = effector();
         Eigen::Vector3d e = m_job.target - x;
@@ -229,10 +406,11 @@ private:
             e *= maxStep / norm;
         for (int k = 0; k < m_dofCount; ++k) {
             const int j = m_data.dofJoint[k];
-            m_data.jacobian[k] = worldAxis(j, m_data.dofAxis[k]).cross(x - pivot(j));
+            m_data.jacobian[k] = m_data.axes[j].col(m_data.dofAxis[k]).cross(x - pivot(j));
             m_data.locked[k] = 0;
+            m_data.tangent[j].setZero(); // no swing on its tangent yet
         }
-        const double lambda2 = m_job.damping * m_job.damping;
+        const double lambda2 = lambda * lambda;
         constexpr int kPasses = 3;
         for (int pass = 0; pass < kPasses; ++pass) {
             Eigen::Matrix3d a = lambda2 * Eigen::Matrix3d::Identity();
@@ -241,79 +419,183 @@ private:
                     a.noalias() += m_data.jacobian[k] * m_data.jacobian[k].transpose();
             }
             const Eigen::Vector3d y = a.ldlt().solve(e);
-            bool lockedAny = false;
             for (int k = 0; k < m_dofCount; ++k) {
-                if (m_data.locked[k])
-                    continue;
-                m_data.step[k] = m_data.jacobian[k].dot(y);
-                const int j = m_data.dofJoint[k], axis = m_data.dofAxis[k];
-                const double angle = m_angles[j][axis];
-                const double next = m_skeleton.limits()[j].axis[axis].clamp(angle + m_data.step[k]);
-                if (next != angle + m_data.step[k] && pass + 1 < kPasses) {
-                    // Move it to the limit, remove what that achieved from the error, and solve
-                    // again without it.
-                    e -= m_data.jacobian[k] * (next - angle);
-                    m_angles[j][axis] = next;
-                    m_data.locked[k] = 1;
-                    lockedAny = true;
-                }
+                if (!m_data.locked[k])
+                    m_data.step[k] = m_data.jacobian[k].dot(y);
             }
-            if (!lockedAny || pass + 1 == kPasses) {
-                for (int k = 0; k < m_dofCount; ++k) {
-                    if (m_data.locked[k])
-                        continue;
-                    const int j = m_data.dofJoint[k], axis = m_data.dofAxis[k];
-                    m_angles[j][axis] =
-                        m_skeleton.limits()[j].axis[axis].clamp(m_angles[j][axis] + m_data.step[k]);
-                }
+            if (pass + 1 == kPasses || !lockLimits(&e))
                 break;
+        }
+        for (int k = 0; k < m_dofCount; ++k) {
+            if (m_data.locked[k])
+                continue;
+            const int j = m_data.dofJoint[k], axis = m_data.dofAxis[k];
+            if (!isCoupled(j)) {
+                m_angles[j][axis] += m_data.step[k];
+            } else if (axis < 2 && !m_data.tangent[j].isZero(0.0)) {
+                m_data.swingTwist[j].head<2>() += m_data.step[k] * m_data.tangent[j];
+            } else {
+                m_data.swingTwist[j][axis] += m_data.step[k];
             }
+        }
+        for (int j : chain()) {
+            if (isCoupled(j))
+                setSwingTwist(j, m_data.swingTwist[j]);
+            else
+                projectJoint(j);
         }
     }
 
-    // Restarts from a different pose: escape 1 moves each chain DOF halfway to the middle of its
-    // range (staying close to where the user started), later escapes jump to scattered legal
-    // poses (a fixed hash of escape and DOF, so runs are repeatable). This takes a limb off a
-    // one-sided limit and out of straight, singular poses where CCD and DLS see no gradient.
-    void nudge(int escape)
+    // The active-set part of dlsStep(): locks what the current steps would push past a limit,
+    // removing from `e` what moving to the limit achieves. True when it locked anything.
+    bool lockLimits(Eigen::Vector3d *e)
     {
+        bool lockedAny = false;
         for (int k = 0; k < m_dofCount; ++k) {
             const int j = m_data.dofJoint[k], axis = m_data.dofAxis[k];
-            const AxisLimit &limit = m_skeleton.limits()[j].axis[axis];
-            const double lo = limit.isFree() ? -std::numbers::pi : limit.min;
-            const double hi = limit.isFree() ? std::numbers::pi : limit.max;
-            double &angle = m_angles[j][axis];
-            if (escape == 1)
-                angle = 0.5 * (angle + 0.5 * (lo + hi));
-            else
-                angle = lo + (hi - lo) * unitHash(std::uint64_t(escape) << 32 | std::uint64_t(k));
-            angle = limit.clamp(angle);
+            if (m_data.locked[k])
+                continue;
+            if (isCoupled(j)) {
+                if (axis == 0)
+                    lockedAny = lockSwing(j, k, e) || lockedAny;
+                if (axis == 2)
+                    lockedAny = lockTwist(j, k, e) || lockedAny;
+                continue;
+            }
+            const double angle = m_angles[j][axis];
+            const double next = m_skeleton.limits()[j].axis[axis].project(angle + m_data.step[k]);
+            if (next != angle + m_data.step[k]) {
+                *e -= m_data.jacobian[k] * (next - angle);
+                m_angles[j][axis] = next;
+                m_data.locked[k] = 1;
+                lockedAny = true;
+            }
         }
+        return lockedAny;
     }
 
-    // splitmix64 finaliser mapped to [0, 1).
-    static double unitHash(std::uint64_t x)
+    bool lockTwist(int j, int k, Eigen::Vector3d *e)
     {
-        x += 0x9e3779b97f4a7c15ull;
-        x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-        x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-        x ^= x >> 31;
-        return double(x >> 11) * 0x1.0p-53;
+        const AxisLimit &twist = m_skeleton.limits()[j].swingTwist.twist;
+        double &value = m_data.swingTwist[j].z();
+        const double next = twist.project(value + m_data.step[k]);
+        if (next == value + m_data.step[k])
+            return false;
+        *e -= m_data.jacobian[k] * (next - value);
+        value = next;
+        m_data.locked[k] = 1;
+        return true;
+    }
+
+    // Swing DOFs u (index k) and v (k + 1, the joint's next DOF; both free here).
+    bool lockSwing(int j, int k, Eigen::Vector3d *e)
+    {
+        if (k + 1 >= m_dofCount || m_data.dofJoint[k + 1] != j || m_data.dofAxis[k + 1] != 1 ||
+            m_data.locked[k + 1] || !m_data.tangent[j].isZero(0.0))
+            return false;
+        const SwingTwistLimit &st = m_skeleton.limits()[j].swingTwist;
+        const Eigen::Vector2d s = m_data.swingTwist[j].head<2>();
+        const Eigen::Vector2d step(m_data.step[k], m_data.step[k + 1]);
+        const SwingTwist moved{s + step, m_data.swingTwist[j].z()};
+        if (st.contains(moved))
+            return false;
+        const Eigen::Vector2d semi = st.quadrantSemiAxes(s);
+        const bool onRim =
+            semi.minCoeff() > 1e-12 &&
+            std::pow(s.x() / semi.x(), 2) + std::pow(s.y() / semi.y(), 2) >= 1.0 - 1e-9;
+        if (onRim) {
+            // Slide along the rim: one DOF along its tangent, pointing the way the step goes.
+            Eigen::Vector2d tangent(-s.y() / (semi.y() * semi.y()), s.x() / (semi.x() * semi.x()));
+            tangent.normalize();
+            if (tangent.dot(step) < 0)
+                tangent = -tangent;
+            m_data.jacobian[k] =
+                tangent.x() * m_data.jacobian[k] + tangent.y() * m_data.jacobian[k + 1];
+            m_data.locked[k + 1] = 1;
+            m_data.tangent[j] = tangent;
+            return true;
+        }
+        // From inside: stop at the rim point nearest to where the step would go.
+        const Eigen::Vector2d rim =
+            nearestPointInEllipse(moved.swing, st.quadrantSemiAxes(moved.swing).x(),
+                                  st.quadrantSemiAxes(moved.swing).y());
+        *e -= m_data.jacobian[k] * (rim.x() - s.x()) + m_data.jacobian[k + 1] * (rim.y() - s.y());
+        m_data.swingTwist[j].head<2>() = rim;
+        m_data.locked[k] = m_data.locked[k + 1] = 1;
+        return true;
+    }
+
+    // Restarts from a different pose: restart 1 moves each chain DOF halfway to the middle of
+    // its range (staying close to where the user started), later ones jump to scattered legal
+    // poses (seeded by the restart number, so runs are repeatable). This takes a limb off a
+    // one-sided limit and out of straight, singular poses where CCD and DLS see no gradient.
+    void nudge(int restart)
+    {
+        if (restart == 1) {
+            for (int j : chain()) {
+                if (!movesEffector(j))
+                    continue;
+                if (isCoupled(j)) {
+                    setSwingTwist(j, 0.5 * m_data.swingTwist[j]);
+                    continue;
+                }
+                const DofLimits &limits = m_skeleton.limits()[j];
+                Eigen::Vector3d &a = m_angles[j];
+                for (int axis = 0; axis < 3; ++axis) {
+                    const AxisLimit &limit = limits.axis[axis];
+                    const double middle = limit.isFree() ? 0.0 : 0.5 * (limit.min + limit.max);
+                    a[axis] = 0.5 * (a[axis] + middle);
+                }
+                projectJoint(j);
+            }
+            return;
+        }
+        RandomPose random(0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(restart));
+        for (int j : chain()) {
+            if (!movesEffector(j))
+                continue;
+            m_angles[j] = random.jointAngles(m_skeleton.limits()[j], m_skeleton.types()[j]);
+            projectJoint(j);
+        }
     }
 
     void saveBest()
     {
-        for (int j : chain())
+        for (int j : chain()) {
             m_data.bestAngles[j] = m_angles[j];
+            m_data.bestSwingTwist[j] = m_data.swingTwist[j];
+        }
     }
 
     void restoreBest()
     {
-        for (int j : chain())
+        for (int j : chain()) {
             m_angles[j] = m_data.bestAngles[j];
+            m_data.swingTwist[j] = m_data.bestSwingTwist[j];
+        }
     }
 
-    static constexpr int kMaxEscapes = 8;
+    void savePrevious()
+    {
+        for (int j : chain()) {
+            m_data.previousAngles[j] = m_angles[j];
+            m_data.previousSwingTwist[j] = m_data.swingTwist[j];
+        }
+    }
+
+    void restorePrevious()
+    {
+        for (int j : chain()) {
+            m_angles[j] = m_data.previousAngles[j];
+            m_data.swingTwist[j] = m_data.previousSwingTwist[j];
+        }
+    }
+
+    static constexpr int kMaxRestarts = 8;
+    // Iterations over which a phase must gain 10 % not to count as stalled.
+    static constexpr int kWindow = 6;
+    // CCD sweeps the fallback runs before handing back to damped least squares.
+    static constexpr int kCcdPhaseSweeps = 4;
     // CCD turns an axis at most this far per sweep: otherwise the joints nearest the end
     // effector swing to their limits in the first sweep and block the rest of the chain.
     static constexpr double kCcdMaxStep = 0.5;
@@ -323,16 +605,9 @@ private:
     const Skeleton &m_skeleton;
     std::span<Eigen::Vector3d> m_angles;
     int m_dofCount = 0;
+    std::array<double, kWindow + 1> m_history{}; // errors of the last kWindow + 1 iterations
+    int m_historyCount = 0;
 };
-
-bool isAncestorOrSelf(const Skeleton &skeleton, int ancestor, int joint)
-{
-    for (int k = joint; k >= 0; k = skeleton.parent(k)) {
-        if (k == ancestor)
-            return true;
-    }
-    return false;
-}
 
 } // namespace
 
@@ -349,7 +624,11 @@ bool IkJob::validate(std::string *error) const
     if (!data)
         return fail("IkJob: no IkData");
     if (data->jointCapacity() != count || static_cast<int>(data->chain.size()) != count ||
-        static_cast<int>(data->jacobian.size()) != 3 * count)
+        static_cast<int>(data->jacobian.size()) != 3 * count ||
+        static_cast<int>(data->axes.size()) != count ||
+        static_cast<int>(data->previousAngles.size()) != count ||
+        static_cast<int>(data->previousSwingTwist.size()) != count ||
+        static_cast<int>(data->tangent.size()) != count)
         return fail("IkJob: IkData is not sized for this skeleton (call IkData::resize)");
     if (static_cast<int>(angles.size()) != count)
         return fail("IkJob: angles must hold one entry per joint");
@@ -359,6 +638,14 @@ bool IkJob::validate(std::string *error) const
         return fail("IkJob: chain root index out of range");
     if (chainRoot >= 0 && !isAncestorOrSelf(*skeleton, chainRoot, endEffector))
         return fail("IkJob: chain root is not an ancestor of the end effector");
+    if (chainLength < 0)
+        return fail("IkJob: chainLength is negative");
+    for (int p : pinned) {
+        if (p < 0 || p >= count)
+            return fail("IkJob: pinned joint index out of range");
+        if (p == endEffector)
+            return fail("IkJob: the end effector is pinned");
+    }
     if (maxIterations < 0)
         return fail("IkJob: maxIterations is negative");
     if (!(tolerance > 0.0) || !std::isfinite(tolerance))
@@ -370,6 +657,12 @@ bool IkJob::validate(std::string *error) const
     for (const Eigen::Vector3d &a : angles) {
         if (!a.allFinite())
             return fail("IkJob: angles must be finite");
+    }
+    if (!pinned.empty() && effectorOffset.isZero(0.0) && skeleton->parent(endEffector) >= 0) {
+        ChainSelection selection{endEffector, chainRoot, chainLength, pinned};
+        if (buildMovingChain(*skeleton, selection) == 1)
+            return fail("IkJob: every joint that moves the end effector also moves a pinned "
+                        "joint");
     }
     return true;
 }

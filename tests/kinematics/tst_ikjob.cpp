@@ -1,10 +1,12 @@
 #include "kinematics/ikdata.h"
 #include "kinematics/ikjob.h"
+#include "kinematics/kinematicchain.h"
 #include "kinematics/localtoworldjob.h"
 #include "kinematics/randompose.h"
 #include "kinematics/skeleton.h"
 
 #include "allocationcounter.h"
+#include "humanarm.h"
 #include "kinematicstestutil.h"
 
 #include <QtTest>
@@ -190,6 +192,182 @@ private slots:
         }
     }
 
+    void sevenJointArmReachesRandomReachableTargets_data()
+    {
+        QTest::addColumn<bool>("swingTwist");
+        QTest::addColumn<bool>("warm");
+        QTest::newRow("Euler box, from rest") << false << false;
+        QTest::newRow("Euler box, from a random pose") << false << true;
+        QTest::newRow("swing-twist shoulder, from rest") << true << false;
+        QTest::newRow("swing-twist shoulder, from a random pose") << true << true;
+    }
+
+    void sevenJointArmReachesRandomReachableTargets()
+    {
+        // Targets are where FK puts the fingertip for random legal poses, so each is reachable
+        // within the limits; the solver (default settings) must get within 1 mm of every one,
+        // and stay within the limits.
+        QFETCH(bool, swingTwist);
+        QFETCH(bool, warm);
+        const auto s = Skeleton::build(testsupport::humanArm(swingTwist), nullptr);
+        QVERIFY(s);
+        IkData data(*s);
+        RandomPose random(swingTwist ? 101 : 202);
+        const int fingertip = s->indexOf("fingertip");
+        const int clavicle = s->indexOf("clavicle");
+        constexpr int trials = 400;
+        int converged = 0;
+        double worst = 0;
+        for (int t = 0; t < trials; ++t) {
+            std::vector<Eigen::Vector3d> goal = random.generate(*s).angles;
+            goal[0] = Eigen::Vector3d(0.1, -0.2, 0.05); // the chest, outside the chain
+            const Eigen::Vector3d target = worldPosition(*s, goal, fingertip);
+            std::vector<Eigen::Vector3d> angles(s->jointCount(), Eigen::Vector3d::Zero());
+            if (warm)
+                angles = random.generate(*s).angles;
+            angles[0] = goal[0];
+            IkJob job;
+            job.skeleton = &*s;
+            job.endEffector = fingertip;
+            job.chainLength = 7;
+            job.target = target;
+            job.data = &data;
+            job.angles = angles;
+            QVERIFY(job.run());
+            const double real = (worldPosition(*s, angles, fingertip) - target).norm();
+            QVERIFY(std::abs(real - job.result.error) < 1e-12);
+            worst = std::max(worst, real);
+            converged += job.result.converged;
+            for (int j = 1; j < s->jointCount(); ++j)
+                QVERIFY2(s->limits()[j].contains(angles[j], s->types()[j]),
+                         qPrintable(QString("trial %1 joint %2").arg(t).arg(j)));
+            QCOMPARE(angles[0], goal[0]);
+            QCOMPARE(data.chain[0], clavicle);
+        }
+        QVERIFY2(worst <= 1e-3, qPrintable(QString::number(worst)));
+        QVERIFY2(converged >= trials * 99 / 100, qPrintable(QString::number(converged)));
+    }
+
+    void pinnedJointsStayWhereTheyAre()
+    {
+        // A body: root → two legs (hip, knee, ankle) and a spine → shoulder → elbow → wrist.
+        auto joint = [](const char *name, const char *parent, Eigen::Vector3d offset) {
+            JointDescription j;
+            j.name = name;
+            j.parent = parent;
+            j.offset = offset;
+            return j;
+        };
+        SkeletonDescription d;
+        d.joints = {joint("root", "", {0, 1, 0}),
+                    joint("l_hip", "root", {0.1, 0, 0}),
+                    joint("l_knee", "l_hip", {0, -0.45, 0}),
+                    joint("l_ankle", "l_knee", {0, -0.45, 0}),
+                    joint("r_hip", "root", {-0.1, 0, 0}),
+                    joint("r_knee", "r_hip", {0, -0.45, 0}),
+                    joint("r_ankle", "r_knee", {0, -0.45, 0}),
+                    joint("spine", "root", {0, 0.3, 0}),
+                    joint("shoulder", "spine", {0.2, 0.2, 0}),
+                    joint("elbow", "shoulder", {0.3, 0, 0}),
+                    joint("wrist", "elbow", {0.25, 0, 0})};
+        const auto s = Skeleton::build(d, nullptr);
+        QVERIFY(s);
+        IkData data(*s);
+        const int ankles[] = {s->indexOf("l_ankle"), s->indexOf("r_ankle")};
+        const int wrist = s->indexOf("wrist");
+        std::vector<Eigen::Vector3d> angles(s->jointCount(), Eigen::Vector3d::Zero());
+        const Eigen::Vector3d leftBefore = worldPosition(*s, angles, ankles[0]);
+        IkJob job;
+        job.skeleton = &*s;
+        job.endEffector = wrist;
+        job.pinned = ankles;
+        job.target = {0.3, 1.9, 0.3};
+        job.data = &data;
+        job.angles = angles;
+        QVERIFY(job.run());
+        QVERIFY(job.result.converged);
+        // The chain stops below the root (turning it would carry the feet along).
+        QCOMPARE(data.chainLength, 4); // spine, shoulder, elbow, wrist
+        QCOMPARE(data.chain[0], s->indexOf("spine"));
+        QCOMPARE(angles[s->indexOf("root")], Eigen::Vector3d::Zero().eval());
+        QVERIFY((worldPosition(*s, angles, ankles[0]) - leftBefore).norm() < 1e-15);
+        // A pinned joint on the chain stops it there but may turn itself: its pivot stays put.
+        const int elbow = s->indexOf("elbow");
+        const Eigen::Vector3d elbowBefore = worldPosition(*s, angles, elbow);
+        const std::vector<Eigen::Vector3d> before = angles;
+        const int pins[] = {elbow};
+        job.pinned = pins;
+        job.target = elbowBefore + 0.25 * Eigen::Vector3d(0, 0.8, 0.6); // the forearm is 0.25 m
+        QVERIFY(job.run());
+        QVERIFY(job.result.converged);
+        QCOMPARE(data.chainLength, 2); // elbow, wrist
+        QVERIFY((worldPosition(*s, angles, elbow) - elbowBefore).norm() < 1e-15);
+        QCOMPARE(angles[s->indexOf("shoulder")], before[s->indexOf("shoulder")]);
+        // The effector cannot move when every joint above it carries a pinned joint.
+        const int blocked[] = {s->indexOf("spine")};
+        job.endEffector = s->indexOf("l_knee");
+        job.pinned = blocked;
+        QVERIFY(job.validate());
+        const int feet[] = {ankles[0]};
+        job.endEffector = s->indexOf("l_hip");
+        job.pinned = feet;
+        std::string error;
+        QVERIFY(!job.validate(&error));
+        QCOMPARE(QString::fromStdString(error),
+                 QString("IkJob: every joint that moves the end effector also moves a pinned "
+                         "joint"));
+    }
+
+    void chainLengthCountsJointsAboveTheEffector()
+    {
+        const auto s = Skeleton::build(testsupport::humanArm(), nullptr);
+        QVERIFY(s);
+        IkData data(*s);
+        std::vector<Eigen::Vector3d> angles(s->jointCount(), Eigen::Vector3d::Zero());
+        const std::vector<Eigen::Vector3d> before = angles;
+        IkJob job;
+        job.skeleton = &*s;
+        job.endEffector = s->indexOf("fingertip");
+        job.chainLength = 3; // finger, hand, wrist
+        job.target = {0.25, 0.72, 0.1};
+        job.data = &data;
+        job.angles = angles;
+        QVERIFY(job.run());
+        QCOMPARE(data.chainLength, 4);
+        for (const char *still : {"chest", "clavicle", "shoulder", "elbow", "forearm"})
+            QCOMPARE(angles[s->indexOf(still)], before[s->indexOf(still)]);
+        ChainSelection selection;
+        selection.endEffector = s->indexOf("fingertip");
+        QCOMPARE(buildMovingChain(*s, selection), s->jointCount()); // up to the root
+        selection.chainRoot = s->indexOf("shoulder");
+        QCOMPARE(buildMovingChain(*s, selection), 7);
+    }
+
+    void locksAndSwingTwistHold()
+    {
+        // The wrist's Y is locked (at 0): IK never turns it. The swing-twist shoulder stays in
+        // its cone even for targets it cannot reach.
+        const auto s = Skeleton::build(testsupport::humanArm(true), nullptr);
+        QVERIFY(s);
+        IkData data(*s);
+        std::mt19937_64 rng(12);
+        const int wrist = s->indexOf("wrist"), shoulder = s->indexOf("shoulder");
+        for (int t = 0; t < 100; ++t) {
+            std::vector<Eigen::Vector3d> angles =
+                testsupport::randomAngles(rng, s->jointCount(), 3.0);
+            IkJob job;
+            job.skeleton = &*s;
+            job.endEffector = s->indexOf("fingertip");
+            job.chainRoot = s->indexOf("clavicle");
+            job.target = testsupport::randomVector(rng, -1, 2);
+            job.data = &data;
+            job.angles = angles;
+            QVERIFY(job.run());
+            QCOMPARE(angles[wrist].y(), 0.0);
+            QVERIFY(s->limits()[shoulder].contains(angles[shoulder]));
+        }
+    }
+
     void effectorOffsetAndRootTransform()
     {
         const auto s = Skeleton::build(arm(false), nullptr);
@@ -243,6 +421,9 @@ private slots:
         QTest::newRow("infinite target")
             << 11 << "IkJob: target, effector offset and root must be finite";
         QTest::newRow("NaN angle") << 12 << "IkJob: angles must be finite";
+        QTest::newRow("pinned out of range") << 13 << "IkJob: pinned joint index out of range";
+        QTest::newRow("effector pinned") << 14 << "IkJob: the end effector is pinned";
+        QTest::newRow("negative chain length") << 15 << "IkJob: chainLength is negative";
     }
 
     void invalidInputs()
@@ -267,6 +448,8 @@ private slots:
         job.angles = angles;
         QVERIFY(job.validate());
         const double nan = std::numeric_limits<double>::quiet_NaN();
+        const int badPin[] = {99};
+        const int effectorPin[] = {job.endEffector};
         switch (variant) {
         case 0:
             job.skeleton = nullptr;
@@ -307,6 +490,15 @@ private slots:
         case 12:
             angles[2].y() = nan;
             break;
+        case 13:
+            job.pinned = badPin;
+            break;
+        case 14:
+            job.pinned = effectorPin;
+            break;
+        case 15:
+            job.chainLength = -1;
+            break;
         }
         const std::vector<Eigen::Vector3d> before = angles;
         std::string error;
@@ -337,18 +529,19 @@ private slots:
     void runDoesNotAllocate()
     {
         QFETCH(int, method);
-        const auto s = Skeleton::build(arm(true), nullptr);
+        const auto s = Skeleton::build(testsupport::humanArm(true), nullptr);
         IkData data(*s);
         std::vector<Eigen::Vector3d> angles(s->jointCount(), Eigen::Vector3d::Zero());
         IkJob job;
         job.skeleton = &*s;
         job.method = IkMethod(method);
         job.endEffector = s->indexOf("fingertip");
-        job.chainRoot = s->indexOf("shoulder");
-        job.target = {0.5, 1.0, 0.3};
+        job.chainRoot = s->indexOf("clavicle");
+        job.target = {1.5, 1.0, 0.3}; // out of reach: every phase and restart runs
         job.data = &data;
         job.angles = angles;
         QCOMPARE(testsupport::allocationsDuring([&] { QVERIFY(job.run()); }), 0L);
+        QVERIFY(job.result.restarts > 1);
         QVERIFY(job.result.iterations > 0);
     }
 };

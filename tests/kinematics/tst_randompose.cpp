@@ -1,9 +1,12 @@
 #include "kinematics/randompose.h"
+#include "kinematics/rotation.h"
 #include "kinematics/skeleton.h"
 
 #include "allocationcounter.h"
 
 #include <QtTest>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <numbers>
@@ -11,6 +14,8 @@
 using namespace marionette;
 
 namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Ball with three different limits, a hinge, a fixed joint and a free ball.
 Skeleton testSkeleton()
@@ -119,6 +124,95 @@ private slots:
             const double expected = n / 10.0, sigmaBin = std::sqrt(n * 0.1 * 0.9);
             for (int b : bins)
                 QVERIFY(std::abs(b - expected) < 5 * sigmaBin);
+        }
+    }
+
+    void swingTwistIsUniformOverRotations()
+    {
+        // RandomPose draws the bone direction on a sphere cap and the twist independently; the
+        // reference draws rotations uniformly (Shoemake's method: uniform unit quaternions) and
+        // keeps those within the limits. Both must give the same distribution of swing and
+        // twist: means, variances and quadrant shares within 5 standard errors.
+        DofLimits limits;
+        limits.mode = LimitMode::SwingTwist;
+        limits.swingTwist = SwingTwistLimit::aroundAxis({0.1, -1, 0.2});
+        limits.swingTwist.twist = {-40 * kDeg, 70 * kDeg};
+        limits.swingTwist.swing = {100 * kDeg, 60 * kDeg, 30 * kDeg, 80 * kDeg};
+        const SwingTwistLimit &st = limits.swingTwist;
+        constexpr int n = 30000;
+        std::vector<Eigen::Vector3d> ours, reference;
+        RandomPose random(99);
+        for (int i = 0; i < n; ++i) {
+            const Eigen::Vector3d a = random.jointAngles(limits, JointType::Ball);
+            QVERIFY(limits.contains(a));
+            const SwingTwist p = st.decompose(Eigen::Quaterniond(ballRotation(a)));
+            ours.emplace_back(p.swing.x(), p.swing.y(), p.twist);
+        }
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        while (int(reference.size()) < n) {
+            const double u1 = u(rng), u2 = 2 * std::numbers::pi * u(rng),
+                         u3 = 2 * std::numbers::pi * u(rng);
+            const Eigen::Quaterniond q(
+                std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2),
+                std::sqrt(1 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
+            const SwingTwist p = st.decompose(q);
+            if (st.contains(p))
+                reference.emplace_back(p.swing.x(), p.swing.y(), p.twist);
+        }
+        for (int k = 0; k < 3; ++k) {
+            double ma = 0, mb = 0, va = 0, vb = 0;
+            for (int i = 0; i < n; ++i) {
+                ma += ours[i][k];
+                mb += reference[i][k];
+            }
+            ma /= n;
+            mb /= n;
+            for (int i = 0; i < n; ++i) {
+                va += std::pow(ours[i][k] - ma, 2);
+                vb += std::pow(reference[i][k] - mb, 2);
+            }
+            va /= n - 1;
+            vb /= n - 1;
+            const double sigmaMean = std::sqrt((va + vb) / n);
+            QVERIFY2(std::abs(ma - mb) < 5 * sigmaMean,
+                     qPrintable(QString("coordinate %1: mean %2 vs %3").arg(k).arg(ma).arg(mb)));
+            QVERIFY2(
+                std::abs(va - vb) < 0.05 * vb,
+                qPrintable(QString("coordinate %1: variance %2 vs %3").arg(k).arg(va).arg(vb)));
+        }
+        for (int quadrant = 0; quadrant < 4; ++quadrant) {
+            auto share = [&](const std::vector<Eigen::Vector3d> &v) {
+                int c = 0;
+                for (const Eigen::Vector3d &p : v)
+                    c += ((p.x() >= 0) == (quadrant % 2 == 0)) && ((p.y() >= 0) == (quadrant < 2));
+                return double(c) / n;
+            };
+            const double a = share(ours), b = share(reference);
+            QVERIFY2(std::abs(a - b) < 5 * std::sqrt(2 * b * (1 - b) / n),
+                     qPrintable(QString("quadrant %1: %2 vs %3").arg(quadrant).arg(a).arg(b)));
+        }
+    }
+
+    void locksHoldTheirValue()
+    {
+        DofLimits limits;
+        limits.axis = {AxisLimit{-1, 1}, AxisLimit{0.2, 0.4}, AxisLimit{-0.5, 0.5}};
+        limits.locked[1] = true;
+        RandomPose random(3);
+        for (int i = 0; i < 100; ++i) {
+            const Eigen::Vector3d a = random.jointAngles(limits, JointType::Ball);
+            QCOMPARE(a.y(), 0.2);
+            QVERIFY(limits.contains(a));
+        }
+        limits.mode = LimitMode::SwingTwist;
+        limits.swingTwist.swingLocked = true;
+        limits.swingTwist.twist = {0.1, 0.3};
+        for (int i = 0; i < 100; ++i) {
+            const Eigen::Vector3d a = random.jointAngles(limits, JointType::Ball);
+            const SwingTwist p = limits.swingTwist.decompose(Eigen::Quaterniond(ballRotation(a)));
+            QVERIFY(p.swing.norm() < 1e-12);
+            QVERIFY(p.twist >= 0.1 - 1e-12 && p.twist <= 0.3 + 1e-12);
         }
     }
 
