@@ -7,6 +7,7 @@
 // one fixed segment with f_tip = Frame(RPY(rest), offset) followed by RotZ, RotY, RotX segments
 // (ball) or one RotAxis segment (hinge).
 
+#include "kinematics/dhtable.h"
 #include "kinematics/localtoworldjob.h"
 #include "kinematics/skeleton.h"
 
@@ -140,6 +141,61 @@ private slots:
                 }
             }
         }
+    }
+
+    void dhTablesMatchKdl()
+    {
+        // A DH table derived from a skeleton chain (what `marionette-cli dh --from` prints), run
+        // through KDL as one segment per row (a RotZ joint, then Frame::DH(a, α, d, θ), KDL's
+        // standard DH frame Rot_z(θ)·Trans_z(d)·Trans_x(a)·Rot_x(α)), must give the chain end's
+        // world matrix in the frame of the chain root's parent, as our tree FK computes it.
+        std::mt19937_64 rng(404);
+        testsupport::RandomSkeletonOptions o;
+        o.chain = true;
+        int checked = 0;
+        for (int round = 0; round < 20; ++round) {
+            const int joints = 12;
+            const auto s = Skeleton::build(testsupport::randomDescription(rng, joints, o), nullptr);
+            QVERIFY(s);
+            const int end = joints - 1 - int(rng() % 3);
+            const std::vector<int> fullChain = s->chainTo(end);
+            const int root = fullChain[rng() % fullChain.size()];
+            const auto table = DhTable::fromSkeletonChain(*s, end, root);
+            QVERIFY(table);
+            KDL::Chain chain;
+            for (std::size_t i = 0; i < table->links.size(); ++i) {
+                const DhLink &l = table->links[i];
+                chain.addSegment(KDL::Segment(
+                    KDL::Joint(table->sources[i].isFixed() ? KDL::Joint::Fixed : KDL::Joint::RotZ),
+                    KDL::Frame::DH(l.a, l.alpha, l.d, l.theta)));
+            }
+            for (int pose = 0; pose < 10; ++pose) {
+                const auto angles = testsupport::randomAngles(rng, joints, std::numbers::pi);
+                const std::vector<double> q = table->jointValues(angles);
+                KDL::JntArray kq(chain.getNrOfJoints());
+                unsigned k = 0;
+                for (std::size_t i = 0; i < table->links.size(); ++i)
+                    if (!table->sources[i].isFixed())
+                        kq(k++) = q[i];
+                KDL::ChainFkSolverPos_recursive solver(chain);
+                KDL::Frame frame;
+                QCOMPARE(solver.JntToCart(kq, frame), 0);
+                std::vector<Eigen::Matrix4d> world(joints);
+                LocalToWorldJob job;
+                job.skeleton = &*s;
+                job.angles = angles;
+                job.world = world;
+                QVERIFY(job.run());
+                const int parent = s->parent(root);
+                const Eigen::Matrix4d expected =
+                    (parent < 0 ? Eigen::Matrix4d::Identity() : world[parent]).inverse() *
+                    world[end];
+                const double diff = testsupport::maxDiff(toEigen(frame), expected);
+                QVERIFY2(diff < 1e-9, qPrintable(QString::number(diff)));
+                ++checked;
+            }
+        }
+        QCOMPARE(checked, 200);
     }
 };
 
