@@ -3,6 +3,7 @@
 #include "jointid.h"
 
 #include <QHash>
+#include <QString>
 
 #include <array>
 #include <vector>
@@ -26,8 +27,18 @@ struct JointKeys
     friend bool operator==(const JointKeys &, const JointKeys &) = default;
 };
 
-/// MS3D keyframe animation, kept so that files survive a round trip (Marionette does not edit
-/// keys yet). Keyed by joint so it survives joint reordering.
+/// A named pose of the pose library: the pose the keys give at `frame` (MilkShape's 1-based
+/// frames), so MilkShape shows it as that frame of the timeline. Names are unique.
+struct NamedPose
+{
+    QString name;
+    int frame = 1;
+    friend bool operator==(const NamedPose &, const NamedPose &) = default;
+};
+
+/// MS3D keyframe animation: MilkShape's own keys (so MilkShape plays them) plus Marionette's pose
+/// library (saved in the Marionette block). Keyed by joint so it survives joint reordering.
+/// Sampling and editing: model/animationsampler.h, model/animationedit.h.
 struct Animation
 {
     float fps = 24.0f;
@@ -35,6 +46,8 @@ struct Animation
     float currentTime = 1.0f;
     int totalFrames = 30;
     QHash<JointId, JointKeys> keys;
+    /// The pose library, in the order the poses were stored.
+    std::vector<NamedPose> namedPoses;
 
     int rotationKeyCount() const;
     int translationKeyCount() const;

@@ -93,8 +93,15 @@ void dumpJoint(Dump &out, const RigJoint &j)
 {
     out.tag("joint").i(j.id.value).i(j.parent.value).s(j.name).s(j.hanimName).s(j.comment);
     out.vec(j.offset, 3).vec(j.restRotation, 3).i(static_cast<int>(j.type)).vec(j.axis, 3);
-    for (const AxisLimit &a : j.limits.axis)
-        out.d(a.min).d(a.max);
+    const DofLimits &l = j.limits;
+    out.i(static_cast<int>(l.mode));
+    for (int k = 0; k < 3; ++k)
+        out.d(l.axis[k].min).d(l.axis[k].max).i(l.locked[k]);
+    const SwingTwistLimit &st = l.swingTwist;
+    out.vec(st.twistAxis, 3).vec(st.swingAxis, 3).d(st.twist.min).d(st.twist.max);
+    for (double h : st.swing)
+        out.d(h);
+    out.i(st.twistLocked).i(st.swingLocked);
     out.vec(j.pose, 3).f(j.color[0]).f(j.color[1]).f(j.color[2]).i(j.hasColor).i(j.ms3dFlags);
     out.s(j.unresolvedParentName);
 }
@@ -140,6 +147,9 @@ QByteArray Document::fingerprint(const DocumentContent &c)
             for (const AnimationKey &key : *channel)
                 out.f(key.time).f(key.value[0]).f(key.value[1]).f(key.value[2]);
     }
+    out.tag("poses").i(static_cast<qint64>(c.animation.namedPoses.size()));
+    for (const NamedPose &p : c.animation.namedPoses)
+        out.s(p.name).i(p.frame);
     out.tag("images").i(static_cast<qint64>(c.referenceImages.size()));
     for (const ReferenceImage &r : c.referenceImages) {
         out.i(r.id)

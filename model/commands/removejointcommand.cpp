@@ -1,5 +1,6 @@
 #include "removejointcommand.h"
 
+#include "model/animationedit.h"
 #include "model/document.h"
 #include "model/meshproperties.h"
 
@@ -44,12 +45,16 @@ RemoveJointCommand::RemoveJointCommand(Document *document, JointId joint)
         m_weightsAfter.push_back(SkinInfluences::fromPairs(pairs).quantisedToPercent());
     }
 
+    // Its keys go; its children's keys are re-expressed in their new parent's frame so the
+    // animation stays the same in world space.
     const Animation &animation = document->content().animation;
-    m_hadKeys = animation.keys.contains(joint);
+    const std::vector<JointId> children = rig.children(joint);
+    const Animation reexpressed =
+        reexpressedForHierarchy(animation, m_rigBefore, m_rigAfter, children);
+    m_hadKeys = !(reexpressed == animation);
     if (m_hadKeys) {
         m_animationBefore = animation;
-        m_animationAfter = animation;
-        m_animationAfter.keys.remove(joint);
+        m_animationAfter = reexpressed;
     }
 }
 

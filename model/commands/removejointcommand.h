@@ -13,7 +13,9 @@ namespace marionette {
 /// Removes one joint. Its children move to its parent keeping their rest world transform
 /// (Rig::removeJoint); the weight it had on each vertex moves to its parent (so the mesh stays
 /// bound), or, for a root, is dropped and the vertex's other weights renormalised (a vertex left
-/// with nothing becomes unskinned). Its animation keys go too. Undo brings everything back.
+/// with nothing becomes unskinned). Its animation keys go too, and its children's keys are
+/// re-expressed so their animated world transforms stay (reexpressedForHierarchy()). Undo brings
+/// everything back.
 /// Refused when the joint does not exist.
 class RemoveJointCommand : public DocumentCommand
 {

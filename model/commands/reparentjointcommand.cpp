@@ -2,6 +2,7 @@
 
 #include "rigframes.h"
 
+#include "model/animationedit.h"
 #include "model/document.h"
 
 #include "kinematics/rotation.h"
@@ -74,18 +75,35 @@ ReparentJointCommand::ReparentJointCommand(Document *document, JointId joint, Jo
     m_before = rig;
     m_after = rig;
     m_after.setJoint(moved);
+
+    // Keys are relative to the parent: re-express the moved joint's so its animated world
+    // transform stays the same (its subtree follows it).
+    const Animation &animation = document->content().animation;
+    const JointId changed[] = {joint};
+    const Animation reexpressed = reexpressedForHierarchy(animation, m_before, m_after, changed);
+    m_changesKeys = !(reexpressed == animation);
+    if (m_changesKeys) {
+        m_animationBefore = animation;
+        m_animationAfter = reexpressed;
+    }
 }
 
 void ReparentJointCommand::redo()
 {
-    if (!isInert())
-        document()->setRig(m_after);
+    if (isInert())
+        return;
+    document()->setRig(m_after);
+    if (m_changesKeys)
+        document()->setAnimation(m_animationAfter);
 }
 
 void ReparentJointCommand::undo()
 {
-    if (!isInert())
-        document()->setRig(m_before);
+    if (isInert())
+        return;
+    document()->setRig(m_before);
+    if (m_changesKeys)
+        document()->setAnimation(m_animationBefore);
 }
 
 } // namespace marionette

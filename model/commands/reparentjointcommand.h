@@ -2,14 +2,17 @@
 
 #include "documentcommand.h"
 
+#include "model/animation.h"
 #include "model/rig.h"
 
 namespace marionette {
 
 /// Moves a joint (with its subtree) under another parent, or makes it a root (invalid parent),
 /// keeping the rest world transform of the joint and so of its whole subtree: its offset and
-/// rest rotation are re-expressed in the new parent's frame. Refused (see validate()) when the
-/// joint or the new parent does not exist or the new parent is inside the joint's subtree.
+/// rest rotation are re-expressed in the new parent's frame, and so are its animation keys
+/// (reexpressedForHierarchy()), so the animation stays the same in world space. Refused (see
+/// validate()) when the joint or the new parent does not exist or the new parent is inside the
+/// joint's subtree.
 class ReparentJointCommand : public DocumentCommand
 {
 public:
@@ -24,6 +27,9 @@ public:
 private:
     Rig m_before;
     Rig m_after;
+    bool m_changesKeys = false;
+    Animation m_animationBefore;
+    Animation m_animationAfter;
 };
 
 } // namespace marionette

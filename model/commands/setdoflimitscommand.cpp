@@ -6,7 +6,9 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace marionette {
 
@@ -50,6 +52,42 @@ QString issueMessage(LimitIssue issue, int axis, double minDeg, double maxDeg)
     return {};
 }
 
+/// The SwingTwistLimit invariants (SwingTwistLimit::validate()), in the user's language.
+QString validateSwingTwist(const SwingTwistLimit &st)
+{
+    auto isUnit = [](const Eigen::Vector3d &v) {
+        return v.allFinite() && std::abs(v.norm() - 1.0) < 1e-6;
+    };
+    if (!isUnit(st.twistAxis))
+        return QCoreApplication::translate("UndoCommands",
+                                           "Swing-twist: the twist axis must be a unit vector.");
+    if (!isUnit(st.swingAxis) || std::abs(st.swingAxis.dot(st.twistAxis)) > 1e-6)
+        return QCoreApplication::translate(
+            "UndoCommands",
+            "Swing-twist: the swing axis must be a unit vector perpendicular to the twist axis.");
+    for (double h : st.swing) {
+        if (!std::isfinite(h) || h < 0.0 || h > std::numbers::pi)
+            return QCoreApplication::translate(
+                "UndoCommands", "Swing-twist: the swing half-angles must lie between 0° and 180°.");
+    }
+    const double min = st.twist.min, max = st.twist.max;
+    if (!std::isfinite(min) || !std::isfinite(max))
+        return QCoreApplication::translate("UndoCommands",
+                                           "Swing-twist: the twist limits must be numbers.");
+    if (min > max)
+        return QCoreApplication::translate(
+                   "UndoCommands",
+                   "Swing-twist: the twist minimum (%1°) is greater than the maximum (%2°).")
+            .arg(degreesText(radiansToDegrees(min)), degreesText(radiansToDegrees(max)));
+    if (!st.twist.isFree() && (min < -std::numbers::pi - 1e-12 || max > std::numbers::pi + 1e-12))
+        return QCoreApplication::translate(
+                   "UndoCommands",
+                   "Swing-twist: the twist limits must lie between -180° and 180° (they are %1° "
+                   "and %2°).")
+            .arg(degreesText(radiansToDegrees(min)), degreesText(radiansToDegrees(max)));
+    return {};
+}
+
 } // namespace
 
 QString SetDofLimitsCommand::validateDegrees(int axis, double minDeg, double maxDeg)
@@ -73,7 +111,7 @@ QString SetDofLimitsCommand::validate(const DofLimits &limits)
         if (issue != LimitIssue::None)
             return issueMessage(issue, axis, radiansToDegrees(min), radiansToDegrees(max));
     }
-    return {};
+    return validateSwingTwist(limits.swingTwist);
 }
 
 SetDofLimitsCommand::SetDofLimitsCommand(Document *document, JointId joint, const DofLimits &limits)
@@ -95,11 +133,54 @@ SetDofLimitsCommand::SetDofLimitsCommand(Document *document, JointId joint, cons
     setEdit({*current}, {limited});
 }
 
+SetDofLimitsCommand::SetDofLimitsCommand(Document *document,
+                                         const std::vector<std::pair<JointId, DofLimits>> &limits,
+                                         const QString &text)
+    : JointEditCommand(document, ChangeEvent::JointData)
+{
+    const Rig &rig = document->rig();
+    std::vector<RigJoint> before, after;
+    for (const auto &[joint, jointLimits] : limits) {
+        const RigJoint *current = rig.joint(joint);
+        if (!current) {
+            refuse(
+                QCoreApplication::translate("UndoCommands", "The joint to limit does not exist."));
+            return;
+        }
+        const QString problem = validate(jointLimits);
+        if (!problem.isEmpty()) {
+            refuse(
+                QCoreApplication::translate("UndoCommands", "%1: %2").arg(current->name, problem));
+            return;
+        }
+        const auto it = std::find_if(after.begin(), after.end(),
+                                     [&](const RigJoint &j) { return j.id == joint; });
+        if (it != after.end()) {
+            it->limits = jointLimits; // listed twice: the last limits win
+            continue;
+        }
+        before.push_back(*current);
+        after.push_back(*current);
+        after.back().limits = jointLimits;
+    }
+    if (!text.isEmpty())
+        setText(text);
+    else if (before.size() == 1)
+        setText(
+            QCoreApplication::translate("UndoCommands", "Set limits of %1").arg(before[0].name));
+    else
+        setText(QCoreApplication::translate("UndoCommands", "Set limits of %n joints", nullptr,
+                                            static_cast<int>(before.size())));
+    setEdit(std::move(before), std::move(after));
+}
+
 std::unique_ptr<SetDofLimitsCommand>
 SetDofLimitsCommand::fromDegrees(Document *document, JointId joint,
                                  const std::array<AxisDegrees, 3> &axes)
 {
-    DofLimits limits;
+    // Only the ranges change: the joint's mode, locks and swing-twist part stay.
+    const RigJoint *current = document->rig().joint(joint);
+    DofLimits limits = current ? current->limits : DofLimits();
     for (int axis = 0; axis < 3; ++axis) {
         limits.axis[axis].min = degreesToRadians(axes[axis].min);
         limits.axis[axis].max = degreesToRadians(axes[axis].max);

@@ -6,12 +6,16 @@
 
 #include <array>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace marionette {
 
-/// Sets the DOF limits of one joint. Refused, with a message naming the axis and the problem
-/// (validate()), when a limit is not finite, min > max, or a value lies beyond ±360°. The joint's
-/// preview pose is left as it is (limits constrain posing; SetPoseCommand clamps on request).
+/// Sets the DOF limits (mode, box ranges, locks, swing-twist part) of one joint, or of several at
+/// once as one undo step (a preset, a mirror). Refused, with a message naming the axis and the
+/// problem (validate()), when a limit is not finite, min > max, a value lies beyond ±360°, or the
+/// swing-twist part is impossible. The joints' preview poses are left as they are (limits
+/// constrain posing; SetPoseCommand clamps on request).
 class SetDofLimitsCommand : public JointEditCommand
 {
 public:
@@ -24,7 +28,12 @@ public:
 
     /// `limits` in radians.
     SetDofLimitsCommand(Document *document, JointId joint, const DofLimits &limits);
-    /// Limits of the x, y, z axes in degrees.
+    /// Several joints at once; `text` names the action in the undo history ("Apply limits
+    /// preset"), or, when empty, the joint (one) or the number of joints.
+    SetDofLimitsCommand(Document *document,
+                        const std::vector<std::pair<JointId, DofLimits>> &limits,
+                        const QString &text = QString());
+    /// Ranges of the x, y, z axes in degrees (the joint's mode, locks and swing-twist part stay).
     static std::unique_ptr<SetDofLimitsCommand> fromDegrees(Document *document, JointId joint,
                                                             const std::array<AxisDegrees, 3> &axes);
 

@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 
 namespace marionette {
@@ -34,6 +35,111 @@ bool readVec(const QJsonValue &value, Eigen::Vector3d *out)
     return true;
 }
 
+QJsonArray pair(const AxisLimit &a)
+{
+    return {a.min, a.max};
+}
+
+bool readPair(const QJsonValue &value, AxisLimit *out)
+{
+    const QJsonArray a = value.toArray();
+    if (a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
+        return false;
+    out->min = a[0].toDouble();
+    out->max = a[1].toDouble();
+    return true;
+}
+
+/// The limits: "limits_rad" (the box ranges, also a hinge's), and only when they are not the
+/// defaults "locks" (["x", "z"]), "limit_mode" ("swing_twist") and "swing_twist" (axes, twist
+/// and swing half-angles in radians, its own "locks": ["twist", "swing"]).
+void encodeLimits(const DofLimits &limits, QJsonObject *o)
+{
+    QJsonArray ranges;
+    for (const AxisLimit &a : limits.axis)
+        ranges.append(pair(a));
+    (*o)[QStringLiteral("limits_rad")] = ranges;
+    QJsonArray locks;
+    for (int k = 0; k < 3; ++k) {
+        if (limits.locked[k])
+            locks.append(QString(QChar(u'x' + k)));
+    }
+    if (!locks.isEmpty())
+        (*o)[QStringLiteral("locks")] = locks;
+    if (limits.mode != LimitMode::EulerBox)
+        (*o)[QStringLiteral("limit_mode")] = QString::fromLatin1(limitModeName(limits.mode).data());
+    const SwingTwistLimit &st = limits.swingTwist;
+    if (!(st == SwingTwistLimit())) {
+        QJsonArray stLocks;
+        if (st.twistLocked)
+            stLocks.append(QStringLiteral("twist"));
+        if (st.swingLocked)
+            stLocks.append(QStringLiteral("swing"));
+        (*o)[QStringLiteral("swing_twist")] =
+            QJsonObject{{QStringLiteral("twist_axis"), vec(st.twistAxis)},
+                        {QStringLiteral("swing_axis"), vec(st.swingAxis)},
+                        {QStringLiteral("twist_rad"), pair(st.twist)},
+                        {QStringLiteral("swing_rad"),
+                         QJsonArray{st.swing[0], st.swing[1], st.swing[2], st.swing[3]}},
+                        {QStringLiteral("locks"), stLocks}};
+    }
+}
+
+/// Inverse of encodeLimits(); a block without the optional keys (version 1) reads as box
+/// limits without locks. False when something is present but wrong (validate() is the caller's).
+bool decodeLimits(const QJsonObject &o, DofLimits *limits)
+{
+    const QJsonArray ranges = o.value(QStringLiteral("limits_rad")).toArray();
+    if (ranges.size() != 3)
+        return false;
+    for (int k = 0; k < 3; ++k) {
+        if (!readPair(ranges[k], &limits->axis[k]))
+            return false;
+    }
+    const QJsonValue locks = o.value(QStringLiteral("locks"));
+    if (!locks.isUndefined()) {
+        if (!locks.isArray())
+            return false;
+        for (const QJsonValue &v : locks.toArray()) {
+            const QString name = v.toString();
+            if (name.size() != 1 || name[0] < u'x' || name[0] > u'z')
+                return false;
+            limits->locked[name[0].unicode() - u'x'] = true;
+        }
+    }
+    const QJsonValue mode = o.value(QStringLiteral("limit_mode"));
+    if (!mode.isUndefined()) {
+        const auto m = limitModeFromName(mode.toString().toStdString());
+        if (!m)
+            return false;
+        limits->mode = *m;
+    }
+    const QJsonValue swingTwist = o.value(QStringLiteral("swing_twist"));
+    if (swingTwist.isUndefined())
+        return true;
+    const QJsonObject st = swingTwist.toObject();
+    SwingTwistLimit &out = limits->swingTwist;
+    const QJsonArray swing = st.value(QStringLiteral("swing_rad")).toArray();
+    if (!readVec(st.value(QStringLiteral("twist_axis")), &out.twistAxis) ||
+        !readVec(st.value(QStringLiteral("swing_axis")), &out.swingAxis) ||
+        !readPair(st.value(QStringLiteral("twist_rad")), &out.twist) || swing.size() != 4)
+        return false;
+    for (int k = 0; k < 4; ++k) {
+        if (!swing[k].isDouble())
+            return false;
+        out.swing[k] = swing[k].toDouble();
+    }
+    for (const QJsonValue &v : st.value(QStringLiteral("locks")).toArray()) {
+        if (v.toString() == QLatin1String("twist"))
+            out.twistLocked = true;
+        else if (v.toString() == QLatin1String("swing"))
+            out.swingLocked = true;
+        else
+            return false;
+    }
+    return true;
+}
+
 QJsonObject encodeJoint(const MarionetteJointData &j)
 {
     QJsonObject o;
@@ -42,10 +148,7 @@ QJsonObject encodeJoint(const MarionetteJointData &j)
         o[QStringLiteral("hanim")] = j.hanimName;
     o[QStringLiteral("type")] = QString::fromLatin1(jointTypeName(j.type).data());
     o[QStringLiteral("axis")] = vec(j.axis);
-    QJsonArray limits;
-    for (const AxisLimit &a : j.limits.axis)
-        limits.append(QJsonArray{a.min, a.max});
-    o[QStringLiteral("limits_rad")] = limits;
+    encodeLimits(j.limits, &o);
     o[QStringLiteral("pose_rad")] = vec(j.pose);
     o[QStringLiteral("offset")] = vec(j.offset);
     o[QStringLiteral("rest_rotation_rad")] = vec(j.restRotation);
@@ -73,19 +176,13 @@ bool decodeJoint(const QJsonObject &o, MarionetteJointData *j, QString *problem)
                 .arg(j->name);
         return false;
     }
-    const QJsonArray limits = o.value(QStringLiteral("limits_rad")).toArray();
-    if (limits.size() != 3) {
-        *problem = QCoreApplication::translate("MarionetteBlock",
-                                               "joint '%1': limits are not three [min, max] pairs")
+    if (!decodeLimits(o, &j->limits)) {
+        *problem = QCoreApplication::translate(
+                       "MarionetteBlock",
+                       "joint '%1': the limits are not three [min, max] pairs with valid locks "
+                       "and swing-twist values")
                        .arg(j->name);
         return false;
-    }
-    for (int axis = 0; axis < 3; ++axis) {
-        const QJsonArray pair = limits[axis].toArray();
-        AxisLimit limit;
-        limit.min = pair.size() == 2 ? pair[0].toDouble(NAN) : NAN;
-        limit.max = pair.size() == 2 ? pair[1].toDouble(NAN) : NAN;
-        j->limits.axis[axis] = limit;
     }
     std::string why;
     if (!j->limits.validate(&why)) {
@@ -170,6 +267,13 @@ QByteArray MarionetteBlock::encode() const
     for (const ReferenceImage &r : referenceImages)
         images.append(encodeImage(r));
     root[QStringLiteral("reference_images")] = images;
+    if (!namedPoses.empty()) {
+        QJsonArray poses;
+        for (const NamedPose &p : namedPoses)
+            poses.append(
+                QJsonObject{{QStringLiteral("name"), p.name}, {QStringLiteral("frame"), p.frame}});
+        root[QStringLiteral("poses")] = poses;
+    }
     // Compact JSON is plain ASCII except for non-ASCII names (UTF-8): the comment keeps bytes.
     QByteArray out = kBegin + QByteArray::number(kVersion) + kBeginEnd + '\n';
     out += QJsonDocument(root).toJson(QJsonDocument::Compact);
@@ -254,6 +358,21 @@ bool MarionetteBlock::extract(const QByteArray &comment, QByteArray *userText,
         else
             warn(QCoreApplication::translate("MarionetteBlock", "Marionette data of %1 ignored")
                      .arg(problem));
+    }
+    for (const QJsonValue &value : root.value(QStringLiteral("poses")).toArray()) {
+        const QJsonObject p = value.toObject();
+        const NamedPose pose{p.value(QStringLiteral("name")).toString(),
+                             p.value(QStringLiteral("frame")).toInt(0)};
+        const bool duplicate =
+            std::any_of(block->namedPoses.begin(), block->namedPoses.end(),
+                        [&](const NamedPose &other) { return other.name == pose.name; });
+        if (pose.name.isEmpty() || pose.frame < 1 || duplicate || !p.value("frame").isDouble())
+            warn(QCoreApplication::translate("MarionetteBlock",
+                                             "named pose '%1' ignored: it needs a unique name and "
+                                             "a frame of 1 or more")
+                     .arg(pose.name));
+        else
+            block->namedPoses.push_back(pose);
     }
     for (const QJsonValue &value : root.value(QStringLiteral("reference_images")).toArray()) {
         ReferenceImage image;

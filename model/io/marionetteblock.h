@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/animation.h"
 #include "model/referenceimage.h"
 
 #include "kinematics/doflimits.h"
@@ -33,13 +34,17 @@ struct MarionetteJointData
 /// model comment so MilkShape still opens the file and shows the user's own comment first.
 struct MarionetteBlock
 {
-    static constexpr int kVersion = 1;
+    /// 1: box limits only. 2: limit modes, locks and swing-twist limits per joint, the pose
+    /// library. Version 2 reads version 1 blocks as they are (box limits, no locks, no poses).
+    static constexpr int kVersion = 2;
 
     QString hanimTemplate;
     bool inHanimFrame = false;
     double unitsPerMetre = 1.0;
     std::vector<MarionetteJointData> joints;
     std::vector<ReferenceImage> referenceImages;
+    /// The pose library (Animation::namedPoses).
+    std::vector<NamedPose> namedPoses;
 
     /// The delimited block, ready to append to a model comment.
     QByteArray encode() const;

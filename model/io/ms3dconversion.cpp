@@ -108,13 +108,14 @@ void buildMesh(const Ms3dFile &file, Mesh *out, QStringList *warnings, qsizetype
 bool hasMarionetteData(const DocumentContent &content)
 {
     if (!content.referenceImages.empty() || !content.hanimTemplate.isEmpty() ||
-        content.inHanimFrame || content.unitsPerMetre != 1.0)
+        content.inHanimFrame || content.unitsPerMetre != 1.0 ||
+        !content.animation.namedPoses.empty())
         return true;
     for (const RigJoint &j : content.rig.joints()) {
         float offset[3], rest[3];
         toFloats(j.offset, offset);
         toFloats(j.restRotation, rest);
-        if (!j.hanimName.isEmpty() || j.type != JointType::Ball || !j.limits.isFree() ||
+        if (!j.hanimName.isEmpty() || j.type != JointType::Ball || j.limits != DofLimits() ||
             !j.pose.isZero(0) || j.axis != Eigen::Vector3d::UnitX() ||
             toVector(offset) != j.offset || toVector(rest) != j.restRotation)
             return true;
@@ -244,6 +245,7 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         content.hanimTemplate = block.hanimTemplate;
         content.inHanimFrame = block.inHanimFrame;
         content.unitsPerMetre = block.unitsPerMetre;
+        content.animation.namedPoses = block.namedPoses;
         for (const ReferenceImage &image : block.referenceImages) {
             if (image.decode().isNull() && warnings)
                 warnings->append(
@@ -513,6 +515,7 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
     block.inHanimFrame = content.inHanimFrame;
     block.unitsPerMetre = content.unitsPerMetre;
     block.referenceImages = content.referenceImages;
+    block.namedPoses = content.animation.namedPoses;
     file.jointExtra.present = true;
     file.jointExtra.subVersion = 1;
     for (int i = 0; i < rig.jointCount(); ++i) {

@@ -43,13 +43,14 @@ inline Rig makeRig()
         rig.addJoint(makeJoint(root, "sacroiliac", {0.0, 0.1, 0.0}, {0.1, 0.2, 0.3}, "sacroiliac"));
     const JointId vl5 =
         rig.addJoint(makeJoint(sacro, "vl5", {0.01, 0.2, -0.02}, {-0.2, 0.05, 0.15}, "vl5"));
-    rig.addJoint(makeJoint(vl5, "skullbase", {0.0, 0.35, 0.01}, {}, "skullbase"));
+    rig.addJoint(
+        makeJoint(vl5, "skullbase", {0.0, 0.35, 0.01}, Eigen::Vector3d::Zero(), "skullbase"));
     const JointId lHip =
         rig.addJoint(makeJoint(root, "l_hip", {0.1, -0.05, 0.0}, {0.0, 0.0, 0.05}, "l_hip"));
-    rig.addJoint(makeJoint(lHip, "l_knee", {0.0, -0.45, 0.01}, {}, "l_knee"));
+    rig.addJoint(makeJoint(lHip, "l_knee", {0.0, -0.45, 0.01}, Eigen::Vector3d::Zero(), "l_knee"));
     const JointId rHip =
         rig.addJoint(makeJoint(root, "r_hip", {-0.1, -0.05, 0.0}, {0.0, 0.0, -0.05}, "r_hip"));
-    rig.addJoint(makeJoint(rHip, "r_knee", {0.0, -0.45, 0.01}, {}, "r_knee"));
+    rig.addJoint(makeJoint(rHip, "r_knee", {0.0, -0.45, 0.01}, Eigen::Vector3d::Zero(), "r_knee"));
     rig.addJoint(makeJoint(vl5, "l_arm", {0.2, 0.25, 0.0}));
     rig.addJoint(makeJoint(vl5, "r_arm", {-0.2, 0.25, 0.0}));
     return rig;
