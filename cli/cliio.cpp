@@ -4,7 +4,10 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QRegularExpression>
 #include <QTextStream>
+
+#include <cmath>
 
 #include <cstdio>
 
@@ -104,6 +107,50 @@ int parseArguments(QCommandLineParser &parser, const QString &command, const QSt
         return CliBadUsage;
     }
     return -1;
+}
+
+QStringList joinTripleOption(const QStringList &arguments, const QString &name)
+{
+    const QString flag = QStringLiteral("--") + name;
+    QStringList out;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        // Three words that are not options and hold no comma ("--target 1,2,3" is one value).
+        auto word = [&](qsizetype k) {
+            return k < arguments.size() && !arguments[k].startsWith(QLatin1String("--")) &&
+                   !arguments[k].contains(QLatin1Char(','));
+        };
+        if (arguments[i] == flag && word(i + 1) && word(i + 2) && word(i + 3)) {
+            out << flag + QLatin1Char('=') + arguments[i + 1] + QLatin1Char(',') +
+                       arguments[i + 2] + QLatin1Char(',') + arguments[i + 3];
+            i += 3;
+        } else {
+            out << arguments[i];
+        }
+    }
+    return out;
+}
+
+bool parseTriple(const QString &value, Eigen::Vector3d *out)
+{
+    const QStringList parts =
+        value.split(QRegularExpression(QStringLiteral("[,\\s]+")), Qt::SkipEmptyParts);
+    if (parts.size() != 3)
+        return false;
+    for (int k = 0; k < 3; ++k) {
+        bool ok = false;
+        (*out)[k] = parts[k].toDouble(&ok);
+        if (!ok || !std::isfinite((*out)[k]))
+            return false;
+    }
+    return true;
+}
+
+QStringList listValues(const QCommandLineParser &parser, const QString &option)
+{
+    QStringList out;
+    for (const QString &v : parser.values(option))
+        out << v.split(QLatin1Char(','), Qt::SkipEmptyParts);
+    return out;
 }
 
 } // namespace cliio

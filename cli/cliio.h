@@ -37,4 +37,13 @@ QJsonArray matrixRowByRow(const Eigen::Matrix4d &m);
 int parseArguments(QCommandLineParser &parser, const QString &command, const QString &synopsis,
                    const QStringList &arguments, const QStringList &positionalNames = {});
 
+/// Rewrites "--NAME X Y Z" (three separate words that are not options and hold no comma;
+/// negative numbers included) as "--NAME=X,Y,Z" so QCommandLineParser sees one value; other
+/// arguments ("--NAME X,Y,Z" among them) pass unchanged.
+QStringList joinTripleOption(const QStringList &arguments, const QString &name);
+/// Three finite numbers from "X,Y,Z" (or "X Y Z"); false otherwise (NaN, inf, words).
+bool parseTriple(const QString &value, Eigen::Vector3d *out);
+/// Every value of a repeatable option, commas splitting values too ("--pin a,b --pin c").
+QStringList listValues(const QCommandLineParser &parser, const QString &option);
+
 } // namespace cliio

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
+#include <QSaveFile>
 
 namespace jsonutil {
 
@@ -33,6 +34,21 @@ bool readFile(const QString &path, QJsonDocument *document, QString *error)
         *error = Text::tr("malformed JSON at byte %1: %2")
                      .arg(parseError.offset)
                      .arg(parseError.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool writeFile(const QString &path, const QJsonDocument &document, QString *error)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) {
+        *error = Text::tr("cannot create the file: %1").arg(file.errorString());
+        return false;
+    }
+    file.write(document.toJson(QJsonDocument::Indented));
+    if (!file.commit()) {
+        *error = Text::tr("writing failed: %1").arg(file.errorString());
         return false;
     }
     return true;

@@ -5,9 +5,12 @@
 #include "convertcommand.h"
 #include "dhcommand.h"
 #include "fkcommand.h"
+#include "ikcommand.h"
 #include "infocommand.h"
 #include "posecommand.h"
+#include "reachcommand.h"
 #include "rigcommand.h"
+#include "romcommand.h"
 
 #include <QCoreApplication>
 #include <QLocale>
@@ -21,7 +24,7 @@ namespace {
 const CliCommand kCommands[] = {
     {"fk", QT_TRANSLATE_NOOP("Cli", "forward kinematics: world matrices of a posed skeleton"),
      &fkCommand},
-    {"dh", QT_TRANSLATE_NOOP("Cli", "Denavit-Hartenberg chain: A_i and T from a DH table"),
+    {"dh", QT_TRANSLATE_NOOP("Cli", "Denavit-Hartenberg chain: A_i and T from a table or a rig"),
      &dhCommand},
     {"info", QT_TRANSLATE_NOOP("Cli", "what a model file holds: counts, influences, MS3D details"),
      &infoCommand},
@@ -31,6 +34,12 @@ const CliCommand kCommands[] = {
      &rigCommand},
     {"pose", QT_TRANSLATE_NOOP("Cli", "write the skinned mesh of a rigged model in a pose"),
      &poseCommand},
+    {"ik", QT_TRANSLATE_NOOP("Cli", "inverse kinematics: a pose that puts a joint on a target"),
+     &ikCommand},
+    {"rom", QT_TRANSLATE_NOOP("Cli", "range-of-motion sweep of one joint as posed meshes"),
+     &romCommand},
+    {"reach", QT_TRANSLATE_NOOP("Cli", "reach envelope of a joint: point cloud and voxel hull"),
+     &reachCommand},
 };
 
 QString usage()

@@ -1,6 +1,7 @@
 #include "modelfiles.h"
 
 #include "cliio.h"
+#include "skeletonjson.h"
 
 #include "model/documentcontent.h"
 #include "model/io/formatregistry.h"
@@ -131,7 +132,7 @@ void warnAboutMeshOnlyOutput(const QString &path, const DocumentContent &content
                                   lost.join(Text::tr(", ")))});
 }
 
-std::optional<Skeleton> readSkeleton(const QString &path, QString *error)
+std::optional<Skeleton> readSkeleton(const QString &path, QString *error, double *unitsPerMetre)
 {
     if (!QFileInfo::exists(path)) {
         *error = Text::tr("no such file");
@@ -150,7 +151,21 @@ std::optional<Skeleton> readSkeleton(const QString &path, QString *error)
         *error = Text::tr("the file has no rig (no joints)");
         return std::nullopt;
     }
+    if (unitsPerMetre)
+        *unitsPerMetre = content.unitsPerMetre;
     return content.rig.buildSkeleton(error);
+}
+
+std::optional<Skeleton> loadSkeleton(const QString &path, double *unitsPerMetre)
+{
+    QString error;
+    if (unitsPerMetre)
+        *unitsPerMetre = 1.0;
+    std::optional<Skeleton> skeleton = isModelFile(path) ? readSkeleton(path, &error, unitsPerMetre)
+                                                         : skeletonjson::readFile(path, &error);
+    if (!skeleton)
+        cliio::printInputError(path, error);
+    return skeleton;
 }
 
 } // namespace modelfiles

@@ -51,7 +51,13 @@ void warnAboutMeshOnlyOutput(const QString &path, const marionette::DocumentCont
 /// The rig of a model file (an .ms3d, with the Marionette block's joint types and limits when
 /// present) as a kinematic Skeleton whose joint names are the rig's and whose source order is
 /// the file's joint order. Warnings are printed; on failure nullopt and `error` (not naming the
-/// file: callers prefix it).
-std::optional<marionette::Skeleton> readSkeleton(const QString &path, QString *error);
+/// file: callers prefix it). `unitsPerMetre`, when given, receives the model's declared units.
+std::optional<marionette::Skeleton> readSkeleton(const QString &path, QString *error,
+                                                 double *unitsPerMetre = nullptr);
+
+/// The skeleton a command names: the rig of a model file (readSkeleton()) or a SKEL.json
+/// (metres). On failure prints "marionette-cli: PATH: PROBLEM" and returns nullopt.
+std::optional<marionette::Skeleton> loadSkeleton(const QString &path,
+                                                 double *unitsPerMetre = nullptr);
 
 } // namespace modelfiles

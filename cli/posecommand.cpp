@@ -9,8 +9,12 @@
 #include "model/io/formatregistry.h"
 #include "model/meshproperties.h"
 
+#include "kinematics/randompose.h"
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 
 using namespace marionette;
@@ -52,21 +56,45 @@ int poseCommand(const QStringList &arguments)
         Text::tr("file"));
     const QCommandLineOption clampOption(QStringLiteral("clamp"),
                                          Text::tr("Clamp the angles to the joints' limits first."));
-    parser.addOptions({poseOption, clampOption});
-    const QString synopsis = Text::tr("marionette-cli pose IN OUT --pose POSE.json [--clamp]");
+    const QCommandLineOption randomOption(
+        QStringLiteral("random"),
+        Text::tr("A random pose within the joints' limits instead of --pose (seeded)."));
+    const QCommandLineOption seedOption(QStringLiteral("seed"),
+                                        Text::tr("Seed of --random (default 1)."), Text::tr("n"));
+    const QCommandLineOption savePoseOption(
+        QStringLiteral("save-pose"), Text::tr("Also write the pose used (POSE.json, degrees)."),
+        Text::tr("file"));
+    parser.addOptions({poseOption, clampOption, randomOption, seedOption, savePoseOption});
+    const QString synopsis =
+        Text::tr("marionette-cli pose IN OUT --pose POSE.json [--clamp] | --random [--seed N] "
+                 "[--save-pose POSE.json]");
     if (const int code = cliio::parseArguments(parser, command, synopsis, arguments,
                                                {QStringLiteral("IN"), QStringLiteral("OUT")});
         code >= 0)
         return code;
-    if (!parser.isSet(poseOption)) {
-        cliio::printUsageError(command, Text::tr("--pose is required"), parser);
+    if (parser.isSet(poseOption) == parser.isSet(randomOption)) {
+        cliio::printUsageError(command, Text::tr("give either --pose or --random"), parser);
         return CliBadUsage;
     }
+    bool seedOk = true;
+    const qulonglong seed =
+        parser.isSet(seedOption) ? parser.value(seedOption).toULongLong(&seedOk) : 1;
+    if (!seedOk || (parser.isSet(seedOption) && !parser.isSet(randomOption))) {
+        cliio::printUsageError(
+            command, Text::tr("--seed takes a whole number of 0 or more, with --random"), parser);
+        return CliBadUsage;
+    }
+    const QString savePosePath = parser.value(savePoseOption);
     const QString in = parser.positionalArguments().at(0);
     const QString out = parser.positionalArguments().at(1);
     const QString posePath = parser.value(poseOption);
     if (!modelfiles::checkWritable(out))
         return CliBadInput;
+    if (!savePosePath.isEmpty() && !QFileInfo(savePosePath).absoluteDir().exists()) {
+        // Checked before any work, so a pose file that cannot be written leaves nothing behind.
+        cliio::printInputError(savePosePath, Text::tr("its folder does not exist"));
+        return CliBadInput;
+    }
     if (modelfiles::isProjectFile(out)) {
         cliio::printInputError(
             out, Text::tr("pose writes a mesh (%1), not a project file").arg(meshExtensions()));
@@ -87,7 +115,9 @@ int poseCommand(const QStringList &arguments)
         return CliBadInput;
     }
     Pose pose;
-    if (!posejson::readFile(posePath, *skeleton, &pose, &error)) {
+    if (parser.isSet(randomOption)) {
+        pose = RandomPose(seed).generate(*skeleton);
+    } else if (!posejson::readFile(posePath, *skeleton, &pose, &error)) {
         cliio::printInputError(posePath, error);
         return CliBadInput;
     }
@@ -110,6 +140,10 @@ int poseCommand(const QStringList &arguments)
     options.posed = true;
     if (!modelfiles::write(out, content, options))
         return CliBadInput;
+    if (!savePosePath.isEmpty() && !posejson::writeFile(savePosePath, pose, *skeleton, &error)) {
+        cliio::printInputError(savePosePath, error);
+        return CliBadInput;
+    }
 
     std::vector<bool> wasClamped(content.rig.jointCount(), false);
     for (int s : clamped)

@@ -8,6 +8,8 @@
 #include <QJsonArray>
 #include <QJsonObject>
 
+#include <cmath>
+
 namespace posejson {
 
 using namespace marionette;
@@ -46,10 +48,17 @@ bool parse(const QJsonDocument &document, const Skeleton &skeleton, Pose *out, Q
         else if (it.value().isArray())
             values = it.value().toArray();
         bool ok = !values.isEmpty() && values.size() <= 3;
-        for (const QJsonValue &v : values)
+        bool finite = true;
+        for (const QJsonValue &v : values) {
             ok = ok && v.isDouble();
+            finite = finite && std::isfinite(v.toDouble());
+        }
         if (!ok) {
             *error = Text::tr("joint '%1': angles must be 1 to 3 numbers (degrees)").arg(it.key());
+            return false;
+        }
+        if (!finite) {
+            *error = Text::tr("joint '%1': an angle is not a finite number").arg(it.key());
             return false;
         }
         Eigen::Vector3d a = Eigen::Vector3d::Zero();
@@ -65,6 +74,31 @@ bool readFile(const QString &path, const Skeleton &skeleton, Pose *out, QString 
 {
     QJsonDocument document;
     return jsonutil::readFile(path, &document, error) && parse(document, skeleton, out, error);
+}
+
+QJsonObject anglesJson(const Pose &pose, const Skeleton &skeleton)
+{
+    QJsonObject angles;
+    for (int source = 0; source < skeleton.jointCount(); ++source) {
+        // In file order (QJsonObject sorts its keys anyway when printed).
+        int i = 0;
+        while (skeleton.sourceIndices()[i] != source)
+            ++i;
+        const int dofs = degreesOfFreedom(skeleton.types()[i]);
+        if (dofs == 0)
+            continue;
+        QJsonArray values;
+        for (int k = 0; k < dofs; ++k)
+            values.append(radiansToDegrees(pose.angles[i][k]));
+        angles.insert(QString::fromStdString(skeleton.names()[i]), values);
+    }
+    return angles;
+}
+
+bool writeFile(const QString &path, const Pose &pose, const Skeleton &skeleton, QString *error)
+{
+    const QJsonObject o{{QLatin1String("angles_deg"), anglesJson(pose, skeleton)}};
+    return jsonutil::writeFile(path, QJsonDocument(o), error);
 }
 
 } // namespace posejson

@@ -8,6 +8,8 @@
 #include <QJsonArray>
 #include <QJsonObject>
 
+#include <cmath>
+
 namespace skeletonjson {
 
 using namespace marionette;
@@ -71,6 +73,103 @@ bool parseLimits(const QJsonValue &value, const QString &who, DofLimits *limits,
     return true;
 }
 
+/// "locked": ["x", "z"] (a hinge locks "x"); in "swing_twist", ["twist", "swing"].
+bool parseLockNames(const QJsonValue &value, const QString &who, const QString &key,
+                    const QStringList &names, std::vector<bool> *locked, QString *error)
+{
+    locked->assign(names.size(), false);
+    if (value.isUndefined())
+        return true;
+    bool ok = value.isArray();
+    for (const QJsonValue &v : value.toArray()) {
+        const int i = names.indexOf(v.toString());
+        ok = ok && v.isString() && i >= 0;
+        if (ok)
+            (*locked)[i] = true;
+    }
+    if (!ok)
+        *error = Text::tr("%1: '%2' must be an array of names from: %3")
+                     .arg(who, key, names.join(QStringLiteral(", ")));
+    return ok;
+}
+
+bool unitVector(const QJsonValue &value, Eigen::Vector3d *out)
+{
+    return jsonutil::readVector3(value, out) && out->norm() > 1e-12 && out->allFinite() &&
+           (*out = out->normalized(), true);
+}
+
+/// "swing_twist": {"twist_axis": [x, y, z], "swing_axis": [x, y, z] (optional),
+/// "twist_deg": [min, max], "swing_deg": [+u, +v, -u, -v] or one number, "locked": [...]}.
+bool parseSwingTwist(const QJsonValue &value, const QString &who, SwingTwistLimit *out,
+                     QString *error)
+{
+    if (!value.isObject()) {
+        *error = Text::tr("%1: 'swing_twist' must be an object").arg(who);
+        return false;
+    }
+    const QJsonObject o = value.toObject();
+    Eigen::Vector3d twistAxis;
+    if (!unitVector(o.value(QLatin1String("twist_axis")), &twistAxis)) {
+        *error = Text::tr("%1: 'swing_twist.twist_axis' must be 3 numbers, not all zero (the "
+                          "bone's direction)")
+                     .arg(who);
+        return false;
+    }
+    SwingTwistLimit st = SwingTwistLimit::aroundAxis(twistAxis);
+    const QJsonValue swingAxis = o.value(QLatin1String("swing_axis"));
+    if (!swingAxis.isUndefined()) {
+        Eigen::Vector3d u;
+        if (!jsonutil::readVector3(swingAxis, &u) ||
+            (u - u.dot(st.twistAxis) * st.twistAxis).norm() < 1e-9 * std::max(1.0, u.norm())) {
+            *error = Text::tr("%1: 'swing_twist.swing_axis' must be 3 numbers not along the twist "
+                              "axis")
+                         .arg(who);
+            return false;
+        }
+        st.swingAxis = (u - u.dot(st.twistAxis) * st.twistAxis).normalized();
+    }
+    const QJsonValue twist = o.value(QLatin1String("twist_deg"));
+    if (!twist.isUndefined()) {
+        const QJsonArray a = twist.toArray();
+        const double lo = a.size() == 2 ? a[0].toDouble(NAN) : NAN;
+        const double hi = a.size() == 2 ? a[1].toDouble(NAN) : NAN;
+        if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi || lo < -180 || hi > 180) {
+            *error = Text::tr("%1: 'swing_twist.twist_deg' must be [min, max] with -180 <= min "
+                              "<= max <= 180")
+                         .arg(who);
+            return false;
+        }
+        st.twist = {degreesToRadians(lo), degreesToRadians(hi)};
+    }
+    const QJsonValue swing = o.value(QLatin1String("swing_deg"));
+    if (!swing.isUndefined()) {
+        QJsonArray a = swing.toArray();
+        if (swing.isDouble())
+            a = {swing, swing, swing, swing};
+        bool ok = a.size() == 4;
+        for (int k = 0; ok && k < 4; ++k) {
+            const double h = a[k].toDouble(NAN);
+            ok = std::isfinite(h) && h >= 0 && h <= 180;
+            st.swing[k] = degreesToRadians(h);
+        }
+        if (!ok) {
+            *error = Text::tr("%1: 'swing_twist.swing_deg' must be 4 half-angles (towards +u, +v, "
+                              "-u, -v) or one, each from 0 to 180 degrees")
+                         .arg(who);
+            return false;
+        }
+    }
+    std::vector<bool> locked;
+    if (!parseLockNames(o.value(QLatin1String("locked")), who, QStringLiteral("swing_twist.locked"),
+                        {QStringLiteral("twist"), QStringLiteral("swing")}, &locked, error))
+        return false;
+    st.twistLocked = locked[0];
+    st.swingLocked = locked[1];
+    *out = st;
+    return true;
+}
+
 bool parseJoint(const QJsonValue &value, int index, JointDescription *j, QString *error)
 {
     if (!value.isObject()) {
@@ -131,7 +230,35 @@ bool parseJoint(const QJsonValue &value, int index, JointDescription *j, QString
         *error = Text::tr("%1: 'axis' must be an array of 3 numbers").arg(who);
         return false;
     }
-    return parseLimits(o.value(QLatin1String("limits_deg")), who, &j->limits, error);
+    if (!parseLimits(o.value(QLatin1String("limits_deg")), who, &j->limits, error))
+        return false;
+    std::vector<bool> locked;
+    if (!parseLockNames(o.value(QLatin1String("locked")), who, QStringLiteral("locked"),
+                        {QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")}, &locked,
+                        error))
+        return false;
+    for (int k = 0; k < 3; ++k)
+        j->limits.locked[k] = locked[k];
+    const QJsonValue swingTwist = o.value(QLatin1String("swing_twist"));
+    if (!swingTwist.isUndefined()) {
+        if (!parseSwingTwist(swingTwist, who, &j->limits.swingTwist, error))
+            return false;
+        j->limits.mode = LimitMode::SwingTwist;
+    }
+    const QJsonValue mode = o.value(QLatin1String("limit_mode"));
+    if (!mode.isUndefined()) {
+        const auto m = limitModeFromName(mode.toString().toStdString());
+        if (!m) {
+            *error = Text::tr("%1: 'limit_mode' must be euler_box or swing_twist").arg(who);
+            return false;
+        }
+        if (*m == LimitMode::SwingTwist && swingTwist.isUndefined()) {
+            *error = Text::tr("%1: 'limit_mode' swing_twist needs a 'swing_twist' object").arg(who);
+            return false;
+        }
+        j->limits.mode = *m;
+    }
+    return true;
 }
 
 } // namespace
@@ -233,6 +360,35 @@ QJsonDocument write(const SkeletonDescription &description)
         }
         if (!limits.isEmpty())
             o.insert(QLatin1String("limits_deg"), limits);
+        QJsonArray locked;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (j.limits.locked[axis])
+                locked.append(QLatin1String(kAxisNames[axis]));
+        }
+        if (!locked.isEmpty())
+            o.insert(QLatin1String("locked"), locked);
+        const SwingTwistLimit &st = j.limits.swingTwist;
+        if (j.limits.mode == LimitMode::SwingTwist || !(st == SwingTwistLimit())) {
+            QJsonObject s;
+            s.insert(QLatin1String("twist_axis"), vector(st.twistAxis));
+            s.insert(QLatin1String("swing_axis"), vector(st.swingAxis));
+            if (!st.twist.isFree())
+                s.insert(QLatin1String("twist_deg"),
+                         QJsonArray{st.twist.minDegrees(), st.twist.maxDegrees()});
+            s.insert(QLatin1String("swing_deg"),
+                     QJsonArray{radiansToDegrees(st.swing[0]), radiansToDegrees(st.swing[1]),
+                                radiansToDegrees(st.swing[2]), radiansToDegrees(st.swing[3])});
+            QJsonArray stLocked;
+            if (st.twistLocked)
+                stLocked.append(QLatin1String("twist"));
+            if (st.swingLocked)
+                stLocked.append(QLatin1String("swing"));
+            if (!stLocked.isEmpty())
+                s.insert(QLatin1String("locked"), stLocked);
+            o.insert(QLatin1String("swing_twist"), s);
+            if (j.limits.mode != LimitMode::SwingTwist)
+                o.insert(QLatin1String("limit_mode"), QLatin1String("euler_box"));
+        }
         joints.append(o);
     }
     return QJsonDocument(QJsonObject{{QLatin1String("joints"), joints}});

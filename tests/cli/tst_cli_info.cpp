@@ -136,7 +136,7 @@ private slots:
         const QJsonObject o = r.json();
         QCOMPARE(o["marionette_data"].toBool(), true);
         const QJsonObject m = o["marionette"].toObject();
-        QCOMPARE(m["version"].toInt(), 1);
+        QCOMPARE(m["version"].toInt(), marionette::MarionetteBlock::kVersion);
         QCOMPARE(m["template"].toString(), QStringLiteral("paper14"));
         QCOMPARE(m["hanim_frame"].toBool(), true);
         QCOMPARE(m["joints"].toInt(), 2);
