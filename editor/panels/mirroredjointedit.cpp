@@ -86,10 +86,8 @@ Eigen::Vector3d MirroredJointEdit::mirroredAxis(const Eigen::Vector3d &axis)
 
 DofLimits MirroredJointEdit::mirroredLimits(const DofLimits &limits)
 {
-    DofLimits out = limits;
-    for (int a : {1, 2})
-        out.axis[a] = AxisLimit{-limits.axis[a].max, -limits.axis[a].min};
-    return out;
+    // The kinematics' mirror also carries locks and the swing-twist part (docs/posing.md).
+    return mirroredAcrossX(limits);
 }
 
 } // namespace marionette
