@@ -366,7 +366,8 @@ bool MarionetteBlock::extract(const QByteArray &comment, QByteArray *userText,
         const bool duplicate =
             std::any_of(block->namedPoses.begin(), block->namedPoses.end(),
                         [&](const NamedPose &other) { return other.name == pose.name; });
-        if (pose.name.isEmpty() || pose.frame < 1 || duplicate || !p.value("frame").isDouble())
+        if (pose.name.isEmpty() || pose.frame < 1 || duplicate ||
+            !p.value(QStringLiteral("frame")).isDouble())
             warn(QCoreApplication::translate("MarionetteBlock",
                                              "named pose '%1' ignored: it needs a unique name and "
                                              "a frame of 1 or more")
