@@ -1,6 +1,7 @@
 #include "modelfiles.h"
 
 #include "cliio.h"
+#include "skeletonjson.h"
 
 #include "model/documentcontent.h"
 #include "model/io/formatregistry.h"
@@ -141,7 +142,7 @@ void warnAboutMeshOnlyOutput(const QString &path, const DocumentContent &content
                                  .arg(formatName, lost.join(Text::tr(", ")))});
 }
 
-std::optional<Skeleton> readSkeleton(const QString &path, QString *error)
+std::optional<Skeleton> readSkeleton(const QString &path, QString *error, double *unitsPerMetre)
 {
     if (!QFileInfo::exists(path)) {
         *error = Text::tr("no such file");
@@ -160,7 +161,21 @@ std::optional<Skeleton> readSkeleton(const QString &path, QString *error)
         *error = Text::tr("the file has no rig (no joints)");
         return std::nullopt;
     }
+    if (unitsPerMetre)
+        *unitsPerMetre = content.unitsPerMetre;
     return content.rig.buildSkeleton(error);
+}
+
+std::optional<Skeleton> loadSkeleton(const QString &path, double *unitsPerMetre)
+{
+    QString error;
+    if (unitsPerMetre)
+        *unitsPerMetre = 1.0;
+    std::optional<Skeleton> skeleton = isModelFile(path) ? readSkeleton(path, &error, unitsPerMetre)
+                                                         : skeletonjson::readFile(path, &error);
+    if (!skeleton)
+        cliio::printInputError(path, error);
+    return skeleton;
 }
 
 } // namespace modelfiles

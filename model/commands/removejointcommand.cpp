@@ -1,5 +1,6 @@
 #include "removejointcommand.h"
 
+#include "model/animationedit.h"
 #include "model/document.h"
 #include "model/documentedit.h"
 #include "model/meshproperties.h"
@@ -43,11 +44,15 @@ RemoveJointCommand::RemoveJointCommand(Document *document, JointId joint)
         m_weights.push_back(SkinInfluences::fromPairs(pairs).quantisedToPercent());
     }
 
+    // Its keys go; its children's keys are re-expressed in their new parent's frame so the
+    // animation stays the same in world space.
     const Animation &animation = document->content().animation;
-    m_hadKeys = animation.keys.contains(joint);
+    const std::vector<JointId> children = rig.children(joint);
+    const Animation reexpressed =
+        reexpressedForHierarchy(animation, rig, m_rig, children);
+    m_hadKeys = !(reexpressed == animation);
     if (m_hadKeys) {
-        m_animation = animation;
-        m_animation.keys.remove(joint);
+        m_animation = reexpressed;
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include "rigframes.h"
 
+#include "model/animationedit.h"
 #include "model/document.h"
 #include "model/documentedit.h"
 
@@ -72,18 +73,31 @@ ReparentJointCommand::ReparentJointCommand(Document *document, JointId joint, Jo
     // A file's unresolved parent name only describes the joint while it stays that root.
     moved.unresolvedParentName.clear();
 
+    const Rig before = rig;
     m_rig = rig;
     m_rig.setJoint(moved);
+
+    // Keys are relative to the parent: re-express the moved joint's so its animated world
+    // transform stays the same (its subtree follows it).
+    const Animation &animation = document->content().animation;
+    const JointId changed[] = {joint};
+    Animation reexpressed = reexpressedForHierarchy(animation, before, m_rig, changed);
+    m_changesKeys = !(reexpressed == animation);
+    if (m_changesKeys)
+        m_animation = std::move(reexpressed);
 }
 
 std::size_t ReparentJointCommand::memoryUsage() const
 {
-    return DocumentCommand::memoryUsage() + m_rig.memoryUsage();
+    return DocumentCommand::memoryUsage() + m_rig.memoryUsage() +
+           (m_changesKeys ? m_animation.memoryUsage() : 0);
 }
 
 void ReparentJointCommand::apply(DocumentEdit &edit)
 {
     edit.swapRig(m_rig);
+    if (m_changesKeys)
+        edit.swapAnimation(m_animation);
 }
 
 } // namespace marionette
