@@ -1,0 +1,12 @@
+#include "mesheditresult.h"
+
+namespace marionette {
+
+MeshEditResult MeshEditResult::refused(const QString &reason)
+{
+    MeshEditResult result;
+    result.error = reason;
+    return result;
+}
+
+} // namespace marionette
