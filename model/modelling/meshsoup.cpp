@@ -1,5 +1,6 @@
 #include "meshsoup.h"
 
+#include "ms3dnames.h"
 #include "smoothingnormals.h"
 
 #include "model/documentcontent.h"
@@ -157,6 +158,18 @@ std::vector<int> MeshSoup::triangleSelection(std::span<const int> faces) const
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
+}
+
+int MeshSoup::addGroup(const QString &baseName, int materialIndex)
+{
+    QStringList taken;
+    for (const MeshGroup &g : groups)
+        taken.push_back(g.name);
+    MeshGroup group;
+    group.name = uniqueMs3dName(taken, baseName);
+    group.materialIndex = materialIndex;
+    groups.push_back(group);
+    return static_cast<int>(groups.size()) - 1;
 }
 
 int MeshSoup::addVertex(const SoupVertex &vertex)

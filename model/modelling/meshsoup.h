@@ -75,6 +75,8 @@ public:
     /// Distinct live soup triangles of the given faces, ascending.
     std::vector<int> triangleSelection(std::span<const int> faces) const;
 
+    /// Appends a group named `baseName` + the first free number ("Sphere01"), returns its index.
+    int addGroup(const QString &baseName, int materialIndex = -1);
     int addVertex(const SoupVertex &vertex);
     int addTriangle(const SoupTriangle &triangle);
     /// Number of vertices and triangles not removed.
