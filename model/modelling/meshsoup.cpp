@@ -118,6 +118,34 @@ void MeshSoup::read(const Mesh &mesh)
     m_recompute.assign(vertices.size(), 0);
 }
 
+void MeshSoup::judgeAgainst(const Mesh &original, std::span<const int> originalFace)
+{
+    const auto source = meshprops::sourceVertex(original);
+    auto sourceOf = [&](int v) { return v < static_cast<int>(source.size()) ? source[v] : v; };
+    const int originalFaces = static_cast<int>(original.n_faces());
+    std::vector<std::uint8_t> degenerate(originalFaces, 0);
+    for (int f = 0; f < originalFaces; ++f) {
+        int v[3], k = 0;
+        for (auto vh : original.fv_range(OpenMesh::FaceHandle(f))) {
+            if (k < 3)
+                v[k++] = vh.idx();
+        }
+        if (k != 3)
+            continue;
+        degenerate[f] = sourceOf(v[0]) == sourceOf(v[1]) || sourceOf(v[1]) == sourceOf(v[2]) ||
+                        sourceOf(v[0]) == sourceOf(v[2]) ||
+                        isDegenerateTriangle(original.point(OpenMesh::VertexHandle(v[0])),
+                                             original.point(OpenMesh::VertexHandle(v[1])),
+                                             original.point(OpenMesh::VertexHandle(v[2])));
+    }
+    for (size_t f = 0; f < m_sourceWasDegenerate.size(); ++f) {
+        const int o = originalFace.empty()      ? static_cast<int>(f)
+                      : f < originalFace.size() ? originalFace[f]
+                                                : -1;
+        m_sourceWasDegenerate[f] = o >= 0 && o < originalFaces && degenerate[o];
+    }
+}
+
 int MeshSoup::vertexOf(int meshVertex) const
 {
     if (meshVertex < 0 || meshVertex >= static_cast<int>(m_vertexOfMesh.size()))

@@ -64,6 +64,11 @@ public:
     std::vector<MeshGroup> groups;
     std::vector<Material> materials;
 
+    /// For a soup of a working mesh: which triangles were already degenerate is judged on
+    /// `original` (the document's mesh), face f of the working mesh standing for original face
+    /// `originalFace[f]` (f itself when the span is empty; -1 for a new face).
+    void judgeAgainst(const Mesh &original, std::span<const int> originalFace = {});
+
     /// Soup vertex a mesh vertex of the input stands for (its source vertex), -1 when out of
     /// range or deleted.
     int vertexOf(int meshVertex) const;

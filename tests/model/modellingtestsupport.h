@@ -183,7 +183,7 @@ inline void checkEdit(Document &doc, MeshEditResult result)
 /// The operation refused, saying why, and an EditMeshCommand of it is refused too.
 inline void checkRefused(Document &doc, MeshEditResult result, const char *expected = nullptr)
 {
-    QVERIFY2(!result.ok(), "the operation should have been refused");
+    QVERIFY2(!result.ok(), qPrintable(QStringLiteral("should have been refused: ") + result.text));
     QVERIFY(!result.error.isEmpty());
     if (expected)
         QVERIFY2(result.error.contains(QLatin1String(expected), Qt::CaseInsensitive),
