@@ -13,6 +13,8 @@
 
 namespace marionette {
 
+struct DocumentContent;
+
 /// The mesh part of a document (what Document::swapMesh() exchanges): triangles with their
 /// per-element properties, the groups and the materials.
 struct MeshPart
@@ -42,6 +44,9 @@ struct MeshEditResult
     /// created or remaining vertices and faces of the operation.
     std::vector<int> vertices;
     std::vector<int> faces;
+    /// The group or material the operation made or edited, -1 when none.
+    int group = -1;
+    int material = -1;
 
     bool ok() const { return error.isEmpty(); }
     /// True when there is something to apply (false for a refusal or an edit that changes
@@ -49,6 +54,9 @@ struct MeshEditResult
     bool changes() const { return ok() && (part || (geometry && !geometry->isEmpty())); }
 
     static MeshEditResult refused(const QString &reason);
+    /// A result holding a copy of the content's mesh part, for edits of groups, materials or
+    /// corner data that leave the topology as it is.
+    static MeshEditResult copyOf(const DocumentContent &content, const QString &text);
 };
 
 } // namespace marionette

@@ -77,6 +77,9 @@ QString ms3dNameProblem(const QString &name, Ms3dNameKind kind)
 QString uniqueMs3dName(const QStringList &taken, const QString &base)
 {
     QString stem = storableMs3dName(base);
+    // "Sphere01" continues as "Sphere02", not "Sphere0101".
+    while (!stem.isEmpty() && stem.back().isDigit())
+        stem.chop(1);
     if (stem.trimmed().isEmpty())
         stem = QStringLiteral("Group");
     for (int n = 1;; ++n) {

@@ -24,8 +24,9 @@ QString ms3dNameProblem(const QString &name, Ms3dNameKind kind);
 /// 31 characters. What an imported name can always be renamed to.
 QString storableMs3dName(const QString &name);
 
-/// `base` (made storable) followed by the first two-digit number that is not in `taken`,
-/// MilkShape's way ("Sphere01", "Sphere02", …), within 31 characters.
+/// `base` (made storable, without the digits it ends with) followed by the first two-digit
+/// number that is not in `taken`, MilkShape's way ("Sphere01", "Sphere02", …), within 31
+/// characters.
 QString uniqueMs3dName(const QStringList &taken, const QString &base);
 
 } // namespace marionette
