@@ -1,6 +1,7 @@
 #include "groupoperations.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 #include "ms3dnames.h"
 
 #include "model/documentcontent.h"
@@ -15,11 +16,6 @@ namespace marionette {
 
 namespace {
 
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("Modelling", text, nullptr, n);
-}
-
 bool validGroup(const DocumentContent &content, int group)
 {
     return group >= 0 && group < static_cast<int>(content.groups.size());
@@ -27,7 +23,7 @@ bool validGroup(const DocumentContent &content, int group)
 
 QString noSuchGroup()
 {
-    return tr("The group does not exist.");
+    return Modelling::tr("The group does not exist.");
 }
 
 QStringList groupNames(const std::vector<MeshGroup> &groups)
@@ -95,8 +91,9 @@ QString ms3dCommentProblem(const QString &text)
 {
     for (QChar c : text) {
         if (c.unicode() > 0xff)
-            return tr("The comment contains '%1', which MS3D files cannot store (they hold "
-                      "Latin-1 characters only).")
+            return Modelling::tr(
+                       "The comment contains '%1', which MS3D files cannot store (they hold "
+                       "Latin-1 characters only).")
                 .arg(c);
     }
     return {};
@@ -119,7 +116,7 @@ MeshEditResult regroupFaces(const DocumentContent &content, std::span<const int>
     MeshSoup soup(content);
     const std::vector<int> selected = soup.triangleSelection(faces);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces for the new group first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces for the new group first."));
     if (!name.isEmpty()) {
         if (const QString problem = ms3dNameProblem(name, Ms3dNameKind::Group); !problem.isEmpty())
             return MeshEditResult::refused(problem);
@@ -138,7 +135,7 @@ MeshEditResult regroupFaces(const DocumentContent &content, std::span<const int>
             g >= 0 && g < static_cast<int>(soup.groups.size()) ? soup.groups[g].materialIndex : -1;
         material = material == -2 || material == m ? m : -1;
     }
-    const int group = soup.addGroup(tr("Regroup"), std::max(material, -1));
+    const int group = soup.addGroup(Modelling::tr("Regroup"), std::max(material, -1));
     if (!name.isEmpty())
         soup.groups[group].name = name;
     for (int t : selected)
@@ -148,8 +145,8 @@ MeshEditResult regroupFaces(const DocumentContent &content, std::span<const int>
         drop[g] = hadFaces[g] && trianglesOf(soup, static_cast<int>(g)).empty();
     const int dropped = static_cast<int>(std::count(drop.begin(), drop.end(), 1));
     removeGroups(soup, drop);
-    MeshEditResult result =
-        soup.finish(tr("Regroup %n face(s)", int(selected.size())), {}, selected);
+    MeshEditResult result = soup.finish(
+        Modelling::tr("Regroup %n face(s)", nullptr, int(selected.size())), {}, selected);
     result.group = group - dropped;
     return result;
 }
@@ -181,8 +178,9 @@ MeshEditResult splitGroup(const DocumentContent &content, int group)
     const QString name = content.groups[group].name;
     if (parts.size() < 2)
         return MeshEditResult::refused(
-            tr("The group '%1' is in one piece; select some of its faces and use Regroup to "
-               "split it.")
+            Modelling::tr(
+                "The group '%1' is in one piece; select some of its faces and use Regroup to "
+                "split it.")
                 .arg(name));
     const auto largest =
         std::max_element(parts.begin(), parts.end(),
@@ -201,8 +199,9 @@ MeshEditResult splitGroup(const DocumentContent &content, int group)
         for (int t : parts[p])
             soup.triangles[t].group = static_cast<int>(soup.groups.size()) - 1;
     }
-    MeshEditResult result =
-        soup.finish(tr("Split group %1 into %n part(s)", static_cast<int>(parts.size())).arg(name));
+    MeshEditResult result = soup.finish(
+        Modelling::tr("Split group %1 into %n part(s)", nullptr, static_cast<int>(parts.size()))
+            .arg(name));
     result.group = group;
     return result;
 }
@@ -233,8 +232,9 @@ MeshEditResult duplicateGroup(const DocumentContent &content, int group)
         }
         newTriangles.push_back(soup.addTriangle(tri));
     }
-    MeshEditResult result = soup.finish(tr("Duplicate group %1").arg(content.groups[group].name),
-                                        newVertices, newTriangles);
+    MeshEditResult result =
+        soup.finish(Modelling::tr("Duplicate group %1").arg(content.groups[group].name),
+                    newVertices, newTriangles);
     result.group = newGroup;
     return result;
 }
@@ -254,7 +254,7 @@ MeshEditResult deleteGroup(const DocumentContent &content, int group)
     std::vector<std::uint8_t> drop(soup.groups.size(), 0);
     drop[group] = 1;
     removeGroups(soup, drop);
-    return soup.finish(tr("Delete group %1").arg(content.groups[group].name));
+    return soup.finish(Modelling::tr("Delete group %1").arg(content.groups[group].name));
 }
 
 MeshEditResult renameGroup(const DocumentContent &content, int group, const QString &name)
@@ -267,7 +267,7 @@ MeshEditResult renameGroup(const DocumentContent &content, int group, const QStr
     if (const QString problem = ms3dNameProblem(name, Ms3dNameKind::Group); !problem.isEmpty())
         return MeshEditResult::refused(problem);
     MeshEditResult result =
-        MeshEditResult::copyOf(content, tr("Rename group %1 to %2").arg(old, name));
+        MeshEditResult::copyOf(content, Modelling::tr("Rename group %1 to %2").arg(old, name));
     result.part->groups[group].name = name;
     result.group = group;
     return result;
@@ -282,7 +282,7 @@ MeshEditResult setGroupComment(const DocumentContent &content, int group, const 
     if (const QString problem = ms3dCommentProblem(comment); !problem.isEmpty())
         return MeshEditResult::refused(problem);
     MeshEditResult result = MeshEditResult::copyOf(
-        content, tr("Edit the comment of group %1").arg(content.groups[group].name));
+        content, Modelling::tr("Edit the comment of group %1").arg(content.groups[group].name));
     result.part->groups[group].comment = comment;
     result.group = group;
     return result;
@@ -297,8 +297,9 @@ MeshEditResult setGroupHidden(const DocumentContent &content, int group, bool hi
     if (wanted == flags)
         return {};
     const QString &name = content.groups[group].name;
-    MeshEditResult result = MeshEditResult::copyOf(content, hidden ? tr("Hide group %1").arg(name)
-                                                                   : tr("Show group %1").arg(name));
+    MeshEditResult result =
+        MeshEditResult::copyOf(content, hidden ? Modelling::tr("Hide group %1").arg(name)
+                                               : Modelling::tr("Show group %1").arg(name));
     result.part->groups[group].flags = wanted;
     result.group = group;
     return result;
@@ -309,14 +310,14 @@ MeshEditResult assignMaterial(const DocumentContent &content, int group, int mat
     if (!validGroup(content, group))
         return MeshEditResult::refused(noSuchGroup());
     if (material < -1 || material >= static_cast<int>(content.materials.size()))
-        return MeshEditResult::refused(tr("The material does not exist."));
+        return MeshEditResult::refused(Modelling::tr("The material does not exist."));
     if (content.groups[group].materialIndex == material)
         return {};
     const QString &name = content.groups[group].name;
     MeshEditResult result = MeshEditResult::copyOf(
-        content, material < 0
-                     ? tr("Remove the material of group %1").arg(name)
-                     : tr("Give group %1 material %2").arg(name, content.materials[material].name));
+        content, material < 0 ? Modelling::tr("Remove the material of group %1").arg(name)
+                              : Modelling::tr("Give group %1 material %2")
+                                    .arg(name, content.materials[material].name));
     result.part->groups[group].materialIndex = material;
     result.group = group;
     result.material = material;

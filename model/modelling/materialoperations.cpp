@@ -1,6 +1,7 @@
 #include "materialoperations.h"
 
 #include "groupoperations.h"
+#include "modellingtr.h"
 #include "ms3dnames.h"
 #include "texturelookup.h"
 
@@ -15,11 +16,6 @@ namespace marionette {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Modelling", text);
-}
-
 bool validMaterial(const DocumentContent &content, int material)
 {
     return material >= 0 && material < static_cast<int>(content.materials.size());
@@ -27,7 +23,7 @@ bool validMaterial(const DocumentContent &content, int material)
 
 QString noSuchMaterial()
 {
-    return tr("The material does not exist.");
+    return Modelling::tr("The material does not exist.");
 }
 
 bool inRange(float value, float lo, float hi)
@@ -39,19 +35,23 @@ QString pathProblem(const QString &path, bool alphaMap)
 {
     for (QChar c : path) {
         if (c.unicode() > 0xff || c.unicode() == 0)
-            return (alphaMap ? tr("The alpha map path '%1' contains '%2', which MS3D files "
-                                  "cannot store (Latin-1 only). Rename the file or its folder.")
-                             : tr("The texture path '%1' contains '%2', which MS3D files cannot "
-                                  "store (Latin-1 only). Rename the file or its folder."))
+            return (alphaMap ? Modelling::tr(
+                                   "The alpha map path '%1' contains '%2', which MS3D files "
+                                   "cannot store (Latin-1 only). Rename the file or its folder.")
+                             : Modelling::tr(
+                                   "The texture path '%1' contains '%2', which MS3D files cannot "
+                                   "store (Latin-1 only). Rename the file or its folder."))
                 .arg(path, c);
     }
     if (path.size() > kMaxMs3dTexturePathLength)
-        return (alphaMap ? tr("The alpha map path '%1' has %2 characters; MS3D files hold at "
-                              "most %3. Put the image next to the project or in its textures "
-                              "folder.")
-                         : tr("The texture path '%1' has %2 characters; MS3D files hold at most "
-                              "%3. Put the image next to the project or in its textures "
-                              "folder."))
+        return (alphaMap
+                    ? Modelling::tr("The alpha map path '%1' has %2 characters; MS3D files hold at "
+                                    "most %3. Put the image next to the project or in its textures "
+                                    "folder.")
+                    : Modelling::tr(
+                          "The texture path '%1' has %2 characters; MS3D files hold at most "
+                          "%3. Put the image next to the project or in its textures "
+                          "folder."))
             .arg(path)
             .arg(path.size())
             .arg(kMaxMs3dTexturePathLength);
@@ -84,13 +84,13 @@ QString materialProblem(const Material &m, const Material *old)
             if (!inRange(x, 0.0f, 1.0f))
                 return QCoreApplication::translate("Modelling",
                                                    "%1 has a component outside 0 to 1.")
-                    .arg(tr(c.what));
+                    .arg(Modelling::tr(c.what));
         }
     }
     if (changed(&Material::shininess) && !inRange(m.shininess, 0.0f, 128.0f))
-        return tr("The shininess must be between 0 and 128.");
+        return Modelling::tr("The shininess must be between 0 and 128.");
     if (changed(&Material::transparency) && !inRange(m.transparency, 0.0f, 1.0f))
-        return tr("The transparency (opacity, 1 = opaque) must be between 0 and 1.");
+        return Modelling::tr("The transparency (opacity, 1 = opaque) must be between 0 and 1.");
     if (changed(&Material::texture)) {
         if (const QString p = pathProblem(m.texture, false); !p.isEmpty())
             return p;
@@ -113,7 +113,7 @@ MeshEditResult addMaterial(const DocumentContent &content, const QString &name)
         QStringList taken;
         for (const Material &m : content.materials)
             taken.push_back(m.name);
-        material.name = uniqueMs3dName(taken, tr("Material"));
+        material.name = uniqueMs3dName(taken, Modelling::tr("Material"));
     } else {
         if (const QString p = ms3dNameProblem(name, Ms3dNameKind::Material); !p.isEmpty())
             return MeshEditResult::refused(p);

@@ -1,6 +1,7 @@
 #include "meshcreation.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 #include "smoothingnormals.h"
 
 #include "model/documentcontent.h"
@@ -12,25 +13,17 @@
 
 namespace marionette {
 
-namespace {
-
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Modelling", text);
-}
-
-} // namespace
-
 MeshEditResult addVertex(const DocumentContent &content, const Eigen::Vector3d &position)
 {
     if (!position.allFinite())
-        return MeshEditResult::refused(tr("The position of the vertex is not a finite number."));
+        return MeshEditResult::refused(
+            Modelling::tr("The position of the vertex is not a finite number."));
     MeshSoup soup(content);
     SoupVertex vertex;
     vertex.position =
         OpenMesh::Vec3f(float(position.x()), float(position.y()), float(position.z()));
     const int v = soup.addVertex(vertex);
-    return soup.finish(tr("Add vertex"), std::vector<int>{v});
+    return soup.finish(Modelling::tr("Add vertex"), std::vector<int>{v});
 }
 
 MeshEditResult addTriangle(const DocumentContent &content, const std::array<int, 3> &vertices,
@@ -41,27 +34,31 @@ MeshEditResult addTriangle(const DocumentContent &content, const std::array<int,
     for (int k = 0; k < 3; ++k) {
         v[k] = soup.vertexOf(vertices[k]);
         if (v[k] < 0)
-            return MeshEditResult::refused(tr("A triangle needs three existing vertices."));
+            return MeshEditResult::refused(
+                Modelling::tr("A triangle needs three existing vertices."));
     }
     if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2])
         return MeshEditResult::refused(
-            tr("A triangle needs three different vertices; pick three distinct ones."));
+            Modelling::tr("A triangle needs three different vertices; pick three distinct ones."));
     if (!viewDirection.allFinite() || viewDirection.isZero(0.0))
-        return MeshEditResult::refused(tr("The view direction is not a valid direction."));
+        return MeshEditResult::refused(
+            Modelling::tr("The view direction is not a valid direction."));
     if (group < -1 || group >= static_cast<int>(soup.groups.size()))
-        return MeshEditResult::refused(tr("The group for the triangle does not exist."));
+        return MeshEditResult::refused(Modelling::tr("The group for the triangle does not exist."));
     const OpenMesh::Vec3f &p0 = soup.vertices[v[0]].position;
     const OpenMesh::Vec3f &p1 = soup.vertices[v[1]].position;
     const OpenMesh::Vec3f &p2 = soup.vertices[v[2]].position;
     if (isDegenerateTriangle(p0, p1, p2))
-        return MeshEditResult::refused(tr("The three vertices lie on one line, so they make no "
-                                          "triangle; move one of them first."));
+        return MeshEditResult::refused(
+            Modelling::tr("The three vertices lie on one line, so they make no "
+                          "triangle; move one of them first."));
     const OpenMesh::Vec3f n = triangleNormal(p0, p1, p2);
     const Eigen::Vector3d d = viewDirection.normalized();
     const double facing = n[0] * d.x() + n[1] * d.y() + n[2] * d.z();
     if (std::abs(facing) < 1e-6)
-        return MeshEditResult::refused(tr("The triangle is seen edge-on in this view; pick its "
-                                          "vertices in a view that shows it."));
+        return MeshEditResult::refused(
+            Modelling::tr("The triangle is seen edge-on in this view; pick its "
+                          "vertices in a view that shows it."));
     if (facing > 0.0)
         std::swap(v[1], v[2]);
 
@@ -77,7 +74,8 @@ MeshEditResult addTriangle(const DocumentContent &content, const std::array<int,
         std::array<int, 3> key = corners;
         std::sort(key.begin(), key.end());
         if (key == sorted)
-            return MeshEditResult::refused(tr("These three vertices already make a triangle."));
+            return MeshEditResult::refused(
+                Modelling::tr("These three vertices already make a triangle."));
         const bool neighbour = std::any_of(corners.begin(), corners.end(), [&](int c) {
             return c == v[0] || c == v[1] || c == v[2];
         });
@@ -106,7 +104,7 @@ MeshEditResult addTriangle(const DocumentContent &content, const std::array<int,
                 group = g;
         }
         if (group < 0)
-            group = soup.addGroup(tr("Group"));
+            group = soup.addGroup(Modelling::tr("Group"));
     }
     if (const auto it = smoothingOfGroup.find(group); it != smoothingOfGroup.end())
         triangle.smoothing = it->second;
@@ -115,7 +113,7 @@ MeshEditResult addTriangle(const DocumentContent &content, const std::array<int,
         triangle.corners[k].vertex = v[k];
     const int t = soup.addTriangle(triangle);
     soup.recomputeNormalsOf(t);
-    return soup.finish(tr("Add triangle"), std::vector<int>(v.begin(), v.end()),
+    return soup.finish(Modelling::tr("Add triangle"), std::vector<int>(v.begin(), v.end()),
                        std::vector<int>{t});
 }
 

@@ -1,6 +1,7 @@
 #include "meshedits.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 #include "smoothingnormals.h"
 
 #include "model/documentcontent.h"
@@ -14,11 +15,6 @@
 namespace marionette {
 
 namespace {
-
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("Modelling", text, nullptr, n);
-}
 
 OpenMesh::Vec3f toVec(const Eigen::Vector3d &v)
 {
@@ -63,14 +59,15 @@ MeshEditResult extrudeFaces(const DocumentContent &content, std::span<const int>
     MeshSoup soup(content);
     const std::vector<int> selected = soup.triangleSelection(faces);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces to extrude first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces to extrude first."));
     if (!std::isfinite(options.distance) || options.distance == 0.0)
         return MeshEditResult::refused(
-            tr("The extrusion distance must be a number other than zero."));
+            Modelling::tr("The extrusion distance must be a number other than zero."));
     Eigen::Vector3d fixed = Eigen::Vector3d::Zero();
     if (options.mode == ExtrudeDirection::Fixed) {
         if (!options.direction.allFinite() || options.direction.isZero(0.0))
-            return MeshEditResult::refused(tr("The extrusion direction is not a valid direction."));
+            return MeshEditResult::refused(
+                Modelling::tr("The extrusion direction is not a valid direction."));
         fixed = options.direction.normalized() * options.distance;
     }
 
@@ -112,8 +109,9 @@ MeshEditResult extrudeFaces(const DocumentContent &content, std::span<const int>
             const float length = normalSum[v].norm();
             if (!(length > 1e-6f))
                 return MeshEditResult::refused(
-                    tr("The selected faces point in opposite directions at vertex %1; extrude "
-                       "them along a direction instead.")
+                    Modelling::tr(
+                        "The selected faces point in opposite directions at vertex %1; extrude "
+                        "them along a direction instead.")
                         .arg(v));
             offset = normalSum[v] * float(options.distance / length);
         }
@@ -152,8 +150,9 @@ MeshEditResult extrudeFaces(const DocumentContent &content, std::span<const int>
         if (inRegion[v])
             soup.recomputeNormalsAt(v);
     }
-    return soup.finish(tr("Extrude %n face(s)", static_cast<int>(selected.size())), selectVertices,
-                       selected);
+    return soup.finish(
+        Modelling::tr("Extrude %n face(s)", nullptr, static_cast<int>(selected.size())),
+        selectVertices, selected);
 }
 
 MeshEditResult duplicateFaces(const DocumentContent &content, std::span<const int> faces,
@@ -162,9 +161,9 @@ MeshEditResult duplicateFaces(const DocumentContent &content, std::span<const in
     MeshSoup soup(content);
     const std::vector<int> selected = soup.triangleSelection(faces);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces to duplicate first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces to duplicate first."));
     if (!offset.allFinite())
-        return MeshEditResult::refused(tr("The offset is not a finite number."));
+        return MeshEditResult::refused(Modelling::tr("The offset is not a finite number."));
     std::vector<int> copy(soup.vertices.size(), -1);
     std::vector<int> newVertices, newTriangles;
     for (int t : selected) {
@@ -181,8 +180,9 @@ MeshEditResult duplicateFaces(const DocumentContent &content, std::span<const in
         }
         newTriangles.push_back(soup.addTriangle(tri));
     }
-    return soup.finish(tr("Duplicate %n face(s)", static_cast<int>(selected.size())), newVertices,
-                       newTriangles);
+    return soup.finish(
+        Modelling::tr("Duplicate %n face(s)", nullptr, static_cast<int>(selected.size())),
+        newVertices, newTriangles);
 }
 
 MeshEditResult deleteFaces(const DocumentContent &content, std::span<const int> faces,
@@ -191,7 +191,7 @@ MeshEditResult deleteFaces(const DocumentContent &content, std::span<const int> 
     MeshSoup soup(content);
     const std::vector<int> selected = soup.triangleSelection(faces);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces to delete first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces to delete first."));
     std::vector<int> candidates;
     for (int t : selected) {
         soup.triangles[t].removed = true;
@@ -200,7 +200,8 @@ MeshEditResult deleteFaces(const DocumentContent &content, std::span<const int> 
     }
     if (!keepVertices)
         soup.removeUnusedVertices(candidates);
-    return soup.finish(tr("Delete %n face(s)", static_cast<int>(selected.size())));
+    return soup.finish(
+        Modelling::tr("Delete %n face(s)", nullptr, static_cast<int>(selected.size())));
 }
 
 MeshEditResult deleteVertices(const DocumentContent &content, std::span<const int> vertices)
@@ -208,7 +209,7 @@ MeshEditResult deleteVertices(const DocumentContent &content, std::span<const in
     MeshSoup soup(content);
     const std::vector<int> selected = soup.vertexSelection(vertices);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the vertices to delete first."));
+        return MeshEditResult::refused(Modelling::tr("Select the vertices to delete first."));
     std::vector<std::uint8_t> doomed(soup.vertices.size(), 0);
     for (int v : selected) {
         doomed[v] = 1;
@@ -218,7 +219,8 @@ MeshEditResult deleteVertices(const DocumentContent &content, std::span<const in
         for (const SoupCorner &c : t.corners)
             t.removed = t.removed || doomed[c.vertex];
     }
-    return soup.finish(tr("Delete %n vertex(es)", static_cast<int>(selected.size())));
+    return soup.finish(
+        Modelling::tr("Delete %n vertex(es)", nullptr, static_cast<int>(selected.size())));
 }
 
 MeshEditResult reverseWinding(const DocumentContent &content, std::span<const int> faces)
@@ -226,15 +228,16 @@ MeshEditResult reverseWinding(const DocumentContent &content, std::span<const in
     MeshSoup soup(content);
     const std::vector<int> selected = soup.triangleSelection(faces);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces to turn round first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces to turn round first."));
     for (int t : selected) {
         SoupTriangle &tri = soup.triangles[t];
         std::swap(tri.corners[1], tri.corners[2]);
         for (SoupCorner &c : tri.corners)
             c.normal = -c.normal;
     }
-    return soup.finish(tr("Reverse winding of %n face(s)", static_cast<int>(selected.size())), {},
-                       selected);
+    return soup.finish(
+        Modelling::tr("Reverse winding of %n face(s)", nullptr, static_cast<int>(selected.size())),
+        {}, selected);
 }
 
 MeshEditResult setSmoothingGroup(const DocumentContent &content, std::span<const int> faces,
@@ -242,17 +245,19 @@ MeshEditResult setSmoothingGroup(const DocumentContent &content, std::span<const
 {
     if (group < 0 || group > 32)
         return MeshEditResult::refused(
-            tr("Smoothing groups are numbered 1 to 32 (0 makes faces flat); %1 is none of them.")
+            Modelling::tr(
+                "Smoothing groups are numbered 1 to 32 (0 makes faces flat); %1 is none of them.")
                 .arg(group));
     MeshSoup soup(content);
     const std::vector<int> selected = soup.triangleSelection(faces);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces to put in a smoothing group first."));
+        return MeshEditResult::refused(
+            Modelling::tr("Select the faces to put in a smoothing group first."));
     for (int t : selected) {
         soup.triangles[t].smoothing = static_cast<std::uint8_t>(group);
         soup.recomputeNormalsOf(t);
     }
-    return soup.finish(tr("Set smoothing group %1").arg(group), {}, selected);
+    return soup.finish(Modelling::tr("Set smoothing group %1").arg(group), {}, selected);
 }
 
 MeshEditResult smoothAll(const DocumentContent &content, std::span<const int> faces)
@@ -263,7 +268,7 @@ MeshEditResult smoothAll(const DocumentContent &content, std::span<const int> fa
     const int vertexCount = static_cast<int>(mesh.n_vertices());
     const int faceCount = static_cast<int>(mesh.n_faces());
     if (faceCount == 0)
-        return MeshEditResult::refused(tr("There are no faces to smooth."));
+        return MeshEditResult::refused(Modelling::tr("There are no faces to smooth."));
     auto sourceOf = [&](int v) { return v < static_cast<int>(source.size()) ? source[v] : v; };
     std::vector<std::array<int, 3>> triangles(faceCount);
     std::vector<std::array<OpenMesh::HalfedgeHandle, 3>> corners(faceCount);
@@ -291,13 +296,14 @@ MeshEditResult smoothAll(const DocumentContent &content, std::span<const int> fa
             any = true;
         }
         if (!any)
-            return MeshEditResult::refused(tr("Select the faces to smooth first."));
+            return MeshEditResult::refused(Modelling::tr("Select the faces to smooth first."));
     }
     smoothedCornerNormals(triangles, smoothing,
                           std::span<const OpenMesh::Vec3f>(mesh.points(), vertexCount), recompute,
                           normals);
     MeshEditResult result;
-    result.text = faces.empty() ? tr("Smooth all") : tr("Smooth %n face(s)", int(faces.size()));
+    result.text = faces.empty() ? Modelling::tr("Smooth all")
+                                : Modelling::tr("Smooth %n face(s)", nullptr, int(faces.size()));
     result.geometry = std::make_unique<GeometryPatch>();
     GeometryPatch &patch = *result.geometry;
     patch.vertexCount = vertexCount;

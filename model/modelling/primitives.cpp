@@ -1,6 +1,7 @@
 #include "primitives.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 #include "smoothingnormals.h"
 
 #include "model/documentcontent.h"
@@ -16,17 +17,12 @@ namespace marionette {
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("Modelling", text);
-}
-
 QString rangeProblem(const char *what, int value, int lo, int hi)
 {
     if (value >= lo && value <= hi)
         return {};
     return QCoreApplication::translate("Modelling", "%1 must be between %2 and %3 (it is %4).")
-        .arg(tr(what))
+        .arg(Modelling::tr(what))
         .arg(lo)
         .arg(hi)
         .arg(value);
@@ -95,20 +91,20 @@ public:
             .arg(v)
             .arg(t)
             .arg(Ms3dLimits::MaxVertices)
-            .arg(tr(hint));
+            .arg(Modelling::tr(hint));
     }
 
     QString groupProblem() const
     {
         if (m_placement.group < -1 || m_placement.group >= static_cast<int>(m_soup.groups.size()))
-            return tr("The group for the new primitive does not exist.");
+            return Modelling::tr("The group for the new primitive does not exist.");
         return {};
     }
 
     MeshEditResult finish(const char *groupBase, const QString &text)
     {
         const int group =
-            m_placement.group >= 0 ? m_placement.group : m_soup.addGroup(tr(groupBase));
+            m_placement.group >= 0 ? m_placement.group : m_soup.addGroup(Modelling::tr(groupBase));
         for (int t : m_triangles) {
             m_soup.triangles[t].group = group;
             m_soup.recomputeNormalsOf(t);
@@ -172,13 +168,14 @@ QString primitiveProblem(const PlaneParameters &p)
 QString placementProblem(const PrimitivePlacement &placement, bool plane, ReferenceView facing)
 {
     if (!placement.centre.allFinite() || !placement.size.allFinite())
-        return tr("The position or size of the primitive is not a finite number.");
+        return Modelling::tr("The position or size of the primitive is not a finite number.");
     for (int axis = 0; axis < 3; ++axis) {
         const bool depth = plane && axis == (facing == ReferenceView::Front  ? 2
                                              : facing == ReferenceView::Side ? 0
                                                                              : 1);
         if (!depth && !(placement.size[axis] > 0.0))
-            return tr("The size of the primitive must be greater than zero along each axis.");
+            return Modelling::tr(
+                "The size of the primitive must be greater than zero along each axis.");
     }
     return {};
 }
@@ -224,7 +221,7 @@ MeshEditResult addSphere(const DocumentContent &content, const SphereParameters 
         b.triangle(bottom, at(p.stacks - 1, j + 1), at(p.stacks - 1, j), uv(0.5 * (u0 + u1), 1),
                    uv(u1, tLast), uv(u0, tLast), 1);
     }
-    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Sphere"), tr("Add sphere"));
+    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Sphere"), Modelling::tr("Add sphere"));
 }
 
 MeshEditResult addGeoSphere(const DocumentContent &content, const GeoSphereParameters &p,
@@ -295,7 +292,7 @@ MeshEditResult addGeoSphere(const DocumentContent &content, const GeoSphereParam
         b.triangle(index[t[0]], index[t[1]], index[t[2]], uv(u[0], tt[0]), uv(u[1], tt[1]),
                    uv(u[2], tt[2]), 1);
     }
-    return b.finish(QT_TRANSLATE_NOOP("Modelling", "GeoSphere"), tr("Add geosphere"));
+    return b.finish(QT_TRANSLATE_NOOP("Modelling", "GeoSphere"), Modelling::tr("Add geosphere"));
 }
 
 MeshEditResult addBox(const DocumentContent &content, const BoxParameters &,
@@ -328,7 +325,7 @@ MeshEditResult addBox(const DocumentContent &content, const BoxParameters &,
         b.triangle(bottomLeft, topRight, topLeft, uv(0, 1), uv(1, 0), uv(0, 0), smoothing);
         ++smoothing;
     }
-    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Box"), tr("Add box"));
+    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Box"), Modelling::tr("Add box"));
 }
 
 MeshEditResult addCylinder(const DocumentContent &content, const CylinderParameters &p,
@@ -378,7 +375,7 @@ MeshEditResult addCylinder(const DocumentContent &content, const CylinderParamet
             }
         }
     }
-    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Cylinder"), tr("Add cylinder"));
+    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Cylinder"), Modelling::tr("Add cylinder"));
 }
 
 MeshEditResult addPlane(const DocumentContent &content, const PlaneParameters &p,
@@ -414,7 +411,7 @@ MeshEditResult addPlane(const DocumentContent &content, const PlaneParameters &p
                        corner(r + 1, c), 1, false);
         }
     }
-    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Plane"), tr("Add plane"));
+    return b.finish(QT_TRANSLATE_NOOP("Modelling", "Plane"), Modelling::tr("Add plane"));
 }
 
 } // namespace marionette

@@ -1,6 +1,7 @@
 #include "topologyedits.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 
 #include "model/documentcontent.h"
 #include "model/meshproperties.h"
@@ -14,11 +15,6 @@
 namespace marionette {
 
 namespace {
-
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("Modelling", text, nullptr, n);
-}
 
 /// A face's corner data by mesh vertex, read before OpenMesh rewires the face.
 struct FaceCorners
@@ -61,7 +57,8 @@ MeshEditResult turnEdge(const DocumentContent &content, int faceA, int faceB)
 {
     const int faceCount = static_cast<int>(content.mesh.n_faces());
     if (faceA < 0 || faceB < 0 || faceA >= faceCount || faceB >= faceCount || faceA == faceB)
-        return MeshEditResult::refused(tr("Select the two triangles that share the edge to turn."));
+        return MeshEditResult::refused(
+            Modelling::tr("Select the two triangles that share the edge to turn."));
     Mesh mesh = content.mesh;
     const OpenMesh::FaceHandle fa(faceA), fb(faceB);
     OpenMesh::HalfedgeHandle shared;
@@ -77,16 +74,17 @@ MeshEditResult turnEdge(const DocumentContent &content, int faceA, int faceB)
             for (auto b : mesh.fv_range(fb))
                 common += sourceOf(source, a.idx()) == sourceOf(source, b.idx());
         return MeshEditResult::refused(
-            common >= 2 ? tr("These triangles share their edge with other triangles too (a "
-                             "non-manifold edge); Turn Edge needs an edge between exactly two "
-                             "triangles.")
-                        : tr("The two triangles do not share an edge."));
+            common >= 2
+                ? Modelling::tr("These triangles share their edge with other triangles too (a "
+                                "non-manifold edge); Turn Edge needs an edge between exactly two "
+                                "triangles.")
+                : Modelling::tr("The two triangles do not share an edge."));
     }
     const OpenMesh::EdgeHandle edge = mesh.edge_handle(shared);
     if (!mesh.is_flip_ok(edge))
-        return MeshEditResult::refused(
-            tr("The other diagonal of these two triangles is already an edge; turning this one "
-               "would duplicate it."));
+        return MeshEditResult::refused(Modelling::tr(
+            "The other diagonal of these two triangles is already an edge; turning this one "
+            "would duplicate it."));
     const FaceCorners before[2] = {FaceCorners::of(mesh, fa), FaceCorners::of(mesh, fb)};
     mesh.flip(edge);
     // OpenMesh keeps the face handles; each new corner takes the data its vertex had in the
@@ -107,7 +105,7 @@ MeshEditResult turnEdge(const DocumentContent &content, int faceA, int faceB)
     const int ta = soup.triangleOf(faceA), tb = soup.triangleOf(faceB);
     soup.recomputeNormalsOf(ta);
     soup.recomputeNormalsOf(tb);
-    return soup.finish(tr("Turn edge"), {}, std::vector<int>{ta, tb});
+    return soup.finish(Modelling::tr("Turn edge"), {}, std::vector<int>{ta, tb});
 }
 
 MeshEditResult subdivideFaces(const DocumentContent &content, std::span<const int> faces,
@@ -124,7 +122,7 @@ MeshEditResult subdivideFaces(const DocumentContent &content, std::span<const in
     std::sort(selected.begin(), selected.end());
     selected.erase(std::unique(selected.begin(), selected.end()), selected.end());
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the faces to subdivide first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces to subdivide first."));
 
     // Which original face each face comes from: split_copy() copies face properties to the new
     // faces, so the tag follows the splits.
@@ -244,8 +242,9 @@ MeshEditResult subdivideFaces(const DocumentContent &content, std::span<const in
     }
     for (int v = oldVertices; v < vertexCount; ++v)
         selectVertices.push_back(soup.vertexOf(v));
-    return soup.finish(tr("Subdivide %n face(s)", static_cast<int>(selected.size())),
-                       selectVertices, selectTriangles);
+    return soup.finish(
+        Modelling::tr("Subdivide %n face(s)", nullptr, static_cast<int>(selected.size())),
+        selectVertices, selectTriangles);
 }
 
 } // namespace marionette

@@ -1,5 +1,7 @@
 #include "uvoperations.h"
 
+#include "modellingtr.h"
+
 #include "model/documentcontent.h"
 
 #include <Eigen/Geometry>
@@ -12,11 +14,6 @@
 namespace marionette {
 
 namespace {
-
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("Modelling", text, nullptr, n);
-}
 
 OpenMesh::HalfedgeHandle cornerHalfedge(const Mesh &mesh, const FaceCorner &c)
 {
@@ -69,7 +66,7 @@ MeshEditResult projectUvsFromView(const DocumentContent &content, std::span<cons
 {
     const std::vector<FaceCorner> corners = cornersOfFaces(content, faces);
     if (corners.empty())
-        return MeshEditResult::refused(tr("Select the faces to map first."));
+        return MeshEditResult::refused(Modelling::tr("Select the faces to map first."));
     // The view's screen axes, as the editor's cameras have them: front (x, y), side (z, y),
     // top (x, −z).
     const Mesh &mesh = content.mesh;
@@ -94,10 +91,12 @@ MeshEditResult projectUvsFromView(const DocumentContent &content, std::span<cons
     }
     const Eigen::Vector2d extent = hi - lo;
     if (!(extent.x() > 0.0) || !(extent.y() > 0.0))
-        return MeshEditResult::refused(tr("The selected faces are edge-on in this view; project "
-                                          "them from a view that shows them."));
-    MeshEditResult result = MeshEditResult::copyOf(
-        content, tr("Project %n face(s) from the view", static_cast<int>(corners.size() / 3)));
+        return MeshEditResult::refused(
+            Modelling::tr("The selected faces are edge-on in this view; project "
+                          "them from a view that shows them."));
+    MeshEditResult result =
+        MeshEditResult::copyOf(content, Modelling::tr("Project %n face(s) from the view", nullptr,
+                                                      static_cast<int>(corners.size() / 3)));
     Mesh &out = result.part->mesh;
     bool changed = false;
     for (const FaceCorner &c : corners) {
@@ -121,9 +120,10 @@ MeshEditResult transformUvs(const DocumentContent &content, std::span<const Face
 {
     const std::vector<FaceCorner> valid = validCorners(content.mesh, corners);
     if (valid.empty())
-        return MeshEditResult::refused(tr("Select the texture coordinates to change first."));
+        return MeshEditResult::refused(
+            Modelling::tr("Select the texture coordinates to change first."));
     if (!linear.allFinite() || !translation.allFinite())
-        return MeshEditResult::refused(tr("The transform is not a finite number."));
+        return MeshEditResult::refused(Modelling::tr("The transform is not a finite number."));
     MeshEditResult result = MeshEditResult::copyOf(content, text);
     Mesh &out = result.part->mesh;
     bool changed = false;
@@ -134,7 +134,7 @@ MeshEditResult transformUvs(const DocumentContent &content, std::span<const Face
         const OpenMesh::Vec2f next(float(u.x()), float(u.y()));
         if (!std::isfinite(next[0]) || !std::isfinite(next[1]))
             return MeshEditResult::refused(
-                tr("A texture coordinate would not be a finite number."));
+                Modelling::tr("A texture coordinate would not be a finite number."));
         changed = changed || next != t;
         out.set_texcoord2D(h, next);
     }
@@ -151,7 +151,7 @@ MeshEditResult moveUvs(const DocumentContent &content, std::span<const FaceCorne
                        const Eigen::Vector2d &delta)
 {
     return transformUvs(content, corners, Eigen::Matrix2d::Identity(), delta,
-                        tr("Move texture coordinates"));
+                        Modelling::tr("Move texture coordinates"));
 }
 
 MeshEditResult scaleUvs(const DocumentContent &content, std::span<const FaceCorner> corners,
@@ -159,7 +159,7 @@ MeshEditResult scaleUvs(const DocumentContent &content, std::span<const FaceCorn
 {
     const Eigen::Vector2d c = uvCentre(content.mesh, validCorners(content.mesh, corners));
     const Eigen::Matrix2d s = factors.asDiagonal();
-    return transformUvs(content, corners, s, c - s * c, tr("Scale texture coordinates"));
+    return transformUvs(content, corners, s, c - s * c, Modelling::tr("Scale texture coordinates"));
 }
 
 MeshEditResult rotateUvs(const DocumentContent &content, std::span<const FaceCorner> corners,
@@ -168,7 +168,8 @@ MeshEditResult rotateUvs(const DocumentContent &content, std::span<const FaceCor
     const Eigen::Vector2d c = uvCentre(content.mesh, validCorners(content.mesh, corners));
     // t runs down the image: counter-clockwise on the image is clockwise in (u, t).
     const Eigen::Matrix2d r = Eigen::Rotation2Dd(-radians).toRotationMatrix();
-    return transformUvs(content, corners, r, c - r * c, tr("Rotate texture coordinates"));
+    return transformUvs(content, corners, r, c - r * c,
+                        Modelling::tr("Rotate texture coordinates"));
 }
 
 } // namespace marionette

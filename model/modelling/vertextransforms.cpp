@@ -1,6 +1,7 @@
 #include "vertextransforms.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 #include "smoothingnormals.h"
 
 #include "model/documentcontent.h"
@@ -17,11 +18,6 @@
 namespace marionette {
 
 namespace {
-
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("Modelling", text, nullptr, n);
-}
 
 /// Source vertex of every mesh vertex.
 std::vector<int> sourcesOf(const Mesh &mesh)
@@ -192,13 +188,13 @@ MeshEditResult transform(const DocumentContent &content, std::span<const int> ve
     int count = 0;
     const std::vector<std::uint8_t> selected = selectionMask(mesh, sources, vertices, &count);
     if (count == 0)
-        return MeshEditResult::refused(tr("Select the vertices to transform first."));
+        return MeshEditResult::refused(Modelling::tr("Select the vertices to transform first."));
     const QString text = makeText(count);
     const Eigen::Vector3d pivot = transformPivot(content, vertices, options);
     if (!linear.allFinite() || !translation.allFinite() || !pivot.allFinite())
-        return MeshEditResult::refused(tr("The transform is not a finite number."));
+        return MeshEditResult::refused(Modelling::tr("The transform is not a finite number."));
     if (!std::isfinite(options.gridStep) || options.gridStep < 0.0)
-        return MeshEditResult::refused(tr("The grid step must be a positive number."));
+        return MeshEditResult::refused(Modelling::tr("The grid step must be a positive number."));
 
     // New positions of the selected vertices (copies share their source's).
     const int vertexCount = static_cast<int>(mesh.n_vertices());
@@ -216,8 +212,9 @@ MeshEditResult transform(const DocumentContent &content, std::span<const int> ve
         }
         const OpenMesh::Vec3f q = toVec(p);
         if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
-            return MeshEditResult::refused(tr("A vertex would be moved beyond the range of "
-                                              "coordinates a model can hold."));
+            return MeshEditResult::refused(
+                Modelling::tr("A vertex would be moved beyond the range of "
+                              "coordinates a model can hold."));
         moved[v] = q != newPoints[v];
         newPoints[v] = q;
     }
@@ -304,42 +301,45 @@ MeshEditResult transform(const DocumentContent &content, std::span<const int> ve
         smoothedCornerNormals(triangles, smoothing, newPoints, recompute, normals);
     }
     const bool turnNormals = similarity && !normalMatrix.isIdentity(0.0);
+    // A face moved rigidly without turning (a translation) keeps every normal it has.
+    auto faceChanges = [&](int f) { return faceKind[f] == 2 || (faceKind[f] == 1 && turnNormals); };
     std::vector<OpenMesh::Vec3f> faceNormals(faceCount);
     std::vector<std::uint8_t> vertexTouched(vertexCount, 0);
     for (int f = 0; f < faceCount; ++f) {
-        if (faceKind[f] == 0 && !anyRecompute)
+        const auto &t = triangles[f];
+        const bool atRecompute =
+            anyRecompute && (recompute[t[0]] || recompute[t[1]] || recompute[t[2]]);
+        if (!faceChanges(f) && !atRecompute)
             continue;
         const auto h = cornersOf(mesh, OpenMesh::FaceHandle(f));
         for (int k = 0; k < 3; ++k) {
             const OpenMesh::Vec3f old = mesh.normal(h[k]);
             OpenMesh::Vec3f n = old;
-            if (recompute[triangles[f][k]])
+            if (recompute[t[k]])
                 n = normals[f][k];
             else if (faceKind[f] == 1 && turnNormals)
                 n = turned(normalMatrix, old);
             record(patch.halfedgeNormals, h[k].idx(), old, n);
         }
-        if (faceKind[f] == 0)
+        if (!faceChanges(f))
             continue;
         // The derived face and vertex normals (what OpenMesh's update_normals() would give).
         const OpenMesh::FaceHandle fh(f);
         const OpenMesh::Vec3f oldFaceNormal = mesh.normal(fh);
-        faceNormals[f] =
-            faceKind[f] == 1
-                ? (turnNormals ? turned(normalMatrix, oldFaceNormal) : oldFaceNormal)
-                : triangleNormal(newPoints[triangles[f][0]], newPoints[triangles[f][1]],
-                                 newPoints[triangles[f][2]]);
+        faceNormals[f] = faceKind[f] == 1
+                             ? turned(normalMatrix, oldFaceNormal)
+                             : triangleNormal(newPoints[t[0]], newPoints[t[1]], newPoints[t[2]]);
         record(patch.faceNormals, f, oldFaceNormal, faceNormals[f]);
         for (int k = 0; k < 3; ++k)
-            vertexTouched[mesh.to_vertex_handle(h[k]).idx()] |= faceKind[f];
+            vertexTouched[mesh.to_vertex_handle(h[k]).idx()] = 1;
     }
     for (int v = 0; v < vertexCount; ++v) {
-        if (!vertexTouched[v] || (vertexTouched[v] == 1 && !turnNormals))
+        if (!vertexTouched[v])
             continue;
         const OpenMesh::VertexHandle vh(v);
         OpenMesh::Vec3f sum(0, 0, 0);
         for (auto f : mesh.vf_range(vh))
-            sum += faceKind[f.idx()] ? faceNormals[f.idx()] : mesh.normal(f);
+            sum += faceChanges(f.idx()) ? faceNormals[f.idx()] : mesh.normal(f);
         const float length = sum.norm();
         record(patch.vertexNormals, v, mesh.normal(vh), length > 0.0f ? sum / length : sum);
     }
@@ -353,7 +353,7 @@ MeshEditResult transform(const DocumentContent &content, std::span<const int> ve
 /// The undo text `source` (with %n) for the number of vertices.
 auto counted(const char *source)
 {
-    return [source](int count) { return tr(source, count); };
+    return [source](int count) { return Modelling::tr(source, nullptr, count); };
 }
 
 Eigen::Vector3d unit(Axis axis)
@@ -375,7 +375,7 @@ MeshEditResult moveVertices(const DocumentContent &content, std::span<const int>
                             const Eigen::Vector3d &delta, const TransformOptions &options)
 {
     return transform(content, vertices, Eigen::Matrix3d::Identity(), delta, options,
-                     counted(QT_TRANSLATE_NOOP("Modelling", "Move %n vertex(es)")));
+                     counted(QT_TRANSLATE_N_NOOP("Modelling", "Move %n vertex(es)")));
 }
 
 MeshEditResult rotateVertices(const DocumentContent &content, std::span<const int> vertices,
@@ -386,14 +386,14 @@ MeshEditResult rotateVertices(const DocumentContent &content, std::span<const in
                                Eigen::AngleAxisd(radians.x(), Eigen::Vector3d::UnitX()))
                                   .toRotationMatrix();
     return transform(content, vertices, r, Eigen::Vector3d::Zero(), options,
-                     counted(QT_TRANSLATE_NOOP("Modelling", "Rotate %n vertex(es)")));
+                     counted(QT_TRANSLATE_N_NOOP("Modelling", "Rotate %n vertex(es)")));
 }
 
 MeshEditResult scaleVertices(const DocumentContent &content, std::span<const int> vertices,
                              const Eigen::Vector3d &factors, const TransformOptions &options)
 {
     return transform(content, vertices, factors.asDiagonal(), Eigen::Vector3d::Zero(), options,
-                     counted(QT_TRANSLATE_NOOP("Modelling", "Scale %n vertex(es)")));
+                     counted(QT_TRANSLATE_N_NOOP("Modelling", "Scale %n vertex(es)")));
 }
 
 MeshEditResult mirrorVertices(const DocumentContent &content, std::span<const int> vertices,
@@ -402,7 +402,7 @@ MeshEditResult mirrorVertices(const DocumentContent &content, std::span<const in
     const Eigen::Matrix3d m =
         Eigen::Matrix3d::Identity() - 2.0 * unit(axis) * unit(axis).transpose();
     return transform(content, vertices, m, Eigen::Vector3d::Zero(), options,
-                     counted(QT_TRANSLATE_NOOP("Modelling", "Mirror %n vertex(es)")));
+                     counted(QT_TRANSLATE_N_NOOP("Modelling", "Mirror %n vertex(es)")));
 }
 
 MeshEditResult flattenVertices(const DocumentContent &content, std::span<const int> vertices,
@@ -410,7 +410,7 @@ MeshEditResult flattenVertices(const DocumentContent &content, std::span<const i
 {
     const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - unit(axis) * unit(axis).transpose();
     return transform(content, vertices, m, Eigen::Vector3d::Zero(), options,
-                     counted(QT_TRANSLATE_NOOP("Modelling", "Flatten %n vertex(es)")));
+                     counted(QT_TRANSLATE_N_NOOP("Modelling", "Flatten %n vertex(es)")));
 }
 
 MeshEditResult alignToSketchPlane(const DocumentContent &content, std::span<const int> vertices,
@@ -418,12 +418,14 @@ MeshEditResult alignToSketchPlane(const DocumentContent &content, std::span<cons
 {
     const Eigen::Vector3d axis = unit(depthAxis(view));
     if (!std::isfinite(depth))
-        return MeshEditResult::refused(tr("The depth of the plane is not a finite number."));
+        return MeshEditResult::refused(
+            Modelling::tr("The depth of the plane is not a finite number."));
     TransformOptions origin;
     origin.pivot = TransformPivot::Origin;
     return transform(
         content, vertices, Eigen::Matrix3d::Identity() - axis * axis.transpose(), depth * axis,
-        origin, counted(QT_TRANSLATE_NOOP("Modelling", "Align %n vertex(es) to the sketch plane")));
+        origin,
+        counted(QT_TRANSLATE_N_NOOP("Modelling", "Align %n vertex(es) to the sketch plane")));
 }
 
 MeshEditResult snapTogether(const DocumentContent &content, std::span<const int> vertices)
@@ -439,7 +441,8 @@ MeshEditResult snapTogether(const DocumentContent &content, std::span<const int>
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
     if (distinct.size() < 2)
-        return MeshEditResult::refused(tr("Select at least two vertices to snap together."));
+        return MeshEditResult::refused(
+            Modelling::tr("Select at least two vertices to snap together."));
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int v : distinct)
         mean += toEigen(mesh.point(OpenMesh::VertexHandle(v)));
@@ -447,7 +450,7 @@ MeshEditResult snapTogether(const DocumentContent &content, std::span<const int>
     options.pivot = TransformPivot::Point;
     options.point = mean / double(distinct.size());
     return transform(content, distinct, Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero(), options,
-                     counted(QT_TRANSLATE_NOOP("Modelling", "Snap %n vertices together")));
+                     counted(QT_TRANSLATE_N_NOOP("Modelling", "Snap %n vertices together")));
 }
 
 } // namespace marionette

@@ -1,6 +1,7 @@
 #include "weldoperations.h"
 
 #include "meshsoup.h"
+#include "modellingtr.h"
 
 #include "model/documentcontent.h"
 
@@ -10,22 +11,14 @@
 
 namespace marionette {
 
-namespace {
-
-QString tr(const char *text, int n = -1)
-{
-    return QCoreApplication::translate("Modelling", text, nullptr, n);
-}
-
-} // namespace
-
 MeshEditResult weldVertices(const DocumentContent &content, std::span<const int> vertices,
                             const WeldOptions &options)
 {
     MeshSoup soup(content);
     const std::vector<int> selected = soup.vertexSelection(vertices);
     if (selected.size() < 2)
-        return MeshEditResult::refused(tr("Select at least two vertices to weld together."));
+        return MeshEditResult::refused(
+            Modelling::tr("Select at least two vertices to weld together."));
     const int target = selected.front();
     std::vector<std::uint8_t> welded(soup.vertices.size(), 0);
     OpenMesh::Vec3f mean(0, 0, 0);
@@ -67,15 +60,15 @@ MeshEditResult weldVertices(const DocumentContent &content, std::span<const int>
         soup.recomputeNormalsOf(static_cast<int>(t));
     }
     if (collapsed > 0 && !options.removeCollapsedTriangles)
-        return MeshEditResult::refused(
-            tr("Welding these vertices would collapse %n triangle(s) that use two of them. "
-               "Delete those triangles first, or weld again removing them.",
-               collapsed));
-    MeshEditResult result =
-        soup.finish(tr("Weld %n vertices together", static_cast<int>(selected.size())),
-                    std::vector<int>{target});
+        return MeshEditResult::refused(Modelling::tr(
+            "Welding these vertices would collapse %n triangle(s) that use two of them. "
+            "Delete those triangles first, or weld again removing them.",
+            nullptr, collapsed));
+    MeshEditResult result = soup.finish(
+        Modelling::tr("Weld %n vertices together", nullptr, static_cast<int>(selected.size())),
+        std::vector<int>{target});
     if (result.ok() && collapsed > 0)
-        result.note = tr("%n collapsed triangle(s) removed.", collapsed);
+        result.note = Modelling::tr("%n collapsed triangle(s) removed.", nullptr, collapsed);
     return result;
 }
 
@@ -84,7 +77,7 @@ MeshEditResult unweldVertices(const DocumentContent &content, std::span<const in
     MeshSoup soup(content);
     const std::vector<int> selected = soup.vertexSelection(vertices);
     if (selected.empty())
-        return MeshEditResult::refused(tr("Select the vertices to unweld first."));
+        return MeshEditResult::refused(Modelling::tr("Select the vertices to unweld first."));
     std::vector<std::uint8_t> isSelected(soup.vertices.size(), 0);
     for (int v : selected)
         isSelected[v] = 1;
@@ -112,10 +105,11 @@ MeshEditResult unweldVertices(const DocumentContent &content, std::span<const in
     }
     if (!changed) {
         MeshEditResult none;
-        none.text = tr("Unweld vertices");
+        none.text = Modelling::tr("Unweld vertices");
         return none;
     }
-    return soup.finish(tr("Unweld %n vertex(es)", static_cast<int>(selected.size())), select);
+    return soup.finish(
+        Modelling::tr("Unweld %n vertex(es)", nullptr, static_cast<int>(selected.size())), select);
 }
 
 } // namespace marionette

@@ -250,6 +250,18 @@ private Q_SLOTS:
         QVERIFY(error.isEmpty());
     }
 
+    void aMoveComputedOnAnotherMeshIsRefused()
+    {
+        auto doc = documentWith(modelContent());
+        MeshEditResult stale = moveVertices(doc->content(), {{0, 1, 2}}, {0.1, 0, 0});
+        QVERIFY(stale.changes());
+        // Pushed on a document whose mesh has other element counts, the patch does not fit.
+        auto other = documentWith(modelContent(10, 4));
+        auto command = std::make_unique<EditMeshCommand>(other.get(), std::move(stale));
+        QVERIFY(command->errorString().contains(QStringLiteral("another version")));
+        REFUSE(*other, std::move(command));
+    }
+
     void realSampleRoundTripsAfterTransforms()
     {
         REQUIRE_SHARED_MS3D(dir);
