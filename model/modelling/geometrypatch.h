@@ -35,7 +35,7 @@ struct GeometryPatch
     bool fits(const Mesh &mesh) const;
     /// `geometry` (captured from the mesh) with the after (or before) values written in.
     void applyTo(MeshGeometry &geometry, bool after) const;
-    /// The same straight on a mesh (what previews and benchmarks use).
+    /// The same straight on a mesh (a preview on a scratch copy, say).
     void applyTo(Mesh &mesh, bool after) const;
 };
 

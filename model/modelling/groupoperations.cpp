@@ -176,6 +176,9 @@ MeshEditResult splitGroup(const DocumentContent &content, int group)
         parts[partOfRoot[root]].push_back(t);
     }
     const QString name = content.groups[group].name;
+    if (parts.empty())
+        return MeshEditResult::refused(
+            Modelling::tr("The group '%1' has no faces to split.").arg(name));
     if (parts.size() < 2)
         return MeshEditResult::refused(
             Modelling::tr(

@@ -225,7 +225,8 @@ MeshEditResult transform(const DocumentContent &content, std::span<const int> ve
         }
     }
 
-    const bool similarity = isSimilarity(linear);
+    // Snapping moves each vertex on its own: then no triangle moves rigidly.
+    const bool similarity = isSimilarity(linear) && options.gridStep == 0.0;
     const double det = linear.determinant();
     const Eigen::Matrix3d normalMatrix =
         similarity ? Eigen::Matrix3d(linear.inverse().transpose()) : Eigen::Matrix3d::Identity();

@@ -225,6 +225,10 @@ private Q_SLOTS:
         for (auto v : mesh.fv_range(OpenMesh::FaceHandle(5)))
             corners.push_back(v.idx());
         checkRefused(*doc, snapTogether(doc->content(), corners), "collapse");
+        // A coarse grid puts all three corners of a small triangle on one grid point.
+        TransformOptions coarse;
+        coarse.gridStep = 100.0;
+        checkRefused(*doc, moveVertices(doc->content(), corners, {0, 0, 0}, coarse), "collapse");
         checkRefused(*doc, scaleVertices(doc->content(), allVertices(mesh), {0, 0, 0}), "collapse");
     }
 
