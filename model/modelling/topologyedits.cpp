@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <array>
+#include <numeric>
+#include <utility>
 
 namespace marionette {
 
@@ -124,6 +126,13 @@ MeshEditResult subdivideFaces(const DocumentContent &content, std::span<const in
     if (selected.empty())
         return MeshEditResult::refused(Modelling::tr("Select the faces to subdivide first."));
 
+    // New vertices get their own entry in the source map below; a mesh that never had the
+    // map (every vertex its own source) gets the identity first, or the new property's zeros
+    // would fold every vertex into vertex 0.
+    if (meshprops::sourceVertex(std::as_const(mesh)).empty()) {
+        const std::span<int> identity = meshprops::sourceVertex(mesh);
+        std::iota(identity.begin(), identity.end(), 0);
+    }
     // Which original face each face comes from: split_copy() copies face properties to the new
     // faces, so the tag follows the splits.
     auto origin = OpenMesh::makeTemporaryProperty<OpenMesh::FaceHandle, int>(mesh);

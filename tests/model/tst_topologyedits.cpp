@@ -338,6 +338,30 @@ private Q_SLOTS:
         checkRefused(*box, subdivideFaces(box->content(), std::vector<int>{}), "select");
     }
 
+    void subdivideAMeshBuiltWithoutMeshBuilder()
+    {
+        // Straight from OpenMesh's add_face: no source-vertex map on the mesh at all.
+        DocumentContent c;
+        Mesh &mesh = c.mesh;
+        std::vector<Mesh::VertexHandle> v;
+        for (const OpenMesh::Vec3f &p : {OpenMesh::Vec3f(0, 0, 0), OpenMesh::Vec3f(1, 0, 0),
+                                         OpenMesh::Vec3f(1, 1, 0), OpenMesh::Vec3f(0, 1, 0)})
+            v.push_back(mesh.add_vertex(p));
+        mesh.add_face(v[0], v[1], v[2]);
+        mesh.add_face(v[0], v[2], v[3]);
+        for (auto h : mesh.halfedges()) { // add_face leaves corner data unset
+            mesh.set_normal(h, OpenMesh::Vec3f(0, 0, 1));
+            mesh.set_texcoord2D(h, OpenMesh::Vec2f(0, 0));
+        }
+        QVERIFY(meshprops::sourceVertex(std::as_const(mesh)).empty());
+        c.groups.push_back({QStringLiteral("quad"), 0, -1, QString(), {}});
+        auto doc = documentWith(c);
+        checkEdit(*doc, subdivideFaces(doc->content(), std::vector<int>{0, 1}));
+        QCOMPARE(doc->mesh().n_vertices(), size_t(9));
+        QCOMPARE(doc->mesh().n_faces(), size_t(8));
+        QVERIFY(isManifold(doc->mesh()));
+    }
+
     void subdivideBlendsTheWeights()
     {
         auto doc = documentWith(modelContent());
