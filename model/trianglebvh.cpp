@@ -206,7 +206,8 @@ void TriangleBvh::refit(std::span<const float> positions)
     }
 }
 
-TriangleHit TriangleBvh::raycast(const Ray &ray, std::span<const float> positions) const
+TriangleHit TriangleBvh::raycast(const Ray &ray, std::span<const float> positions,
+                                 double maxDistance) const
 {
     TriangleHit best;
     if (m_nodes.empty())
@@ -219,7 +220,7 @@ TriangleHit TriangleBvh::raycast(const Ray &ray, std::span<const float> position
         const double d = ray.direction[k];
         inv[k] = 1.0 / (std::abs(d) > 1e-300 ? d : std::copysign(1e-300, d));
     }
-    double bestT = std::numeric_limits<double>::infinity();
+    double bestT = maxDistance / ray.direction.norm();
     auto boxEntry = [&](const Node &node, double *entry) {
         double t0 = 0.0, t1 = bestT;
         for (int k = 0; k < 3; ++k) {

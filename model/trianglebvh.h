@@ -3,6 +3,7 @@
 #include "raycast.h"
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -32,8 +33,10 @@ public:
     int nodeCount() const { return static_cast<int>(m_nodes.size()); }
 
     /// Nearest hit, same result as raycastTriangles() over the triangles given to build()
-    /// (triangle numbers are theirs). No allocation.
-    TriangleHit raycast(const Ray &ray, std::span<const float> positions) const;
+    /// (triangle numbers are theirs). No allocation. Hits at `maxDistance` (model units) or
+    /// beyond are ignored, which lets a short ray (a visibility test) skip most boxes.
+    TriangleHit raycast(const Ray &ray, std::span<const float> positions,
+                        double maxDistance = std::numeric_limits<double>::infinity()) const;
 
 private:
     struct Node
