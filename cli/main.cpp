@@ -8,6 +8,7 @@
 #include "infocommand.h"
 #include "posecommand.h"
 #include "rigcommand.h"
+#include "weightscommand.h"
 
 #include <QCoreApplication>
 #include <QLocale>
@@ -31,6 +32,8 @@ const CliCommand kCommands[] = {
      &rigCommand},
     {"pose", QT_TRANSLATE_NOOP("Cli", "write the skinned mesh of a rigged model in a pose"),
      &poseCommand},
+    {"weights", QT_TRANSLATE_NOOP("Cli", "automatic skin weights for a rig (bone heat, envelope)"),
+     &weightsCommand},
 };
 
 QString usage()
