@@ -99,6 +99,16 @@ HanimFitter::HanimFitter(const MeshSlicer &mesh, const Rig &rig, double scale)
         else if (j.side == 0)
             j.role = Role::Midline;
     }
+    m_partner.assign(m_joints.size(), -1);
+    for (int i = 0; i < int(m_joints.size()); ++i) {
+        if (m_joints[i].side == 0)
+            continue;
+        const QString other = hanim::mirrorName(m_joints[i].name);
+        for (int k = 0; k < int(m_joints.size()); ++k) {
+            if (m_joints[k].name == other)
+                m_partner[i] = k;
+        }
+    }
     // Joints below an ankle are the foot's, below a wrist the hand's.
     for (int i = 0; i < int(m_joints.size()); ++i) {
         for (int p = m_joints[i].parent; p >= 0; p = m_joints[p].parent) {
@@ -574,8 +584,35 @@ void HanimFitter::fitArm(int side)
     }
 }
 
+void HanimFitter::mirrorLeftToRight()
+{
+    for (int i = 0; i < int(m_joints.size()); ++i) {
+        Joint &j = m_joints[i];
+        if (j.side < 0 && m_partner[i] >= 0) {
+            const Vector3d &left = m_joints[m_partner[i]].position;
+            j.position = Vector3d(-left.x(), left.y(), left.z());
+        } else if (j.side == 0 && !j.name.isEmpty()) {
+            j.position.x() = 0.0;
+        }
+    }
+}
+
 void HanimFitter::fit()
 {
+    if (m_mirror) {
+        // H-Anim's default centres are not symmetric (the right leg stands 1–3 cm nearer the
+        // midline): start both sides from the left, fit the left, mirror it.
+        mirrorLeftToRight();
+        fitMidline();
+        fitLeg(1);
+        fitArm(1);
+        mirrorLeftToRight();
+        m_armAngle[1] = m_armAngle[0];
+        m_notes << QCoreApplication::translate(
+            "PlaceAtOrigin", "The mesh is mirror-symmetric across x = 0: the left side was "
+                             "fitted and mirrored onto the right.");
+        return;
+    }
     fitMidline();
     for (int side : {1, -1}) {
         fitLeg(side);

@@ -21,6 +21,10 @@ class HanimFitter
 public:
     HanimFitter(const MeshSlicer &mesh, const Rig &rig, double scale);
 
+    /// Declares the mesh mirror-symmetric across x = 0: fit() then fits the midline and the
+    /// left side (starting both sides from the template's left side) and mirrors the left joints
+    /// onto their right partners, so that the two sides cannot come out differently.
+    void setMirrorSymmetric(bool symmetric) { m_mirror = symmetric; }
     /// Runs the fit (without it, fittedRig() is the scaled rig).
     void fit();
     /// The input rig with its offsets recomputed from the fitted centres.
@@ -64,6 +68,8 @@ private:
     void fitLeg(int side);
     void fitArm(int side);
     void noteKept(int joint);
+    /// Right joints := mirror images of their left partners; named midline joints onto x = 0.
+    void mirrorLeftToRight();
 
     const MeshSlicer &m_mesh;
     Rig m_rig;
@@ -71,6 +77,8 @@ private:
     std::vector<Joint> m_joints;
     std::vector<Eigen::Matrix3d> m_restWorldRotations;
     double m_armAngle[2] = {0.0, 0.0};
+    bool m_mirror = false;
+    std::vector<int> m_partner; ///< the same joint on the other side, -1 if none
     QStringList m_notes;
 };
 

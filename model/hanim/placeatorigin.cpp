@@ -3,6 +3,7 @@
 #include "hanimfitter.h"
 #include "hanimtemplate.h"
 #include "meshslicer.h"
+#include "mirrorsymmetry.h"
 
 #include <Eigen/Eigenvalues>
 #include <QCoreApplication>
@@ -282,7 +283,12 @@ PlaceAtOriginResult placeAtOrigin(const Mesh &mesh, const Rig &rig, double rigHe
         between = 0.5f * (feet[0].centroid + feet[1].centroid);
     else if (feet.size() == 1)
         between = feet[0].centroid;
-    const Vector3d shift(-between.y(), -floorY, -between.x());
+    Vector3d shift(-between.y(), -floorY, -between.x());
+    // A mirror-symmetric figure (within 0.2 % of its height, a few millimetres) gets its mirror
+    // plane as x = 0, and the fit mirrors one side onto the other.
+    const MirrorPlane mirror = findMirrorPlaneX(slicer.points(), 0.002 * height);
+    if (mirror.symmetric)
+        shift.x() = -mirror.x;
     double scale = 1.0;
     if (options.scaleToMetres) {
         const double target =
@@ -301,6 +307,7 @@ PlaceAtOriginResult placeAtOrigin(const Mesh &mesh, const Rig &rig, double rigHe
     slicer.transform(Eigen::Matrix3f::Identity() * float(scale), (scale * shift).cast<float>());
 
     HanimFitter fitter(slicer, rig, result.height / rigHeight);
+    fitter.setMirrorSymmetric(mirror.symmetric);
     if (options.fitJoints)
         fitter.fit();
     result.rig = fitter.fittedRig();
