@@ -11,6 +11,7 @@
 #include "reachcommand.h"
 #include "rigcommand.h"
 #include "romcommand.h"
+#include "weightscommand.h"
 
 #include <QCoreApplication>
 #include <QLocale>
@@ -40,6 +41,8 @@ const CliCommand kCommands[] = {
      &romCommand},
     {"reach", QT_TRANSLATE_NOOP("Cli", "reach envelope of a joint: point cloud and voxel hull"),
      &reachCommand},
+    {"weights", QT_TRANSLATE_NOOP("Cli", "automatic skin weights for a rig (bone heat, envelope)"),
+     &weightsCommand},
 };
 
 QString usage()

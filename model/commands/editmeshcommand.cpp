@@ -1,6 +1,8 @@
 #include "editmeshcommand.h"
 
 #include "model/document.h"
+#include "model/documentedit.h"
+#include "model/meshmemory.h"
 
 #include <QCoreApplication>
 
@@ -30,31 +32,28 @@ EditMeshCommand::EditMeshCommand(Document *document, MeshEditResult result)
     }
 }
 
-void EditMeshCommand::applyGeometry(bool after)
+std::size_t EditMeshCommand::memoryUsage() const
 {
+    std::size_t bytes = DocumentCommand::memoryUsage() +
+                        (m_vertices.capacity() + m_faces.capacity()) * sizeof(int);
+    if (m_part)
+        bytes += meshMemoryUsage(m_part->mesh) + m_part->groups.size() * sizeof(MeshGroup) +
+                 m_part->materials.size() * sizeof(Material);
+    if (m_geometry)
+        bytes += m_geometry->memoryUsage();
+    return bytes;
+}
+
+void EditMeshCommand::apply(DocumentEdit &edit)
+{
+    if (m_part) {
+        edit.swapMesh(m_part->mesh, m_part->groups, m_part->materials);
+        return;
+    }
     MeshGeometry geometry = MeshGeometry::capture(document()->mesh());
-    m_geometry->applyTo(geometry, after);
-    document()->setMeshGeometry(geometry);
-}
-
-void EditMeshCommand::redo()
-{
-    if (isInert())
-        return;
-    if (m_part)
-        document()->swapMesh(m_part->mesh, m_part->groups, m_part->materials);
-    else
-        applyGeometry(true);
-}
-
-void EditMeshCommand::undo()
-{
-    if (isInert())
-        return;
-    if (m_part)
-        document()->swapMesh(m_part->mesh, m_part->groups, m_part->materials);
-    else
-        applyGeometry(false);
+    m_patchApplied = !m_patchApplied;
+    m_geometry->applyTo(geometry, m_patchApplied);
+    edit.swapGeometry(geometry);
 }
 
 } // namespace marionette

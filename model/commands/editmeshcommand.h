@@ -24,17 +24,21 @@ public:
     const std::vector<int> &selectedVertices() const { return m_vertices; }
     const std::vector<int> &selectedFaces() const { return m_faces; }
 
-    void redo() override;
-    void undo() override;
+    std::size_t memoryUsage() const override;
+
+protected:
+    void apply(DocumentEdit &edit) override;
 
 private:
-    void applyGeometry(bool after);
 
     // The mesh part the document does not hold: the edit before redo, the old one after.
     std::unique_ptr<MeshPart> m_part;
     std::unique_ptr<GeometryPatch> m_geometry;
     std::vector<int> m_vertices;
     std::vector<int> m_faces;
+    /// For a geometry patch: whether the document holds the edited positions (the patch keeps
+    /// both sides, so the one apply path flips between them).
+    bool m_patchApplied = false;
 };
 
 } // namespace marionette

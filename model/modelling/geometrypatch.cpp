@@ -51,4 +51,13 @@ void GeometryPatch::applyTo(Mesh &mesh, bool after) const
     });
 }
 
+std::size_t GeometryPatch::memoryUsage() const
+{
+    std::size_t bytes = sizeof(GeometryPatch);
+    for (const Vec3Change *c : {&points, &vertexNormals, &faceNormals, &halfedgeNormals})
+        bytes += c->indices.capacity() * sizeof(int) +
+                 (c->before.capacity() + c->after.capacity()) * sizeof(OpenMesh::Vec3f);
+    return bytes;
+}
+
 } // namespace marionette

@@ -37,6 +37,8 @@ struct GeometryPatch
     void applyTo(MeshGeometry &geometry, bool after) const;
     /// The same straight on a mesh (a preview on a scratch copy, say).
     void applyTo(Mesh &mesh, bool after) const;
+    /// Bytes the patch holds (for the undo history's budget).
+    std::size_t memoryUsage() const;
 };
 
 } // namespace marionette
