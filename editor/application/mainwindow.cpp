@@ -36,6 +36,7 @@
 #include <QLocale>
 #include <QMenu>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -124,10 +125,19 @@ void MainWindow::createDocks()
     historyLayout->addWidget(m_historyNote);
     historyLayout->addWidget(m_undoView, 1);
 
-    auto dock = [this](QWidget *widget, const char *name) {
+    auto dock = [this](QWidget *widget, const char *name, bool scroll = false) {
         auto *d = new QDockWidget(this);
         d->setObjectName(QLatin1String(name));
-        d->setWidget(widget);
+        if (scroll) {
+            // Long panels scroll instead of making the window taller than the screen.
+            auto *area = new QScrollArea(d);
+            area->setWidget(widget);
+            area->setWidgetResizable(true);
+            area->setFrameShape(QFrame::NoFrame);
+            d->setWidget(area);
+        } else {
+            d->setWidget(widget);
+        }
         d->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
                        QDockWidget::DockWidgetFloatable);
         m_actions->panelsMenu->addAction(d->toggleViewAction());
@@ -137,8 +147,8 @@ void MainWindow::createDocks()
     m_inspectorDock = dock(m_inspector, "inspectorDock");
     m_historyDock = dock(m_historyPanel, "historyDock");
     m_referenceDock = dock(m_referencePanel, "referenceDock");
-    m_weightsDock = dock(m_weightsPanel, "weightsDock");
-    m_brushDock = dock(m_brushPanel, "brushDock");
+    m_weightsDock = dock(m_weightsPanel, "weightsDock", true);
+    m_brushDock = dock(m_brushPanel, "brushDock", true);
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
@@ -149,7 +159,7 @@ void MainWindow::createDocks()
     tabifyDockWidget(m_weightsDock, m_brushDock);
     m_inspectorDock->raise();
     m_historyDock->raise();
-    resizeDocks({m_outlinerDock, m_inspectorDock}, {310, 330}, Qt::Horizontal);
+    resizeDocks({m_outlinerDock, m_inspectorDock}, {370, 330}, Qt::Horizontal);
     resizeDocks({m_inspectorDock, m_historyDock}, {520, 300}, Qt::Vertical);
 }
 
@@ -238,8 +248,7 @@ void MainWindow::connectActions()
     connect(a->selectInvert, &QAction::triggered, m_selection, &SelectionController::invert);
     connect(a->selectGrow, &QAction::triggered, m_selection, &SelectionController::grow);
     connect(a->selectShrink, &QAction::triggered, m_selection, &SelectionController::shrink);
-    connect(a->selectLinked, &QAction::triggered, m_selection,
-            &SelectionController::selectLinked);
+    connect(a->selectLinked, &QAction::triggered, m_selection, &SelectionController::selectLinked);
     connect(a->selectByJoint, &QAction::triggered, this,
             [this] { m_selection->selectByJoint(m_state->weightThreshold()); });
     connect(a->lassoSelect, &QAction::toggled, m_state, &EditorState::setLassoSelect);
@@ -284,7 +293,8 @@ void MainWindow::connectState()
     connect(m_selection, &SelectionController::summaryChanged, m_selectionLabel, &QLabel::setText);
     m_selectionLabel->setText(m_selection->summary());
     connect(m_document, &Document::interactionChanged, this, &MainWindow::updateInteractionLock);
-    connect(m_document->history(), &UndoHistory::stepsDropped, this, &MainWindow::updateHistoryNote);
+    connect(m_document->history(), &UndoHistory::stepsDropped, this,
+            &MainWindow::updateHistoryNote);
     connect(m_state, &EditorState::shadingModeChanged, this, [this](ShadingMode mode) {
         QAction *actions[] = {m_actions->shadingSolid, m_actions->shadingWireframe,
                               m_actions->shadingSolidWireframe, m_actions->shadingXRay};

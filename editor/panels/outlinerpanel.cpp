@@ -40,7 +40,7 @@ OutlinerPanel::OutlinerPanel(EditorState *state, QWidget *parent)
     m_view->header()->setSectionResizeMode(OutlinerModel::NameColumn, QHeaderView::Stretch);
     m_view->header()->setSectionResizeMode(OutlinerModel::HanimNameColumn,
                                            QHeaderView::Interactive);
-    m_view->header()->resizeSection(OutlinerModel::HanimNameColumn, 110);
+    m_view->header()->resizeSection(OutlinerModel::HanimNameColumn, 100);
     for (int column : {int(OutlinerModel::VerticesColumn), int(OutlinerModel::LockColumn)})
         m_view->header()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     m_view->expandAll();

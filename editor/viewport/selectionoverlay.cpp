@@ -19,7 +19,8 @@ SelectionOverlay::SelectionOverlay(Qt3DRender::QLayer *layer, Qt3DCore::QNode *p
       m_selectedDots(new GeometryEntity(Qt3DRender::QGeometryRenderer::Points, this)),
       m_faces(new GeometryEntity(Qt3DRender::QGeometryRenderer::Triangles, this))
 {
-    m_dots->addComponent(viewportmaterials::createMarker(QColor(20, 22, 26, 200), 3.0f, m_dots));
+    // Unselected vertices: small and faint, so a dense mesh stays readable.
+    m_dots->addComponent(viewportmaterials::createMarker(QColor(25, 28, 34, 120), 2.0f, m_dots));
     m_selectedDots->addComponent(
         viewportmaterials::createMarker(QColor(255, 150, 40), 6.0f, m_selectedDots));
     m_faces->addComponent(

@@ -106,8 +106,9 @@ private Q_SLOTS:
         const std::vector<int> selected = DocumentSelection::selectedVertices(doc->mesh());
         QVERIFY(selected.size() > 10);
         for (int v : selected)
-            QVERIFY2(QRectF(box).adjusted(-1, -1, 1, 1).contains(vertexPixel(w, ViewKind::Front, v)),
-                     qPrintable(QString::number(v)));
+            QVERIFY2(
+                QRectF(box).adjusted(-1, -1, 1, 1).contains(vertexPixel(w, ViewKind::Front, v)),
+                qPrintable(QString::number(v)));
         QVERIFY(w.selectionText().contains(QString::number(selected.size())));
         QVERIFY(doc->undoStack()->count() == 0); // selecting is not an undo step
         QVERIFY(!doc->isModified());
@@ -198,7 +199,8 @@ private Q_SLOTS:
         // Assign 40 % of the hip to them: MilkShape's partial assign, the knee makes room.
         const JointId hip = jointByHanim(*doc, "l_hip");
         w.editorState()->selectJoint(hip);
-        auto *weight = w.weightsPanel()->findChild<QDoubleSpinBox *>(QStringLiteral("assignWeight"));
+        auto *weight =
+            w.weightsPanel()->findChild<QDoubleSpinBox *>(QStringLiteral("assignWeight"));
         typeInto(weight, QStringLiteral("40"));
         QTest::mouseClick(assign, Qt::LeftButton);
         QCOMPARE(doc->undoStack()->count(), 2);
@@ -220,8 +222,9 @@ private Q_SLOTS:
             QVERIFY(std::binary_search(assigned.begin(), assigned.end(), v));
         // Remove the knee from them: the hip is all that is left.
         DocumentSelection::selectVertices(*doc, selected, SelectionOp::Replace);
-        QTest::mouseClick(w.weightsPanel()->findChild<QPushButton *>(QStringLiteral("removeButton")),
-                          Qt::LeftButton);
+        QTest::mouseClick(
+            w.weightsPanel()->findChild<QPushButton *>(QStringLiteral("removeButton")),
+            Qt::LeftButton);
         for (int v : selected)
             QCOMPARE(meshprops::weights(doc->mesh())[v], SkinInfluences::single(hip));
         // Three steps, each undone exactly.
@@ -251,13 +254,27 @@ private Q_SLOTS:
         const std::vector<SkinInfluences> old(meshprops::weights(doc->mesh()).begin(),
                                               meshprops::weights(doc->mesh()).end());
         // Across the left shin, well below the hip.
-        const Eigen::Vector3d knee = doc->rig().restWorldPositions()[doc->rig().indexOf(
-            jointByHanim(*doc, "l_knee"))];
+        const Eigen::Vector3d knee =
+            doc->rig().restWorldPositions()[doc->rig().indexOf(jointByHanim(*doc, "l_knee"))];
         const QPoint from =
-            w.viewport()->projectToWindow(ViewKind::Front, knee + Eigen::Vector3d(-0.02, -0.12, 0.1))
+            w.viewport()
+                ->projectToWindow(ViewKind::Front, knee + Eigen::Vector3d(-0.02, -0.12, 0.1))
                 .toPoint();
         const QPoint to = from + QPoint(0, 60);
         QWindow *render = w.viewport()->renderWindow();
+        // Red pixels of the heat map around the stroke, before and after it.
+        const QRect rect = w.viewport()->viewRect(ViewKind::Front);
+        const QRect around = QRect(from, to).adjusted(-25, -10, 25, 10).translated(-rect.topLeft());
+        auto redPixels = [&] {
+            const QImage frame = w.viewport()->captureFrame(); // the maximised view alone
+            int red = 0;
+            for (int y = around.top(); y <= around.bottom(); ++y) {
+                for (int x = around.left(); x <= around.right(); ++x)
+                    red += isHeat(frame.pixel(x, y), true);
+            }
+            return red;
+        };
+        const int redBefore = redPixels();
         drag(render, from, to, {}, false);
         // While painting: a preview, undo and save wait.
         QVERIFY(doc->isInteracting());
@@ -277,16 +294,10 @@ private Q_SLOTS:
         }
         QVERIFY2(raised > 5, qPrintable(QString::number(raised)));
         // The heat map shows the painted shin red now (it was blue: the hip did not move it).
-        // captureFrame() of a maximised view is that view alone.
-        const QImage frame = w.viewport()->captureFrame();
-        const QPoint middle = (from + to) / 2 - w.viewport()->viewRect(ViewKind::Front).topLeft();
-        int red = 0;
-        for (int dy = -4; dy <= 4; ++dy) {
-            for (int dx = -4; dx <= 4; ++dx)
-                red += isHeat(frame.pixel(middle + QPoint(dx, dy)), true);
-        }
-        QVERIFY2(red > 40, qPrintable(QString::number(red)));
+        const int redAfter = redPixels();
         keepScreenshot(w, QStringLiteral("rigging-weight-paint.png"));
+        QVERIFY2(redAfter > redBefore + 300,
+                 qPrintable(QStringLiteral("%1 -> %2").arg(redBefore).arg(redAfter)));
         doc->undoStack()->undo();
         QVERIFY(doc->fingerprint() == before);
     }
@@ -302,7 +313,8 @@ private Q_SLOTS:
         const QByteArray before = doc->fingerprint();
         const Eigen::Vector3d kneeAt = doc->rig().restWorldPositions()[doc->rig().indexOf(knee)];
         const QPoint from =
-            w.viewport()->projectToWindow(ViewKind::Front, kneeAt + Eigen::Vector3d(0, 0.05, 0.1))
+            w.viewport()
+                ->projectToWindow(ViewKind::Front, kneeAt + Eigen::Vector3d(0, 0.05, 0.1))
                 .toPoint();
         QWindow *render = w.viewport()->renderWindow();
         drag(render, from, from + QPoint(0, 40), {}, false);
@@ -312,15 +324,26 @@ private Q_SLOTS:
         QVERIFY(doc->fingerprint() == before);
         QCOMPARE(doc->undoStack()->count(), 0);
 
-        // The knee locked: a stroke over the knee leaves every knee weight as it was.
-        w.editorState()->setJointLocked(knee, true);
+        // The ankle locked: a stroke down the lower shin, which the knee and the ankle share,
+        // takes the hip's weight from the knee only.
+        const JointId ankle = jointByHanim(*doc, "l_talocrural");
+        w.editorState()->setJointLocked(ankle, true);
         const std::vector<SkinInfluences> old(meshprops::weights(doc->mesh()).begin(),
                                               meshprops::weights(doc->mesh()).end());
-        drag(render, from, from + QPoint(0, 40));
+        const Eigen::Vector3d ankleAt = doc->rig().restWorldPositions()[doc->rig().indexOf(ankle)];
+        const QPoint shin = w.viewport()
+                                ->projectToWindow(ViewKind::Front, (kneeAt + ankleAt) / 2 +
+                                                                       Eigen::Vector3d(0, 0, 0.1))
+                                .toPoint();
+        drag(render, shin - QPoint(0, 30), shin + QPoint(0, 30));
         QCOMPARE(doc->undoStack()->count(), 1);
         const std::span<const SkinInfluences> now = meshprops::weights(doc->mesh());
-        for (size_t v = 0; v < now.size(); ++v)
-            QCOMPARE(now[v].weightOf(knee), old[v].weightOf(knee));
+        int changed = 0;
+        for (size_t v = 0; v < now.size(); ++v) {
+            QCOMPARE(now[v].weightOf(ankle), old[v].weightOf(ankle));
+            changed += !(now[v] == old[v]);
+        }
+        QVERIFY(changed > 0);
     }
 
     void weightsScreenshotFromTheCommandLine()
@@ -329,10 +352,10 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("weights.png"));
         QProcess process;
-        process.start(exe, {QStringLiteral("--screenshot"), out, QStringLiteral("--weights"),
-                            QStringLiteral("l_hip"), QStringLiteral("--view"),
-                            QStringLiteral("front"), QStringLiteral("--size"),
-                            QStringLiteral("400x600")});
+        process.start(exe,
+                      {QStringLiteral("--screenshot"), out, QStringLiteral("--weights"),
+                       QStringLiteral("l_hip"), QStringLiteral("--view"), QStringLiteral("front"),
+                       QStringLiteral("--size"), QStringLiteral("400x600")});
         QVERIFY(process.waitForFinished(60000));
         QCOMPARE(process.exitCode(), 0);
         const QImage image(out);

@@ -31,6 +31,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 set(model ${MARIONETTE_SOURCE_DIR}/model)
 set(kin ${MARIONETTE_SOURCE_DIR}/kinematics)
+# The whole kinematics layer (Eigen only, small): limits call into swing-twist, IK helpers, ...
+file(GLOB kin_sources CONFIGURE_DEPENDS ${kin}/*.cpp)
 add_executable(fuzz_gltfreader
   ${MARIONETTE_SOURCE_DIR}/tests/fuzz/fuzz_gltfreader.cpp
   ${io}/gltfaccessors.cpp ${io}/gltfjson.cpp ${io}/gltfmeshlayout.cpp ${io}/gltfnodes.cpp
@@ -42,8 +44,7 @@ add_executable(fuzz_gltfreader
   ${model}/meshproperties.cpp ${model}/referenceimage.cpp ${model}/rig.cpp
   ${model}/skininfluences.cpp ${model}/skininfluencesquantise.cpp
   ${model}/hanim/hanimnames.cpp ${MARIONETTE_SOURCE_DIR}/resources/hanim/hanim.qrc
-  ${kin}/doflimits.cpp ${kin}/jointlocalmatrix.cpp ${kin}/jointtype.cpp ${kin}/pose.cpp
-  ${kin}/rotation.cpp ${kin}/skeleton.cpp)
+  ${kin_sources})
 target_include_directories(fuzz_gltfreader PRIVATE ${MARIONETTE_SOURCE_DIR})
 target_include_directories(fuzz_gltfreader SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_compile_definitions(fuzz_gltfreader PRIVATE _USE_MATH_DEFINES)
