@@ -248,6 +248,28 @@ private slots:
         QCOMPARE(type.exitCode, 1);
         QVERIFY(type.errorLine().contains(unknown));
 
+        // Issue 10 §1: the OBJ face line that aborted `info` in OpenMesh's reader, and special
+        // files: exit 1 with one line naming the file, never a crash or a hang.
+        const QString stray = clitest::write(
+            dir(), "stray.obj",
+            QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf \x80\x7f\x801 2/2/1 3/3/1\n"));
+        const clitest::Result strayResult = clitest::run({"info", stray});
+        QCOMPARE(strayResult.exitCode, 1);
+        QVERIFY2(strayResult.errorLine().startsWith("marionette-cli: " + stray + ": ") &&
+                     strayResult.errorLine().contains("line 5"),
+                 strayResult.err.constData());
+        const QString zero = dir().filePath("zero.ms3d");
+        QFile::remove(zero);
+        QVERIFY(QFile::link(QStringLiteral("/dev/zero"), zero));
+        const clitest::Result zeroResult = clitest::run({"info", zero});
+        QCOMPARE(zeroResult.exitCode, 1);
+        QVERIFY2(zeroResult.errorLine().contains("not a file"), zeroResult.err.constData());
+        const QString folder = dir().filePath("folder.ms3d");
+        QVERIFY(QDir().mkpath(folder));
+        const clitest::Result folderResult = clitest::run({"info", folder});
+        QCOMPARE(folderResult.exitCode, 1);
+        QVERIFY2(folderResult.errorLine().contains("not a file"), folderResult.err.constData());
+
         QCOMPARE(clitest::run({"info"}).exitCode, 2);
         QCOMPARE(clitest::run({"info", truncated, truncated}).exitCode, 2);
         QCOMPARE(clitest::run({"info", truncated, "--bogus"}).exitCode, 2);

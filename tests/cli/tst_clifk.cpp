@@ -216,6 +216,26 @@ private slots:
         QCOMPARE(r.errorLine(), QStringLiteral("marionette-cli: %1: no such file").arg(missing));
     }
 
+    void specialFilesAreRefused()
+    {
+        // Issue 10 §1: a JSON "file" that is a device or a folder is refused before reading
+        // (a link to /dev/zero read for ever).
+        const QString zero = dir().filePath("zero.json");
+        QFile::remove(zero);
+        QVERIFY(QFile::link(QStringLiteral("/dev/zero"), zero));
+        const QString folder = dir().filePath("folder.json");
+        QVERIFY(QDir().mkpath(folder));
+        const QString skel = clitest::write(dir(), "skel.json", twoJointSkeleton());
+        for (const QStringList &arguments :
+             {QStringList{"fk", "--skeleton", zero}, QStringList{"fk", "--skeleton", folder},
+              QStringList{"fk", "--skeleton", skel, "--pose", zero}}) {
+            const clitest::Result r = clitest::run(arguments);
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY2(r.errorLine().contains("not a file") && !r.errorLine().contains('\n'),
+                     r.err.constData());
+        }
+    }
+
     void badUsage_data()
     {
         QTest::addColumn<QStringList>("arguments");

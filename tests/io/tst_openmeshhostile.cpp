@@ -8,8 +8,14 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
+#include <chrono>
 #include <cstring>
+#include <fcntl.h>
 #include <limits>
+#include <sys/stat.h>
+#include <thread>
+#include <unistd.h>
 
 using namespace marionette;
 using namespace openmeshtest;
@@ -117,6 +123,25 @@ private slots:
         om += raw(quint32(1000000)) + raw(quint32(1)) + raw(quint32(3));
         QTest::newRow("om huge header") << "huge.om" << om << "1000000";
         QTest::newRow("folder") << "folder.obj" << QByteArray() << "folder";
+
+        // Issue 10 §1: face lines OpenMesh's OBJ reader asserted on (OBJReader.cc:633,
+        // '!vhandles.empty()'), which killed the editor. They are errors naming the line.
+        const QByteArray triangleWithUvs("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n");
+        QTest::newRow("obj stray bytes in a face")
+            << "stray.obj" << triangleWithUvs + QByteArray("f \x80\x7f\x801 2/2/1 3/3/1\n")
+            << "line 7";
+        QTest::newRow("obj face corner without a vertex")
+            << "slash.obj" << triangleWithUvs + QByteArray("f /1 2/2/1 3/3/1\n") << "line 7";
+        // ASCII STL numbers are checked like OBJ/OFF/PLY ones (1e999 became 3.4e38, "2 abc 0"
+        // became (2, 0, 0), both silently).
+        auto asciiStl = [](const char *vertex) {
+            return QByteArray("solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex ") +
+                   vertex + "\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+        };
+        QTest::newRow("stl ascii out of range") << "range.stl" << asciiStl("1e999 0 0") << "line 5";
+        QTest::newRow("stl ascii not a number") << "abc.stl" << asciiStl("2 abc 0") << "line 5";
+        QTest::newRow("stl ascii nan") << "nan.stl" << asciiStl("nan 0 0") << "line 5";
+        QTest::newRow("stl ascii missing coordinate") << "short.stl" << asciiStl("1 0") << "line 5";
     }
 
     void hostileFilesFailWithAMessage()
@@ -145,7 +170,63 @@ private slots:
         QCOMPARE(content.groups[0].name, QStringLiteral("untouched"));
         QCOMPARE(int(content.mesh.n_faces()), faces);
     }
+
+    void specialFilesAreRefused_data();
+    void specialFilesAreRefused();
 };
+
+// Issue 10 §1: a path that is not a regular file is refused before anything reads it (a link to
+// /dev/zero aborted with std::bad_alloc; a FIFO blocked the reader for ever).
+void TestOpenMeshHostile::specialFilesAreRefused_data()
+{
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QString>("extension");
+    for (const char *kind : {"device", "folder", "fifo"}) {
+        for (const char *extension : {"ms3d", "obj", "off", "ply", "stl", "om"})
+            QTest::addRow("%s .%s", kind, extension)
+                << QString::fromLatin1(kind) << QString::fromLatin1(extension);
+    }
+}
+
+void TestOpenMeshHostile::specialFilesAreRefused()
+{
+    QFETCH(QString, kind);
+    QFETCH(QString, extension);
+    const QString file = path(QStringLiteral("%1.%2").arg(kind, extension));
+    QFile::remove(file);
+    if (kind == QLatin1String("device"))
+        QVERIFY(QFile::link(QStringLiteral("/dev/zero"), file));
+    else if (kind == QLatin1String("folder"))
+        QVERIFY(QDir().mkpath(file));
+    else
+        QCOMPARE(mkfifo(QFile::encodeName(file).constData(), 0600), 0);
+
+    // A reader that blocks on the FIFO is released after a few seconds (then it sees an empty
+    // file), so a regression fails the test instead of hanging it.
+    std::atomic<bool> done{false};
+    std::thread release([&] {
+        for (int i = 0; i < 100 && !done; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        while (!done) {
+            const int fd = ::open(QFile::encodeName(file).constData(), O_WRONLY | O_NONBLOCK);
+            if (fd >= 0)
+                ::close(fd);
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+    });
+    DocumentContent content = contentOf(testmeshes::wavySheet(3, 3));
+    IoError error;
+    QStringList warnings;
+    const long memoryBefore = peakMemoryKb();
+    const bool read = FormatRegistry::readFile(file, &content, &error, &warnings);
+    done = true;
+    release.join();
+    QVERIFY(!read);
+    QVERIFY2(peakMemoryKb() - memoryBefore < 64 * 1024, "the read allocated by the file's word");
+    QCOMPARE(error.file, file);
+    QVERIFY2(error.reason.contains(QStringLiteral("not a file")), qPrintable(error.message()));
+    QCOMPARE(int(content.mesh.n_faces()), 2 * 2 * 2);
+}
 
 QTEST_GUILESS_MAIN(TestOpenMeshHostile)
 #include "tst_openmeshhostile.moc"
