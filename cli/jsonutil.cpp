@@ -1,7 +1,9 @@
 #include "jsonutil.h"
 
+#include "model/io/regularfile.h"
+
 #include <QCoreApplication>
-#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 
 namespace jsonutil {
@@ -17,16 +19,15 @@ class Text
 
 bool readFile(const QString &path, QJsonDocument *document, QString *error)
 {
-    QFile file(path);
-    if (!file.exists()) {
+    if (!QFileInfo::exists(path)) {
         *error = Text::tr("no such file");
         return false;
     }
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = Text::tr("cannot read: %1").arg(file.errorString());
+    // A folder, device or pipe is refused before it is opened; the bytes read are bounded by
+    // the file's size (a skeleton, pose or DH table is a few kB; 64 MiB is far beyond any).
+    QByteArray bytes;
+    if (!marionette::readRegularFile(path, qint64(64) << 20, &bytes, error))
         return false;
-    }
-    const QByteArray bytes = file.readAll();
     QJsonParseError parseError;
     *document = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {

@@ -1,5 +1,7 @@
 #include "ms3dreader.h"
 
+#include "regularfile.h"
+
 #include "ms3dcursor.h"
 #include "ms3dhierarchy.h"
 
@@ -650,33 +652,14 @@ bool readMs3d(const QByteArray &bytes, const QString &fileNameForMessages, Ms3dF
 
 bool readMs3dFile(const QString &path, Ms3dFile *out, IoError *error, QStringList *warnings)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = IoError{path, QString(), -1,
-                             QCoreApplication::translate("Ms3dReader", "cannot open the file: %1")
-                                 .arg(file.errorString())};
-        return false;
-    }
-    // One block of the file's size: readAll() grows its buffer in steps (4 MiB for a 2.7 MB
-    // file), which costs a copy and, being over malloc's mmap threshold, fresh pages every time.
+    // The largest file the format can describe is far below this (65,534 vertices and
+    // triangles, 128 joints with 65,535 keys each, comments): anything bigger is not an MS3D.
+    constexpr qint64 kMaxMs3dSize = qint64(1) << 30;
     QByteArray bytes;
-    const qint64 size = file.size();
-    if (size > 0 && size < (qint64(1) << 31)) {
-        bytes = QByteArray(size, Qt::Uninitialized); // exactly (resize() rounds up)
-        const qint64 got = file.read(bytes.data(), size);
-        if (got >= 0 && got < size)
-            bytes.truncate(got); // shorter than its size said: parse what is there
-        if (got == size && !file.atEnd())
-            bytes += file.readAll(); // grew meanwhile (or a special file): take the rest too
-    } else {
-        bytes = file.readAll();
-    }
-    if (file.error() != QFileDevice::NoError) {
+    QString reason;
+    if (!readRegularFile(path, kMaxMs3dSize, &bytes, &reason)) {
         if (error)
-            *error = IoError{path, QString(), -1,
-                             QCoreApplication::translate("Ms3dReader", "cannot read the file: %1")
-                                 .arg(file.errorString())};
+            *error = IoError{path, QString(), -1, reason};
         return false;
     }
     return readMs3d(bytes, path, out, error, warnings);
