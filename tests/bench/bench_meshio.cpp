@@ -1,8 +1,10 @@
-// Mesh import through OpenMesh: file → DocumentContent for a 1M-triangle OBJ with normals and
-// UVs, generated once into a temporary folder at the first run.
+// Mesh import: file → DocumentContent for a 1M-triangle OBJ with normals and UVs, generated once
+// into a temporary folder at the first run; and the triangulation of one large concave polygon
+// (a comb: the case a fan gets wrong and a naive ear clipper takes quadratic time on).
 
 #include "model/documentcontent.h"
 #include "model/io/formatregistry.h"
+#include "model/io/openmeshtriangulation.h"
 
 #include <benchmark/benchmark.h>
 
@@ -83,6 +85,31 @@ void BM_ObjImport(benchmark::State &state)
     state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(faces));
 }
 
+void BM_TriangulateComb(benchmark::State &state)
+{
+    const int corners = int(state.range(0));
+    const int teeth = (corners - 3) / 2;
+    std::vector<OpenMesh::Vec3f> outline;
+    outline.emplace_back(0.f, 0.f, 0.f);
+    outline.emplace_back(float(teeth), 0.f, 0.f);
+    for (int i = teeth; i > 0; --i) {
+        outline.emplace_back(float(i), 1.f, 0.f);
+        outline.emplace_back(float(i) - 0.5f, 3.f, 0.f);
+    }
+    outline.emplace_back(0.f, 1.f, 0.f);
+    std::vector<std::array<int, 3>> triangles;
+    for (auto _ : state) {
+        triangles.clear();
+        if (triangulatePolygon(outline, triangles) != Triangulation::EarClipped) {
+            state.SkipWithError("the comb was not ear-clipped");
+            return;
+        }
+        benchmark::DoNotOptimize(triangles.data());
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(outline.size()));
+}
+
 } // namespace
 
+BENCHMARK(BM_TriangulateComb)->Arg(1003)->Arg(100003)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ObjImport)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(3);

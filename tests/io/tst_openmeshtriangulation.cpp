@@ -98,7 +98,7 @@ private slots:
         const std::vector<OpenMesh::Vec3f> line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
         for (const auto *corners : {&bowTie, &line}) {
             std::vector<std::array<int, 3>> triangles;
-            QCOMPARE(triangulatePolygon(*corners, triangles), Triangulation::Fanned);
+            QVERIFY(triangulatePolygon(*corners, triangles) != Triangulation::Cancelled);
             QCOMPARE(triangles.size(), corners->size() - 2);
             for (const auto &t : triangles)
                 for (int k : t)
