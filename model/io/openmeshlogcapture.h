@@ -2,17 +2,18 @@
 
 #include <QStringList>
 
-#include <memory>
 #include <mutex>
-#include <sstream>
+#include <string>
 
 namespace marionette {
 
 /// While alive: holds the lock that serialises every OpenMesh::IO call (its reader and writer
 /// modules are process-wide singletons with per-call state, so two threads must not use them at
-/// once) and diverts what OpenMesh prints (omerr()/omlog()/omout() end in std::cerr, std::clog
-/// and std::cout) into a buffer, so that its messages become warnings instead of noise on
-/// stderr. Other threads writing to those std streams meanwhile land in the buffer too.
+/// once) and collects what OpenMesh prints on this thread through omerr(), omlog() and omout(),
+/// so that its messages become warnings instead of noise on stderr. Nothing process-wide is
+/// swapped: OpenMesh's three streams get, once, a stream buffer that hands each line to the
+/// capture of the thread that printed it, and every other line to OpenMesh's own targets
+/// (std::cerr, std::clog, std::cout) as before. Other threads' output is untouched.
 class OpenMeshLogCapture
 {
 public:
@@ -24,12 +25,13 @@ public:
     /// Non-empty lines OpenMesh printed so far (trimmed, duplicates folded with a count).
     QStringList messages() const;
 
+    /// Appends one line OpenMesh printed on this capture's thread (used by the stream buffer).
+    void append(const std::string &text) { m_buffer += text; }
+
 private:
     std::unique_lock<std::mutex> m_lock;
-    std::ostringstream m_buffer;
-    std::streambuf *m_oldErr = nullptr;
-    std::streambuf *m_oldLog = nullptr;
-    std::streambuf *m_oldOut = nullptr;
+    std::string m_buffer;
+    OpenMeshLogCapture *m_outer = nullptr;
 };
 
 } // namespace marionette
