@@ -35,6 +35,16 @@ void printWarnings(const QString &file, const QStringList &warnings)
     }
 }
 
+void printNotes(const QString &file, const QStringList &notes)
+{
+    QTextStream err(stderr);
+    for (QString line : notes) {
+        line.replace(QLatin1Char('\n'), QLatin1Char(' '));
+        err << QCoreApplication::translate("Cli", "marionette-cli: note: %1: %2").arg(file, line)
+            << '\n';
+    }
+}
+
 QString problemOf(const IoError &error)
 {
     IoError withoutFile = error;
@@ -76,8 +86,12 @@ bool read(const QString &path, DocumentContent *content)
     }
     IoError error;
     QStringList warnings;
-    const bool ok = FormatRegistry::readFile(path, content, &error, &warnings);
+    QStringList notes;
+    ReadOptions options;
+    options.notes = &notes;
+    const bool ok = FormatRegistry::readFile(path, content, &error, &warnings, options);
     printWarnings(path, warnings);
+    printNotes(path, notes);
     if (!ok)
         printIoError(path, error);
     return ok;

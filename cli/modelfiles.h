@@ -21,6 +21,9 @@ namespace modelfiles {
 
 /// "marionette-cli: warning: FILE: TEXT" on stderr, one line per warning.
 void printWarnings(const QString &file, const QStringList &warnings);
+/// "marionette-cli: note: FILE: TEXT" on stderr, one line per note (normal import steps: polygons
+/// split, names made MS3D-safe, a missing material library).
+void printNotes(const QString &file, const QStringList &notes);
 /// An I/O error as one line naming `path` ("marionette-cli: PATH: SECTION at byte N: REASON").
 void printIoError(const QString &path, const marionette::IoError &error);
 /// The error's message without the file name (for callers that prefix it themselves).
@@ -33,8 +36,8 @@ bool isProjectFile(const QString &path);
 /// The extensions of the formats with `capability`, as "ms3d, obj, off, ply, stl, om".
 QString extensionList(marionette::FileFormat::Capability capability);
 
-/// Reads any supported file; prints its warnings. On failure prints the error (naming `path`)
-/// and returns false; `*content` is then untouched.
+/// Reads any supported file; prints its warnings and notes. On failure prints the error (naming
+/// `path`) and returns false; `*content` is then untouched.
 bool read(const QString &path, marionette::DocumentContent *content);
 /// Writes any supported file by extension; prints its warnings. On failure prints the error
 /// (naming `path`) and returns false.

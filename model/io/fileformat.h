@@ -20,6 +20,11 @@ struct ReadOptions
     std::function<void(int percent)> progress;
     /// Set to true (from any thread) to abandon the read; the reader then fails with "cancelled".
     const std::atomic<bool> *cancel = nullptr;
+    /// Where a reader says what it did as a normal step of importing (polygons split into
+    /// triangles, names made MS3D-safe, a material library that is missing): things to show in
+    /// a status bar or an import report, not in a dialog. Null: not wanted. Warnings (the
+    /// `warnings` list of read()) are kept for data that was lost or changed.
+    QStringList *notes = nullptr;
 };
 
 /// Options a writer honours.

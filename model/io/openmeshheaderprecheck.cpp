@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -18,6 +19,7 @@ struct PlyProperty
     int size = 0;      // scalar size, or item size of a list
     int countSize = 0; // list count size, 0 for a scalar
     bool signedCount = false;
+    bool integral = false; // scalar or list items: OpenMesh reads them with >> into an integer
 };
 
 struct PlyElement
@@ -26,6 +28,22 @@ struct PlyElement
     quint64 count = 0;
     std::vector<PlyProperty> properties;
 };
+
+bool plyTypeIntegral(std::string_view type)
+{
+    return !(type == "float" || type == "float32" || type == "double" || type == "float64");
+}
+
+// An ASCII integer as std::istream >> reads it whole: optional sign, digits, nothing else
+// (">> int" of "1.5" reads 1 and leaves ".5" to break the next read).
+bool isReadableInteger(std::string_view t)
+{
+    if (!t.empty() && (t.front() == '-' || t.front() == '+'))
+        t.remove_prefix(1);
+    if (t.empty() || t.size() > 18)
+        return false;
+    return std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
 
 int plyTypeSize(std::string_view type, bool *isSigned)
 {
@@ -291,6 +309,7 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                 words.next(&b);
                 property.countSize = plyTypeSize(a, &property.signedCount);
                 property.size = plyTypeSize(b, nullptr);
+                property.integral = plyTypeIntegral(b);
                 if (property.countSize == 0 || property.size == 0 || property.countSize > 4)
                     return fail(
                         QCoreApplication::translate("OpenMeshFormat", "bad property line %1")
@@ -298,6 +317,7 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                         lineOffset);
             } else {
                 property.size = plyTypeSize(type, nullptr);
+                property.integral = plyTypeIntegral(type);
                 if (property.size == 0)
                     return fail(
                         QCoreApplication::translate("OpenMeshFormat", "bad property line %1")
@@ -389,7 +409,7 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                         return fail(endsEarly(what, r, element.count), s.offset());
                     const qint64 tokenOffset = s.offset() - static_cast<qint64>(token.size());
                     if (property.countSize == 0) {
-                        if (!isReadableFloat(token))
+                        if (property.integral ? !isReadableInteger(token) : !isReadableFloat(token))
                             return fail(notANumber(what, static_cast<qint64>(r), token),
                                         tokenOffset);
                         continue;
@@ -408,7 +428,7 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                     for (quint64 k = 0; k < n; ++k) {
                         if (!s.next(&token))
                             return fail(endsEarly(what, r, element.count), s.offset());
-                        if (!isReadableFloat(token))
+                        if (property.integral ? !isReadableInteger(token) : !isReadableFloat(token))
                             return fail(notANumber(what, static_cast<qint64>(r), token),
                                         s.offset() - static_cast<qint64>(token.size()));
                     }

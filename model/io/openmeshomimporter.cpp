@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 
 #include <cmath>
+#include <string>
 
 #include <limits>
 
@@ -226,6 +227,36 @@ bool OpenMeshOmImporter::toSoup(OpenMeshPolygonSoup &soup, qint64 *degenerateFac
         }
     }
 
+    // Face groups of a file Marionette wrote: used only when every face names a group listed.
+    std::vector<OpenMeshPolygonSoup::Part> parts;
+    std::vector<int> partOfFace;
+    {
+        OpenMesh::FPropHandleT<int> groupProperty;
+        OpenMesh::MPropHandleT<std::string> groupsProperty;
+        if (m_listStart.size() == 1 &&
+            m_mesh.get_property_handle(groupProperty, meshprops::kFaceGroup) &&
+            m_mesh.get_property_handle(groupsProperty, kOmGroupsProperty)) {
+            const QStringList lines =
+                QString::fromStdString(m_mesh.property(groupsProperty)).split(QLatin1Char('\n'));
+            for (const QString &line : lines) {
+                if (line.isEmpty())
+                    continue;
+                const qsizetype tab = line.indexOf(QLatin1Char('\t'));
+                parts.push_back({line.left(tab), tab < 0 ? QString() : line.mid(tab + 1)});
+            }
+            bool consistent = !parts.empty();
+            for (int f = 0; consistent && f < nF; ++f) {
+                const int g = m_mesh.property(groupProperty, OpenMesh::FaceHandle(f));
+                consistent = g >= 0 && size_t(g) < parts.size();
+                partOfFace.push_back(g);
+            }
+            if (!consistent) {
+                parts.clear();
+                partOfFace.clear();
+            }
+        }
+    }
+
     // Replay through the common importer so repeated corners and degenerate faces are handled
     // exactly as for the other formats.
     const qint64 big = std::numeric_limits<qint64>::max();
@@ -247,8 +278,13 @@ bool OpenMeshOmImporter::toSoup(OpenMeshPolygonSoup &soup, qint64 *degenerateFac
             if (k < polygonUvs[p].size())
                 replay.set_texcoord(handles.back(), polygonUvs[p][k]);
         }
+        const int before = soup.polygonCount();
         replay.add_face(handles);
+        if (!parts.empty() && soup.polygonCount() > before)
+            soup.polygonPart.push_back(partOfFace[p]);
     }
+    if (!parts.empty())
+        soup.parts = std::move(parts);
     *degenerateFaces = replay.degenerateFaces();
     return true;
 }

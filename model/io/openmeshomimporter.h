@@ -15,6 +15,10 @@ namespace marionette {
 /// Polygon mesh the OM reader fills (its native topology: the OM format stores halfedges).
 using OpenMeshOmMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 
+/// OM files Marionette writes keep the face groups: meshprops::kFaceGroup as a persistent face
+/// property, and the groups, one "name<TAB>material" line each, in this mesh property.
+inline constexpr const char *kOmGroupsProperty = "marionette:groups";
+
 /// Importer for OpenMesh's own .om files. The OM reader needs a real kernel (it restores
 /// halfedge topology and named properties), so this is an ImporterT over a polygon mesh, with
 /// every handle the file supplies checked before ImporterT writes through it (ImporterT does no
@@ -33,8 +37,9 @@ public:
     OpenMeshOmImporter(OpenMeshOmMesh &mesh, const Limits &limits, const std::atomic<bool> *cancel);
 
     /// Checks the restored topology (every handle in range, every face a closed cycle of its own
-    /// halfedges) and appends vertices and polygons, with normals and texture coordinates, to
-    /// `soup`. False with `*reason` when the file's topology is inconsistent.
+    /// halfedges) and appends vertices and polygons, with normals and texture coordinates, and
+    /// the face groups when the file has them (kOmGroupsProperty), to `soup`. False with
+    /// `*reason` when the file's topology is inconsistent.
     bool toSoup(OpenMeshPolygonSoup &soup, qint64 *degenerateFaces, QString *reason) const;
 
     OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f &point) override;

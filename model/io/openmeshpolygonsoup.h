@@ -1,5 +1,7 @@
 #pragma once
 
+#include "model/material.h"
+
 #include <OpenMesh/Core/Geometry/VectorT.hh>
 
 #include <QStringList>
@@ -33,8 +35,30 @@ struct OpenMeshPolygonSoup
     std::vector<OpenMesh::Vec3f> polygonNormals; // facet normals (STL), one per polygon if any
     std::vector<std::uint8_t> hasPolygonNormal;
 
+    /// Corner data by index into shared pools (OBJ "f v/t/n"): when cornerUvIndex is not empty,
+    /// corner k's UV is uvPool[cornerUvIndex[k]] (-1: none), and likewise for normals. Cheaper
+    /// than a copy per corner for files of millions of faces.
+    std::vector<OpenMesh::Vec2f> uvPool;
+    std::vector<int> cornerUvIndex;
+    std::vector<OpenMesh::Vec3f> normalPool;
+    std::vector<int> cornerNormalIndex;
+
     /// Texture file names the reader found (OBJ map_Kd, PLY TextureFile), in file order.
     QStringList textures;
+
+    /// The parts of the file that become MS3D groups: a face group and the material it is drawn
+    /// with (OBJ "g"/"o" and "usemtl"; an empty group name stands for the file's name, an empty
+    /// material for a default one). Polygon p belongs to part polygonPart[p]; with no parts
+    /// everything is one group with one default material.
+    struct Part
+    {
+        QString group;
+        QString material;
+    };
+    std::vector<Part> parts;
+    std::vector<int> polygonPart;
+    /// Materials the file describes (an OBJ's .mtl), matched to parts by name.
+    std::vector<Material> materials;
 
     int polygonCount() const { return static_cast<int>(polygonStart.size()) - 1; }
     int vertexCount() const { return static_cast<int>(positions.size()); }

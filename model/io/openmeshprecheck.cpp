@@ -22,47 +22,6 @@ namespace {
 
 using namespace openmeshscan;
 
-// ---------------------------------------------------------------- OBJ
-
-bool checkObj(const char *data, qint64 size, OpenMeshFileInfo *info, const Failure &fail)
-{
-    const qint64 probe = std::min<qint64>(size, 4096);
-    if (std::memchr(data, '\0', static_cast<size_t>(probe)))
-        return fail(QCoreApplication::translate(
-                        "OpenMeshFormat", "binary data, not an OBJ text file (it starts with %1)")
-                        .arg(OpenMeshPrecheck::describeStart(data, size)),
-                    0);
-    qint64 vertices = 0, faces = 0;
-    const char *p = data;
-    const char *end = data + size;
-    while (p < end) {
-        while (p < end && (*p == ' ' || *p == '\t'))
-            ++p;
-        if (p + 1 < end && (p[1] == ' ' || p[1] == '\t')) {
-            if (*p == 'v')
-                ++vertices;
-            else if (*p == 'f')
-                ++faces;
-        }
-        const void *nl = std::memchr(p, '\n', static_cast<size_t>(end - p));
-        p = nl ? static_cast<const char *>(nl) + 1 : end;
-    }
-    if (vertices == 0)
-        return fail(QCoreApplication::translate(
-                        "OpenMeshFormat",
-                        "no vertices (“v” lines): this does not look like an OBJ file (it starts "
-                        "with %1)")
-                        .arg(OpenMeshPrecheck::describeStart(data, size)));
-    if (faces == 0)
-        return fail(QCoreApplication::translate(
-            "OpenMeshFormat", "the file has %n vertices but no faces (“f” lines)", nullptr,
-            static_cast<int>(std::min<qint64>(vertices, INT_MAX))));
-    info->vertices = vertices;
-    info->faces = faces;
-    info->corners = size / 2 + 3;
-    return true;
-}
-
 // ---------------------------------------------------------------- STL
 
 bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failure &fail)
@@ -218,8 +177,6 @@ bool OpenMeshPrecheck::check(const char *data, qint64 size, const QString &forma
     *info = {};
     if (size == 0)
         return fail(QCoreApplication::translate("OpenMeshFormat", "the file is empty"), 0);
-    if (format == QLatin1String("obj"))
-        return checkObj(data, size, info, fail);
     if (format == QLatin1String("off"))
         return checkOff(data, size, info, fail);
     if (format == QLatin1String("ply"))
@@ -229,47 +186,6 @@ bool OpenMeshPrecheck::check(const char *data, qint64 size, const QString &forma
     if (format == QLatin1String("om"))
         return checkOm(data, size, info, fail);
     return fail(QCoreApplication::translate("OpenMeshFormat", "unsupported format"));
-}
-
-qint64 OpenMeshPrecheck::findUnreadableObjVertex(const char *data, qint64 size, QString *lineText)
-{
-    Scanner s{data, data, data + size};
-    qint64 lineNumber = 0;
-    while (s.p < s.end) {
-        ++lineNumber;
-        const std::string_view line = s.line();
-        Scanner words{line.data(), line.data(), line.data() + line.size()};
-        std::string_view keyword;
-        if (!words.next(&keyword) || keyword != "v")
-            continue;
-        // OpenMesh: stream >> x >> y >> z; the vertex is dropped when that fails.
-        bool ok = true;
-        for (int k = 0; k < 3 && ok; ++k) {
-            std::string_view token;
-            if (!words.next(&token)) {
-                ok = false;
-                break;
-            }
-            // stream >> float reads the longest numeric prefix; only its failure drops a vertex.
-            std::string prefix;
-            for (char c : token) {
-                if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '+' || c == '-' ||
-                      c == '.' || c == 'e' || c == 'E'))
-                    break;
-                prefix += c;
-            }
-            errno = 0;
-            char *stop = nullptr;
-            const float value = std::strtof(prefix.c_str(), &stop);
-            ok = !prefix.empty() && stop != prefix.c_str() && errno != ERANGE && value == value;
-        }
-        if (!ok) {
-            if (lineText)
-                *lineText = QString::fromLatin1(line.data(), static_cast<qsizetype>(line.size()));
-            return lineNumber;
-        }
-    }
-    return 0;
 }
 
 } // namespace marionette

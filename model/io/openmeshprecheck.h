@@ -7,8 +7,8 @@ namespace marionette {
 /// What a look at a whole file told before OpenMesh reads it.
 struct OpenMeshFileInfo
 {
-    /// Vertices and faces the file declares (OFF, PLY, OM, binary STL) or lists (OBJ 'v' and
-    /// 'f' lines, ASCII STL facets).
+    /// Vertices and faces the file declares (OFF, PLY, OM, binary STL) or lists (ASCII STL
+    /// facets).
     qint64 vertices = 0;
     qint64 faces = 0;
     /// Upper bound of face corners (after a scan of the faces; otherwise derived from the size).
@@ -18,8 +18,9 @@ struct OpenMeshFileInfo
     bool binary = false;
 };
 
-/// Checks a file's bytes against what OpenMesh's reader for `format` ("obj", "off", "ply",
-/// "stl", "om") will do with them, before it runs: the signature, header counts against the
+/// Checks a file's bytes against what OpenMesh's reader for `format` ("off", "ply", "stl",
+/// "om"; OBJ and ASCII STL have their own parsers) will do with them, before it runs: the
+/// signature, header counts against the
 /// bytes left (OpenMesh loops and reserves by header counts, and its OFF/PLY readers grow a
 /// face's corner list by whatever count the file states), every record present (a truncated
 /// file), and numbers where OpenMesh expects numbers (its stream parsing otherwise fails
@@ -30,10 +31,6 @@ class OpenMeshPrecheck
 public:
     static bool check(const char *data, qint64 size, const QString &format, OpenMeshFileInfo *info,
                       QString *reason, qint64 *offset);
-
-    /// First 'v' line (1-based number, and its text) whose coordinates OpenMesh's OBJ reader
-    /// cannot parse (it skips such lines, shifting every later index); 0 if there is none.
-    static qint64 findUnreadableObjVertex(const char *data, qint64 size, QString *lineText);
 
     /// "“first bytes…”" of a file, printable, for messages about files that are not what their
     /// extension says.

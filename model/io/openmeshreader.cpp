@@ -1,11 +1,15 @@
 #include "openmeshreader.h"
 
+#include "mtlparser.h"
+#include "objparser.h"
 #include "openmeshimportabort.h"
 #include "openmeshlogcapture.h"
 #include "openmeshomimporter.h"
 #include "openmeshprecheck.h"
 #include "openmeshsoupbuilder.h"
 #include "openmeshsoupimporter.h"
+#include "regularfile.h"
+#include "stltextparser.h"
 
 #include "model/documentcontent.h"
 #include "model/meshproperties.h"
@@ -101,71 +105,72 @@ bool nativeFile(const QString &path, const QByteArray &bytes, NativeFile *out, Q
     return true;
 }
 
-} // namespace
-
-bool OpenMeshReader::read(const QString &path, const QString &format, DocumentContent *out,
-                          IoError *error, QStringList *warnings, const ReadOptions &options)
+QString withFormatGuess(const QString &reason, const char *data, qint64 size, const QString &format)
 {
-    auto fail = [&](const QString &reason, qint64 offset = -1) {
-        if (error)
-            *error = {path, {}, offset, reason};
+    const QString looksLike = guessFormat(data, size);
+    if (looksLike.isEmpty() || looksLike == formatName(format))
+        return reason;
+    return QCoreApplication::translate(
+               "OpenMeshFormat", "%1 (the content looks like a %2 file; is the extension right?)")
+        .arg(reason, looksLike);
+}
+
+// Notes go where the caller asked for them (ReadOptions::notes), or nowhere.
+struct ImportNotes
+{
+    QStringList *list;
+    void add(const QString &note)
+    {
+        if (list)
+            *list << note;
+    }
+};
+
+// The .mtl files an OBJ names, beside it: colours and textures for its materials. A missing or
+// unreadable library only costs colours, so it is a note, never an error.
+void readMaterialLibraries(const QFileInfo &obj, const QStringList &libraries,
+                           OpenMeshPolygonSoup *soup, ImportNotes *notes)
+{
+    constexpr qint64 kMaxMtlSize = qint64(64) << 20;
+    for (const QString &library : libraries) {
+        // Written on Windows as often as not.
+        const QString relative = QString(library).replace(QLatin1Char('\\'), QLatin1Char('/'));
+        const QString mtlPath = QDir(obj.absolutePath()).filePath(relative);
+        QByteArray bytes;
+        QString reason;
+        if (!readRegularFile(mtlPath, kMaxMtlSize, &bytes, &reason)) {
+            notes->add(QCoreApplication::translate(
+                           "OpenMeshFormat",
+                           "material library “%1” not read (%2); its materials get default "
+                           "colours")
+                           .arg(library, reason));
+            continue;
+        }
+        QStringList mtlNotes;
+        std::vector<Material> materials =
+            MtlParser::parse(bytes.constData(), bytes.size(), library, &mtlNotes);
+        for (const QString &note : std::as_const(mtlNotes))
+            notes->add(note);
+        for (Material &m : materials)
+            soup->materials.push_back(std::move(m));
+    }
+}
+
+// OFF, PLY, binary STL and OM: OpenMesh's readers, on bytes the precheck has validated.
+bool readWithOpenMesh(const QString &path, const QString &format, const OpenMeshFileInfo &fileInfo,
+                      const char *data, qint64 size, const ReadOptions &options,
+                      OpenMeshPolygonSoup *soupOut, qint64 *degenerate, qint64 *repaired,
+                      QStringList *openMeshMessages, QString *reason, qint64 *offset)
+{
+    OpenMeshPolygonSoup &soup = *soupOut;
+    NativeFile native;
+    if (!nativeFile(path, QByteArray::fromRawData(data, static_cast<qsizetype>(size)), &native,
+                    reason))
         return false;
-    };
     auto progress = [&](int percent) {
         if (options.progress)
             options.progress(std::clamp(percent, 0, 100));
     };
-
-    if (!out)
-        return fail(
-            QCoreApplication::translate("OpenMeshFormat", "no destination for the content"));
-    const QFileInfo info(path);
-    if (!info.exists())
-        return fail(QCoreApplication::translate("OpenMeshFormat", "the file does not exist"));
-    if (info.isDir())
-        return fail(QCoreApplication::translate("OpenMeshFormat", "this is a folder, not a file"));
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return fail(QCoreApplication::translate("OpenMeshFormat", "cannot open the file: %1")
-                        .arg(file.errorString()));
-    const qint64 size = file.size();
-    if (size == 0)
-        return fail(QCoreApplication::translate("OpenMeshFormat", "the file is empty"), 0);
-    // Mapping keeps a 1M-triangle file out of the heap while it is checked.
-    QByteArray bytes;
-    const char *data = nullptr;
-    if (uchar *mapped = file.map(0, size)) {
-        data = reinterpret_cast<const char *>(mapped);
-    } else {
-        bytes = file.readAll();
-        if (bytes.size() != size)
-            return fail(QCoreApplication::translate("OpenMeshFormat", "cannot read the file: %1")
-                            .arg(file.errorString()));
-        data = bytes.constData();
-    }
-    progress(1);
-
-    OpenMeshFileInfo fileInfo;
-    QString reason;
-    qint64 offset = -1;
-    if (!OpenMeshPrecheck::check(data, size, format, &fileInfo, &reason, &offset)) {
-        const QString looksLike = guessFormat(data, size);
-        if (!looksLike.isEmpty() && looksLike != formatName(format))
-            reason = QCoreApplication::translate(
-                         "OpenMeshFormat",
-                         "%1 (the content looks like a %2 file; is the extension right?)")
-                         .arg(reason, looksLike);
-        return fail(reason, offset);
-    }
-    if (isCancelled(options))
-        return fail(QCoreApplication::translate("OpenMeshFormat", "cancelled"));
-    progress(5);
-
-    NativeFile native;
-    if (!nativeFile(path, QByteArray::fromRawData(data, static_cast<qsizetype>(size)), &native,
-                    &reason))
-        return fail(reason);
-
     // Limits a well-formed file cannot exceed (the counts were checked against the file size).
     const qint64 maxVertices = std::max<qint64>(fileInfo.vertices, 1);
     const qint64 maxFaces = std::max<qint64>(fileInfo.faces, 1);
@@ -176,31 +181,6 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
             std::min(1.0, static_cast<double>(vertices + faces) / static_cast<double>(expected));
         progress(5 + static_cast<int>(65.0 * done));
     };
-
-    OpenMeshPolygonSoup soup;
-    // OpenMesh's OBJ reader skips 'v' lines it cannot parse ("nan", "1e999"), which shifts
-    // every later index: compare with the lines counted, and point at the first bad one.
-    auto objVerticesLost = [&] {
-        return format == QLatin1String("obj") && soup.vertexCount() != fileInfo.vertices;
-    };
-    auto objVertexProblem = [&] {
-        QString line;
-        const qint64 number = OpenMeshPrecheck::findUnreadableObjVertex(data, size, &line);
-        if (number > 0)
-            return QCoreApplication::translate(
-                       "OpenMeshFormat",
-                       "line %1 (%2): OpenMesh cannot read this vertex, and skipping it would "
-                       "shift every later vertex index")
-                .arg(number)
-                .arg(line.left(60));
-        return QCoreApplication::translate("OpenMeshFormat",
-                                           "OpenMesh read %1 of the %2 vertices in the file")
-            .arg(soup.vertexCount())
-            .arg(fileInfo.vertices);
-    };
-    qint64 degenerate = 0;
-    qint64 repaired = 0;
-    QStringList openMeshMessages;
     bool ok = false;
     OpenMesh::IO::Options request = OpenMesh::IO::Options::VertexNormal |
                                     OpenMesh::IO::Options::VertexTexCoord |
@@ -219,69 +199,158 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
             omMesh.add_property(sourceProperty, meshprops::kSourceVertex);
             omMesh.add_property(countProperty, meshprops::kSourceVertexCount);
             omMesh.property(countProperty) = 0;
+            // The face groups of files Marionette wrote.
+            OpenMesh::FPropHandleT<int> groupProperty;
+            OpenMesh::MPropHandleT<std::string> groupsProperty;
+            omMesh.add_property(groupProperty, meshprops::kFaceGroup);
+            omMesh.add_property(groupsProperty, kOmGroupsProperty);
             OpenMeshOmImporter importer(
                 omMesh, {maxVertices, maxFaces, std::max<qint64>(fileInfo.edges, 1)},
                 options.cancel);
             {
                 OpenMeshLogCapture capture;
                 ok = OpenMesh::IO::IOManager().read(native.name, importer, request);
-                openMeshMessages = capture.messages();
+                *openMeshMessages = capture.messages();
             }
-            if (ok && !importer.toSoup(soup, &degenerate, &reason))
-                return fail(reason);
+            if (ok && !importer.toSoup(soup, degenerate, reason))
+                return false;
         } else {
-            OpenMeshSoupImporter importer(soup, {maxVertices, maxFaces, maxCorners},
-                                          format == QLatin1String("obj") ? 1 : 0, options.cancel,
-                                          tick);
+            OpenMeshSoupImporter importer(soup, {maxVertices, maxFaces, maxCorners}, 0,
+                                          options.cancel, tick);
             soup.positions.reserve(static_cast<size_t>(std::min<qint64>(fileInfo.vertices, size)));
             soup.polygonStart.reserve(static_cast<size_t>(std::min<qint64>(fileInfo.faces, size)) +
                                       1);
             {
                 OpenMeshLogCapture capture;
                 ok = OpenMesh::IO::IOManager().read(native.name, importer, request);
-                openMeshMessages = capture.messages();
+                *openMeshMessages = capture.messages();
             }
-            degenerate = importer.degenerateFaces();
-            repaired = importer.repairedFaces();
+            *degenerate = importer.degenerateFaces();
+            *repaired = importer.repairedFaces();
             if (ok) {
                 const qint64 vertices = soup.vertexCount();
-                if (objVerticesLost())
-                    return fail(objVertexProblem());
                 if ((format == QLatin1String("off") || format == QLatin1String("ply")) &&
-                    (vertices != fileInfo.vertices || importer.faceCalls() != fileInfo.faces))
-                    return fail(QCoreApplication::translate(
-                                    "OpenMeshFormat",
-                                    "OpenMesh read %1 of the %2 vertices and %3 of the %4 faces "
-                                    "the header declares")
-                                    .arg(vertices)
-                                    .arg(fileInfo.vertices)
-                                    .arg(importer.faceCalls())
-                                    .arg(fileInfo.faces));
-                // The OBJ and STL readers drop faces with repeated corners (and OBJ face lines
-                // they cannot parse) without telling the importer: count them from the file.
-                if (format == QLatin1String("obj") || format == QLatin1String("stl"))
-                    degenerate += std::max<qint64>(0, fileInfo.faces - importer.faceCalls());
+                    (vertices != fileInfo.vertices || importer.faceCalls() != fileInfo.faces)) {
+                    *reason = QCoreApplication::translate(
+                                  "OpenMeshFormat",
+                                  "OpenMesh read %1 of the %2 vertices and %3 of the %4 faces "
+                                  "the header declares")
+                                  .arg(vertices)
+                                  .arg(fileInfo.vertices)
+                                  .arg(importer.faceCalls())
+                                  .arg(fileInfo.faces);
+                    return false;
+                }
+                // The STL reader drops faces with repeated corners without telling the
+                // importer: count them from the file.
+                if (format == QLatin1String("stl"))
+                    *degenerate += std::max<qint64>(0, fileInfo.faces - importer.faceCalls());
             }
         }
     } catch (const OpenMeshImportAbort &abort) {
-        // OBJ faces are read after all vertices: a lost vertex line explains bad indices.
-        if (objVerticesLost())
-            return fail(objVertexProblem());
-        return fail(abort.reason, abort.offset);
+        *reason = abort.reason;
+        *offset = abort.offset;
+        return false;
     } catch (const std::bad_alloc &) {
-        return fail(
-            QCoreApplication::translate("OpenMeshFormat", "not enough memory to read the file"));
+        *reason =
+            QCoreApplication::translate("OpenMeshFormat", "not enough memory to read the file");
+        return false;
     } catch (const std::exception &e) {
-        return fail(QCoreApplication::translate("OpenMeshFormat", "OpenMesh failed: %1")
-                        .arg(QString::fromLocal8Bit(e.what())));
+        *reason = QCoreApplication::translate("OpenMeshFormat", "OpenMesh failed: %1")
+                      .arg(QString::fromLocal8Bit(e.what()));
+        return false;
     }
     if (!ok) {
-        QString details = openMeshMessages.mid(0, 3).join(QStringLiteral("; "));
+        QString details = openMeshMessages->mid(0, 3).join(QStringLiteral("; "));
         if (details.isEmpty())
             details = QCoreApplication::translate("OpenMeshFormat", "no details");
-        return fail(QCoreApplication::translate("OpenMeshFormat",
-                                                "OpenMesh could not read the file as %1 (%2)")
-                        .arg(formatName(format), details));
+        *reason = QCoreApplication::translate("OpenMeshFormat",
+                                              "OpenMesh could not read the file as %1 (%2)")
+                      .arg(formatName(format), details);
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+bool OpenMeshReader::read(const QString &path, const QString &format, DocumentContent *out,
+                          IoError *error, QStringList *warnings, const ReadOptions &options)
+{
+    auto fail = [&](const QString &reason, qint64 offset = -1) {
+        if (error)
+            *error = {path, {}, offset, reason};
+        return false;
+    };
+    auto progress = [&](int percent) {
+        if (options.progress)
+            options.progress(std::clamp(percent, 0, 100));
+    };
+
+    if (!out)
+        return fail(
+            QCoreApplication::translate("OpenMeshFormat", "no destination for the content"));
+    // Before anything opens it: a FIFO would block, a device never ends.
+    if (const QString problem = regularFileProblem(path); !problem.isEmpty())
+        return fail(problem);
+    const QFileInfo info(path);
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return fail(QCoreApplication::translate("OpenMeshFormat", "cannot open the file: %1")
+                        .arg(file.errorString()));
+    const qint64 size = file.size();
+    if (size == 0)
+        return fail(QCoreApplication::translate("OpenMeshFormat", "the file is empty"), 0);
+    // Mapping keeps a 1M-triangle file out of the heap while it is parsed. What is read is
+    // bounded by the size the file had when opened.
+    QByteArray bytes;
+    const char *data = nullptr;
+    if (uchar *mapped = file.map(0, size)) {
+        data = reinterpret_cast<const char *>(mapped);
+    } else {
+        if (size >= (qint64(1) << 31))
+            return fail(QCoreApplication::translate("OpenMeshFormat", "the file is too large"));
+        bytes = QByteArray(size, Qt::Uninitialized);
+        if (file.read(bytes.data(), size) != size)
+            return fail(QCoreApplication::translate("OpenMeshFormat", "cannot read the file: %1")
+                            .arg(file.errorString()));
+        data = bytes.constData();
+    }
+    progress(1);
+
+    ImportNotes notes{options.notes};
+    OpenMeshPolygonSoup soup;
+    qint64 degenerate = 0;
+    qint64 repaired = 0;
+    QStringList openMeshMessages;
+    QString reason;
+    qint64 offset = -1;
+    auto parseProgress = [&](int percent) { progress(1 + percent * 69 / 100); };
+    if (format == QLatin1String("obj")) {
+        // Marionette's own parser (docs/mesh-import.md: faster, and OpenMesh's reader asserts).
+        ObjParser::Report objReport;
+        if (!ObjParser::parse(data, size, &soup, &objReport, options.cancel, parseProgress, &reason,
+                              &offset))
+            return fail(withFormatGuess(reason, data, size, format), offset);
+        degenerate = objReport.degenerateFaces;
+        repaired = objReport.repairedFaces;
+        readMaterialLibraries(info, objReport.materialLibraries, &soup, &notes);
+    } else {
+        OpenMeshFileInfo fileInfo;
+        if (!OpenMeshPrecheck::check(data, size, format, &fileInfo, &reason, &offset))
+            return fail(withFormatGuess(reason, data, size, format), offset);
+        if (isCancelled(options))
+            return fail(QCoreApplication::translate("OpenMeshFormat", "cancelled"));
+        progress(5);
+        if (format == QLatin1String("stl") && !fileInfo.binary) {
+            // OpenMesh's ASCII STL reader took "1e999" and "2 abc 0" without a word.
+            if (!StlTextParser::parse(data, size, &soup, &degenerate, options.cancel, parseProgress,
+                                      &reason, &offset))
+                return fail(reason, offset);
+        } else if (!readWithOpenMesh(path, format, fileInfo, data, size, options, &soup,
+                                     &degenerate, &repaired, &openMeshMessages, &reason, &offset)) {
+            return fail(reason, offset);
+        }
     }
     if (isCancelled(options))
         return fail(QCoreApplication::translate("OpenMeshFormat", "cancelled"));
@@ -295,6 +364,7 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
                                     buildProgress, out, &report, &reason))
         return fail(reason);
 
+    // Warnings: data the document does not hold as the file gave it. Notes: normal steps.
     if (warnings) {
         if (report.duplicatedTriangles > 0)
             *warnings << trn("%n faces could not share vertices with their neighbours (an edge "
@@ -309,13 +379,11 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
         if (repaired > 0)
             *warnings << trn("%n faces listed a corner more than once; the repeats were removed",
                              repaired);
-        if (report.polygonsSplit > 0)
-            *warnings << QCoreApplication::translate(
-                             "OpenMeshFormat",
-                             "%1 polygons with more than three corners were split into %2 "
-                             "triangles")
-                             .arg(report.polygonsSplit)
-                             .arg(report.trianglesFromPolygons);
+        if (report.fannedPolygons > 0)
+            *warnings << trn("%n polygons have an outline that crosses itself (or is too "
+                             "complex to follow); they were split from one corner, and some of "
+                             "their triangles may lie outside the outline",
+                             report.fannedPolygons);
         if (report.invalidNormals > 0)
             *warnings << trn("%n normals in the file were zero or not finite and were "
                              "recomputed",
@@ -327,6 +395,20 @@ bool OpenMeshReader::read(const QString &path, const QString &format, DocumentCo
         for (const QString &message : std::as_const(openMeshMessages))
             *warnings << QCoreApplication::translate("OpenMeshFormat", "OpenMesh: %1").arg(message);
     }
+    if (report.polygonsSplit > 0)
+        notes.add(QCoreApplication::translate(
+                      "OpenMeshFormat",
+                      "%1 polygons with more than three corners were split into %2 triangles")
+                      .arg(report.polygonsSplit)
+                      .arg(report.trianglesFromPolygons));
+    if (!report.renamedGroups.isEmpty())
+        notes.add(QCoreApplication::translate("OpenMeshFormat",
+                                              "group names changed to what MS3D can store: %1")
+                      .arg(report.renamedGroups.join(QStringLiteral(", "))));
+    if (!report.renamedMaterials.isEmpty())
+        notes.add(QCoreApplication::translate("OpenMeshFormat",
+                                              "material names changed to what MS3D can store: %1")
+                      .arg(report.renamedMaterials.join(QStringLiteral(", "))));
     progress(100);
     return true;
 }

@@ -1,5 +1,6 @@
 #include "openmeshsoupbuilder.h"
 
+#include "ms3dnames.h"
 #include "openmeshtriangulation.h"
 
 #include "model/documentcontent.h"
@@ -7,6 +8,8 @@
 #include "model/meshproperties.h"
 
 #include <QCoreApplication>
+#include <QHash>
+#include <QSet>
 
 #include <array>
 #include <cmath>
@@ -39,6 +42,79 @@ bool unitNormal(OpenMesh::Vec3f n, OpenMesh::Vec3f *out)
 bool cancelled(const std::atomic<bool> *cancel)
 {
     return cancel && cancel->load(std::memory_order_relaxed);
+}
+
+// The soup's parts as MS3D groups (one per part: MS3D gives each group one material) and their
+// materials; one group named after the file and one default material without parts.
+void addGroups(const OpenMeshPolygonSoup &soup, const QString &fileName,
+               const std::vector<int> &trianglePolygon, DocumentContent *out,
+               OpenMeshSoupBuilder::Report *report)
+{
+    const int triangleCount = static_cast<int>(trianglePolygon.size());
+    auto faceGroup = meshprops::faceGroup(out->mesh);
+    const QString defaultMaterial = QStringLiteral("default");
+    if (soup.parts.empty()) {
+        std::fill(faceGroup.begin(), faceGroup.end(), 0);
+        MeshGroup group;
+        group.name = fileName;
+        group.materialIndex = 0;
+        group.triangleOrder.resize(triangleCount);
+        for (int t = 0; t < triangleCount; ++t)
+            group.triangleOrder[t] = t;
+        Material material;
+        material.name = defaultMaterial;
+        if (!soup.textures.isEmpty())
+            material.texture = soup.textures.front();
+        out->groups.push_back(std::move(group));
+        out->materials.push_back(std::move(material));
+    } else {
+        // Materials in order of first use; a part's group name alone unless that group is drawn
+        // with several materials (then each piece is "group_material").
+        QHash<QString, int> materialIndex;
+        QHash<QString, QSet<QString>> materialsOfGroup;
+        for (const OpenMeshPolygonSoup::Part &part : soup.parts)
+            materialsOfGroup[part.group].insert(part.material);
+        for (const OpenMeshPolygonSoup::Part &part : soup.parts) {
+            const QString name = part.material.isEmpty() ? defaultMaterial : part.material;
+            if (!materialIndex.contains(name)) {
+                materialIndex.insert(name, static_cast<int>(out->materials.size()));
+                Material material;
+                material.name = name;
+                for (const Material &described : soup.materials) {
+                    if (described.name == name) {
+                        material = described;
+                        break;
+                    }
+                }
+                out->materials.push_back(std::move(material));
+            }
+            MeshGroup group;
+            group.name = part.group.isEmpty() ? fileName : part.group;
+            if (materialsOfGroup[part.group].size() > 1)
+                group.name = QStringLiteral("%1_%2").arg(group.name, name);
+            group.materialIndex = materialIndex.value(name);
+            out->groups.push_back(std::move(group));
+        }
+        for (int t = 0; t < triangleCount; ++t) {
+            const int part = soup.polygonPart[trianglePolygon[t]];
+            faceGroup[t] = part;
+            out->groups[part].triangleOrder.push_back(t);
+        }
+    }
+    QStringList names;
+    for (const MeshGroup &group : out->groups)
+        names << group.name;
+    // MS3D refers to groups by index, so equal names could stay; unique ones are kinder to
+    // whoever picks a group from a list.
+    names = Ms3dNames::fixed(names, true, &report->renamedGroups);
+    for (size_t g = 0; g < out->groups.size(); ++g)
+        out->groups[g].name = names[static_cast<qsizetype>(g)];
+    names.clear();
+    for (const Material &material : out->materials)
+        names << material.name;
+    names = Ms3dNames::fixed(names, true, &report->renamedMaterials);
+    for (size_t m = 0; m < out->materials.size(); ++m)
+        out->materials[m].name = names[static_cast<qsizetype>(m)];
 }
 
 } // namespace
@@ -84,11 +160,21 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
             trianglePolygon.push_back(p);
             continue;
         }
+        if ((report->polygonsSplit & 0xffff) == 0xffff && cancelled(cancel)) {
+            *reason = QCoreApplication::translate("OpenMeshFormat", "cancelled");
+            return false;
+        }
         ring.clear();
         for (int k = 0; k < n; ++k)
             ring.push_back(soup.positions[soup.cornerVertex[first + k]]);
         local.clear();
-        triangulatePolygon(ring, local);
+        const Triangulation how = triangulatePolygon(ring, local, cancel);
+        if (how == Triangulation::Cancelled) {
+            *reason = QCoreApplication::translate("OpenMeshFormat", "cancelled");
+            return false;
+        }
+        if (how == Triangulation::Fanned)
+            ++report->fannedPolygons;
         for (const auto &t : local) {
             triangles.push_back({first + t[0], first + t[1], first + t[2]});
             trianglePolygon.push_back(p);
@@ -105,6 +191,11 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     // face's normal (STL facets); otherwise MeshBuilder computes normals.
     auto cornerNormal = [&](int corner, int polygon, OpenMesh::Vec3f *n) {
         const int v = soup.cornerVertex[corner];
+        if (!soup.cornerNormalIndex.empty() && soup.cornerNormalIndex[corner] >= 0) {
+            if (unitNormal(soup.normalPool[soup.cornerNormalIndex[corner]], n))
+                return true;
+            ++report->invalidNormals;
+        }
         if (!soup.hasCornerNormal.empty() && soup.hasCornerNormal[corner]) {
             if (unitNormal(soup.cornerNormals[corner], n))
                 return true;
@@ -121,6 +212,10 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     };
     auto cornerUv = [&](int corner, OpenMesh::Vec2f *uv) {
         const int v = soup.cornerVertex[corner];
+        if (!soup.cornerUvIndex.empty() && soup.cornerUvIndex[corner] >= 0) {
+            *uv = soup.uvPool[soup.cornerUvIndex[corner]]; // finite: the parser checked it
+            return true;
+        }
         if (!soup.hasCornerUv.empty() && soup.hasCornerUv[corner]) {
             if (isFinite(soup.cornerUvs[corner])) {
                 *uv = soup.cornerUvs[corner];
@@ -217,21 +312,7 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     if (progress)
         progress(95);
 
-    auto groups = meshprops::faceGroup(mesh);
-    std::fill(groups.begin(), groups.end(), 0);
-    MeshGroup group;
-    group.name = groupName;
-    group.materialIndex = 0;
-    group.triangleOrder.resize(triangleCount);
-    for (int t = 0; t < triangleCount; ++t)
-        group.triangleOrder[t] = t;
-    Material material;
-    material.name = QStringLiteral("default");
-    if (!soup.textures.isEmpty())
-        material.texture = soup.textures.front();
-
-    out->groups.push_back(std::move(group));
-    out->materials.push_back(std::move(material));
+    addGroups(soup, groupName, trianglePolygon, out, report);
     return true;
 }
 

@@ -1,5 +1,7 @@
 #include "openmeshwriter.h"
 
+#include "openmeshomimporter.h"
+
 #include "openmeshexporter.h"
 #include "openmeshlogcapture.h"
 
@@ -74,11 +76,13 @@ bool hasTexCoords(const Mesh &mesh)
     return false;
 }
 
-// The document mesh for OM: OpenMesh's own topology, posed if asked, with the duplicate map
-// stored as persistent properties (so a reload maps the duplicates back).
-Mesh meshForOm(const Mesh &mesh, std::span<const float> positions, std::span<const float> normals)
+// The document mesh for OM: OpenMesh's own topology, posed if asked, with the duplicate map and
+// the face groups stored as persistent properties (so a reload maps the duplicates back and
+// keeps the groups).
+Mesh meshForOm(const DocumentContent &content, std::span<const float> positions,
+               std::span<const float> normals)
 {
-    Mesh copy = mesh;
+    Mesh copy = content.mesh;
     if (positions.size() == 3 * copy.n_vertices() && normals.size() == 3 * copy.n_vertices()) {
         for (auto vh : copy.vertices()) {
             const int v = vh.idx();
@@ -94,6 +98,29 @@ Mesh meshForOm(const Mesh &mesh, std::span<const float> positions, std::span<con
     OpenMesh::MPropHandleT<int> count;
     if (copy.get_property_handle(count, meshprops::kSourceVertexCount))
         copy.mproperty(count).set_persistent(true);
+    OpenMesh::FPropHandleT<int> group;
+    if (!content.groups.empty() && copy.get_property_handle(group, meshprops::kFaceGroup)) {
+        copy.property(group).set_persistent(true);
+        QString lines;
+        for (const MeshGroup &g : content.groups) {
+            const bool hasMaterial =
+                g.materialIndex >= 0 && size_t(g.materialIndex) < content.materials.size();
+            lines +=
+                QStringLiteral("%1\t%2\n")
+                    .arg(QString(g.name).remove(QLatin1Char('\n')).remove(QLatin1Char('\t')),
+                         hasMaterial ? content.materials[size_t(g.materialIndex)].name : QString());
+        }
+        // OpenMesh stores a string with a 16-bit length.
+        const std::string text = lines.toStdString();
+        if (text.size() < 65535) {
+            OpenMesh::MPropHandleT<std::string> groups;
+            copy.add_property(groups, kOmGroupsProperty);
+            copy.property(groups) = text;
+            copy.mproperty(groups).set_persistent(true);
+        } else {
+            copy.property(group).set_persistent(false);
+        }
+    }
     return copy;
 }
 
@@ -161,7 +188,7 @@ bool OpenMeshWriter::write(const QString &path, const QString &format,
         if (format == QLatin1String("om")) {
             // The OM writer asserts that every chunk reached the stream (a failed write would
             // abort the program): write to memory, then to the file.
-            Mesh om = meshForOm(mesh, positions, normals);
+            Mesh om = meshForOm(content, positions, normals);
             OpenMesh::IO::ExporterT<Mesh> exporter(om);
             std::ostringstream memory;
             ok = OpenMesh::IO::IOManager().write(memory, extension, exporter, writeOptions, 9);

@@ -5,6 +5,7 @@
 #include "../io/ms3dsamples.h"
 #include "clitestmodels.h"
 #include "clitestutil.h"
+#include "tests/skiporfail.h"
 
 #include <QFileInfo>
 #include <QTemporaryDir>
@@ -96,7 +97,7 @@ private slots:
         Assimp::Importer refusing;
         QVERIFY(!refusing.ReadFile(in.toStdString(), 0));
 #else
-        QSKIP("built without Assimp (libassimp-dev): only Marionette's side was checked");
+        MARIONETTE_SKIP("built without Assimp (libassimp-dev): only Marionette's side was checked");
 #endif
     }
 
@@ -108,8 +109,10 @@ private slots:
         const QString out = dir().filePath("tri.ms3d");
         const clitest::Result r = clitest::run({"convert", in, out});
         QCOMPARE(r.exitCode, 0);
-        // The reader says that it split the quad; nothing else is reported.
-        QVERIFY2(r.errorLine().startsWith("marionette-cli: warning: " + in + ": "),
+        // The reader says that it split the quad, as a note (a normal step, issue 10 §6);
+        // nothing else is reported.
+        QVERIFY2(r.errorLine().startsWith("marionette-cli: note: " + in + ": ") &&
+                     r.errorLine().contains("split"),
                  r.err.constData());
         QVERIFY(!r.errorLine().contains('\n'));
         const QJsonObject o = info(out);
@@ -133,9 +136,10 @@ private slots:
         const ms3dtest::SampleFacts &s = ms3dtest::kSamples[index];
         const QString in = ms3dtest::samplePath(s);
         if (!QFile::exists(in))
-            QSKIP(qPrintable(QStringLiteral("%1 is not there (needs ../shared/testdata/ms3d or "
-                                            "Debian's assimp-testmodels)")
-                                 .arg(in)));
+            MARIONETTE_SKIP(
+                qPrintable(QStringLiteral("%1 is not there (needs ../shared/testdata/ms3d or "
+                                          "Debian's assimp-testmodels)")
+                               .arg(in)));
         const QString obj = dir().filePath(QFileInfo(in).baseName() + ".obj");
         QCOMPARE(clitest::run({"convert", in, obj}).exitCode, 0);
         QCOMPARE(int(clitest::objVertices(obj).size()), s.vertices);

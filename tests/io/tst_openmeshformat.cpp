@@ -187,12 +187,16 @@ private slots:
                          "f 9 5 6 7 8\n" // starts at a corner a fan would get wrong
                          "f 10 11 12 13 14 15\n");
         DocumentContent content;
-        QStringList warnings;
-        QVERIFY(readOk(file, &content, &warnings));
+        QStringList warnings, notes;
+        ReadOptions options;
+        options.notes = &notes;
+        QVERIFY(readOk(file, &content, &warnings, options));
         QCOMPARE(int(content.mesh.n_faces()), 2 + 3 + 4);
         QCOMPARE(int(content.mesh.n_vertices()), 15);
-        QVERIFY2(warns(warnings, 3, QStringLiteral("polygon")), qPrintable(joined(warnings)));
-        QVERIFY2(warns(warnings, 9, QStringLiteral("triangle")), qPrintable(joined(warnings)));
+        // Splitting polygons is a normal import step: a note, not a warning (issue 10 §6).
+        QVERIFY2(warnings.isEmpty(), qPrintable(joined(warnings)));
+        QVERIFY2(warns(notes, 3, QStringLiteral("polygon")), qPrintable(joined(notes)));
+        QVERIFY2(warns(notes, 9, QStringLiteral("triangle")), qPrintable(joined(notes)));
         // Areas: every triangle faces +z and the areas add up to each polygon's area.
         double area[3] = {0, 0, 0};
         const int polygonOf[15] = {0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2};
@@ -339,10 +343,10 @@ private slots:
                      qPrintable(joined(warnings)));
     }
 
-    void openMeshNoiseBecomesWarnings()
+    void missingMaterialLibraryIsANoteNotNoise()
     {
-        // A missing material library: OpenMesh prints to its error stream; we want it in the
-        // warnings and not on stderr.
+        // A missing material library only costs colours: a note naming it, and nothing on
+        // stderr (OpenMesh's reader used to print there).
         const QString file = path(QStringLiteral("mtl.obj"));
         writeBytes(file, "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl skin\nf 1 2 3\n");
         const QString captured = path(QStringLiteral("stderr.txt"));
@@ -353,17 +357,19 @@ private slots:
         QVERIFY(saved >= 0 && fd >= 0);
         dup2(fd, 2);
         DocumentContent content;
-        QStringList warnings;
+        QStringList warnings, notes;
+        ReadOptions options;
+        options.notes = &notes;
         IoError error;
-        const bool ok = FormatRegistry::readFile(file, &content, &error, &warnings);
+        const bool ok = FormatRegistry::readFile(file, &content, &error, &warnings, options);
         std::cerr.flush();
         fflush(stderr);
         dup2(saved, 2);
         ::close(fd);
         ::close(saved);
         QVERIFY2(ok, qPrintable(error.message()));
-        QVERIFY2(joined(warnings).contains(QStringLiteral("nowhere.mtl")),
-                 qPrintable(joined(warnings)));
+        QVERIFY2(warnings.isEmpty(), qPrintable(joined(warnings)));
+        QVERIFY2(joined(notes).contains(QStringLiteral("nowhere.mtl")), qPrintable(joined(notes)));
         QCOMPARE(readBytes(captured), QByteArray());
     }
 
