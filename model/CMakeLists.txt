@@ -5,7 +5,7 @@ add_library(marionette_model STATIC ${MARIONETTE_MODEL_SOURCES}
             ${CMAKE_SOURCE_DIR}/resources/hanim/hanim.qrc)
 target_include_directories(marionette_model PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(marionette_model
-  PUBLIC marionette_kinematics Qt6::Core Qt6::Gui Qt6::Concurrent OpenMeshCore OpenMeshTools
+  PUBLIC marionette_kinematics Qt6::Core Qt6::Gui OpenMeshCore OpenMeshTools
   PRIVATE marionette_warnings)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms and warn on -Wpedantic.
 target_compile_definitions(marionette_model PUBLIC _USE_MATH_DEFINES)

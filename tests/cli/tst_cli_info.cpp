@@ -5,6 +5,7 @@
 #include "../io/ms3dsamples.h"
 #include "clitestmodels.h"
 #include "clitestutil.h"
+#include "tests/skiporfail.h"
 
 #include <QTemporaryDir>
 
@@ -183,9 +184,10 @@ private slots:
         const ms3dtest::SampleFacts &s = ms3dtest::kSamples[index];
         const QString path = ms3dtest::samplePath(s);
         if (!QFile::exists(path))
-            QSKIP(qPrintable(QStringLiteral("%1 is not there (needs ../shared/testdata/ms3d or "
-                                            "Debian's assimp-testmodels)")
-                                 .arg(path)));
+            MARIONETTE_SKIP(
+                qPrintable(QStringLiteral("%1 is not there (needs ../shared/testdata/ms3d or "
+                                          "Debian's assimp-testmodels)")
+                               .arg(path)));
         const clitest::Result r = clitest::run({"info", path, "--json"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject o = r.json();

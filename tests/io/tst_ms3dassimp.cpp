@@ -6,6 +6,7 @@
 
 #include "ms3dsamples.h"
 #include "ms3dtestbytes.h"
+#include "tests/skiporfail.h"
 
 #include "model/io/ms3dreader.h"
 #include "model/io/ms3dsamplegenerator.h"
@@ -155,7 +156,7 @@ private slots:
 void TestMs3dAssimp::initTestCase()
 {
 #ifdef MARIONETTE_NO_ASSIMP
-    QSKIP("built without Assimp (install libassimp-dev and re-run cmake)");
+    MARIONETTE_SKIP("built without Assimp (install libassimp-dev and re-run cmake)");
 #endif
 }
 
@@ -171,9 +172,9 @@ void TestMs3dAssimp::compatibleSamples()
 #ifndef MARIONETTE_NO_ASSIMP
     QFETCH(QString, path);
     if (!QFile::exists(path))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (../shared test data or Debian's "
-                                        "assimp-testmodels not there)")
-                             .arg(path)));
+        MARIONETTE_SKIP(qPrintable(QStringLiteral("%1 missing (../shared test data or Debian's "
+                                                  "assimp-testmodels not there)")
+                                       .arg(path)));
     const Ms3dFile f = mustRead(readAllBytes(path));
     QStringList warnings;
     const QByteArray bytes = writeMs3d(f, Ms3dWriteOptions{true}, &warnings);

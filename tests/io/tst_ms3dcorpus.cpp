@@ -7,6 +7,7 @@
 
 #include "ms3dsamples.h"
 #include "ms3dtestbytes.h"
+#include "tests/skiporfail.h"
 
 #include "model/io/ms3dreader.h"
 #include "model/io/ms3dwriter.h"
@@ -252,7 +253,7 @@ void TestMs3dCorpus::truncatedSamples()
 {
     const QStringList paths = presentSamplePaths();
     if (paths.isEmpty())
-        QSKIP(qPrintable(QStringLiteral("no sample found in %1").arg(sharedSampleDir())));
+        MARIONETTE_SKIP(qPrintable(QStringLiteral("no sample found in %1").arg(sharedSampleDir())));
     QRandomGenerator rng(4711);
     for (const QString &path : paths) {
         const QByteArray full = readAllBytes(path);
@@ -514,7 +515,7 @@ void TestMs3dCorpus::byteFlipsOnSamples()
 {
     const QStringList paths = presentSamplePaths();
     if (paths.isEmpty())
-        QSKIP(qPrintable(QStringLiteral("no sample found in %1").arg(sharedSampleDir())));
+        MARIONETTE_SKIP(qPrintable(QStringLiteral("no sample found in %1").arg(sharedSampleDir())));
     QRandomGenerator rng(2024);
     for (const QString &path : paths) {
         QByteArray bytes = readAllBytes(path);

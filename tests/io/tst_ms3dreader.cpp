@@ -3,6 +3,7 @@
 
 #include "ms3dsamples.h"
 #include "ms3dtestbytes.h"
+#include "tests/skiporfail.h"
 
 #include "model/io/ms3dhierarchy.h"
 #include "model/io/ms3dreader.h"
@@ -116,7 +117,7 @@ void TestMs3dReader::samples()
     const SampleFacts &s = kSamples[index];
     const QString path = samplePath(s);
     if (!QFile::exists(path))
-        QSKIP(qPrintable(
+        MARIONETTE_SKIP(qPrintable(
             s.debianModel
                 ? QStringLiteral("%1 missing: install Debian's assimp-testmodels").arg(path)
                 : QStringLiteral("%1 missing: the ../shared test data folder is not there (%2)")
@@ -185,7 +186,8 @@ void TestMs3dReader::woman4Details()
 {
     const QString path = sharedSampleDir() + QStringLiteral("glscene_Woman4.ms3d");
     if (!QFile::exists(path))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
+        MARIONETTE_SKIP(
+            qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
     const Ms3dFile f = mustRead(readAllBytes(path));
     int hiddenVertices = 0, hiddenTriangles = 0;
     for (const Ms3dVertex &v : f.vertices)
@@ -236,7 +238,8 @@ void TestMs3dReader::dwarf2TwoRoots()
 {
     const QString path = sharedSampleDir() + QStringLiteral("psionic_dwarf2.ms3d");
     if (!QFile::exists(path))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
+        MARIONETTE_SKIP(
+            qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
     const Ms3dFile f = mustRead(readAllBytes(path));
     QList<int> parents;
     QVERIFY(resolveMs3dParents(f, path, &parents, nullptr, nullptr));
@@ -254,7 +257,8 @@ void TestMs3dReader::mech10CurrentTime()
 {
     const QString path = sharedSampleDir() + QStringLiteral("javatest_mech10.ms3d");
     if (!QFile::exists(path))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
+        MARIONETTE_SKIP(
+            qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
     const Ms3dFile f = mustRead(readAllBytes(path));
     QCOMPARE(f.keyframer.currentTime, 32.0f);
     // Garbage in `extra` is read as it is (1044 vertices) and duplicated material names kept.
@@ -270,7 +274,8 @@ void TestMs3dReader::bonesgroupOrphan()
 {
     const QString path = sharedSampleDir() + QStringLiteral("h3dview_bonesgroup.ms3d");
     if (!QFile::exists(path))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
+        MARIONETTE_SKIP(
+            qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(path)));
     QStringList warnings;
     const Ms3dFile f = mustRead(readAllBytes(path), &warnings);
     QCOMPARE(warnings,
@@ -294,7 +299,8 @@ void TestMs3dReader::beastAndBirdDetails()
     const QString beast = sharedSampleDir() + QStringLiteral("psionic_beast.ms3d");
     const QString bird = sharedSampleDir() + QStringLiteral("h3dview_Bird.ms3d");
     if (!QFile::exists(beast) || !QFile::exists(bird))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(beast)));
+        MARIONETTE_SKIP(
+            qPrintable(QStringLiteral("%1 missing (no ../shared test data)").arg(beast)));
     const Ms3dFile b = mustRead(readAllBytes(beast));
     for (const Ms3dVertex &v : b.vertices)
         QCOMPARE(v.flags, quint8(1));

@@ -4,6 +4,7 @@
 
 #include "ms3dsamples.h"
 #include "ms3dtestbytes.h"
+#include "tests/skiporfail.h"
 
 #include "model/io/ms3dreader.h"
 #include "model/io/ms3dsamplegenerator.h"
@@ -126,9 +127,9 @@ void TestMs3dWriter::samplesRoundTrip()
 {
     QFETCH(QString, path);
     if (!QFile::exists(path))
-        QSKIP(qPrintable(QStringLiteral("%1 missing (../shared test data or Debian's "
-                                        "assimp-testmodels not there)")
-                             .arg(path)));
+        MARIONETTE_SKIP(qPrintable(QStringLiteral("%1 missing (../shared test data or Debian's "
+                                                  "assimp-testmodels not there)")
+                                       .arg(path)));
     checkRoundTrip(readAllBytes(path));
 }
 

@@ -2,6 +2,7 @@
 // the loader's validation, toRig(), and the name helpers.
 #include "model/hanim/hanimnames.h"
 #include "model/hanim/hanimtemplate.h"
+#include "tests/skiporfail.h"
 
 #include "kinematics/rotation.h"
 
@@ -141,7 +142,8 @@ void TestHanimTemplate::matchesSharedData()
     QFETCH(QString, id);
     const QJsonDocument data = readShared(id + QStringLiteral(".json"));
     if (!data.isArray())
-        QSKIP("no ../shared/data/hanim here: the template is only checked against itself");
+        MARIONETTE_SKIP(
+            "no ../shared/data/hanim here: the template is only checked against itself");
     const HanimTemplate t = loadOrFail(id);
     const QJsonArray joints = data.array();
     QCOMPARE(int(t.joints.size()), joints.size());
@@ -228,7 +230,7 @@ void TestHanimTemplate::limitsFollowRangeOfMotionData()
 {
     const QJsonDocument rom = readShared(QStringLiteral("rom_defaults.json"));
     if (!rom.isObject())
-        QSKIP("no ../shared/data/hanim here: range-of-motion values not compared");
+        MARIONETTE_SKIP("no ../shared/data/hanim here: range-of-motion values not compared");
     const HanimTemplate loa1 = loadOrFail(QStringLiteral("loa1"));
     // Joints whose data gives all three axes: the template limits are the data's, per side.
     for (const QJsonValue &v : rom.object().value(QLatin1String("joints")).toArray()) {

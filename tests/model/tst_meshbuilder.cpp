@@ -8,6 +8,7 @@
 // ../shared when present.
 
 #include "generatedmeshes.h"
+#include "tests/skiporfail.h"
 
 #include "model/io/ms3dreader.h"
 #include "model/io/ms3dsamplegenerator.h"
@@ -328,7 +329,8 @@ private slots:
         const QDir dir(QStringLiteral(MARIONETTE_SHARED_DIR "/testdata/ms3d"));
         const QStringList files = dir.entryList({QStringLiteral("*.ms3d")});
         if (files.isEmpty())
-            QSKIP("../shared/testdata/ms3d is not there; the generated meshes above still run");
+            MARIONETTE_SKIP(
+                "../shared/testdata/ms3d is not there; the generated meshes above still run");
         for (const QString &name : files) {
             Ms3dFile file;
             IoError error;

@@ -8,6 +8,7 @@
 #include "model/io/ms3dreader.h"
 #include "model/meshbuilder.h"
 #include "model/meshproperties.h"
+#include "tests/skiporfail.h"
 
 #include <Eigen/Geometry>
 #include <QFileInfo>
@@ -378,7 +379,7 @@ void TestPlaceAtOrigin::realHumanoids()
     QFETCH(double, armAngle);
     const QString path = QStringLiteral(MARIONETTE_SHARED_DIR "/testdata/ms3d/") + file;
     if (!QFileInfo::exists(path))
-        QSKIP("no ../shared/testdata/ms3d here: real humanoids not tested");
+        MARIONETTE_SKIP("no ../shared/testdata/ms3d here: real humanoids not tested");
     Ms3dFile ms3d;
     IoError error;
     QVERIFY(readMs3dFile(path, &ms3d, &error, nullptr));
