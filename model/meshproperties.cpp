@@ -24,6 +24,16 @@ std::span<const T> constProperty(const Mesh &mesh, const char *name)
 
 } // namespace
 
+std::span<StoredMs3dWeights> storedMs3dWeights(Mesh &mesh)
+{
+    return mutableProperty<OpenMesh::VertexHandle, StoredMs3dWeights>(mesh, kStoredMs3dWeights);
+}
+std::span<const StoredMs3dWeights> storedMs3dWeights(const Mesh &mesh)
+{
+    return constProperty<OpenMesh::VPropHandleT<StoredMs3dWeights>, StoredMs3dWeights>(
+        mesh, kStoredMs3dWeights);
+}
+
 std::span<SkinInfluences> weights(Mesh &mesh)
 {
     return mutableProperty<OpenMesh::VertexHandle, SkinInfluences>(mesh, kWeights);

@@ -22,6 +22,20 @@ inline constexpr const char *kFaceGroup = "marionette:group";            // int 
 inline constexpr const char *kFaceFlags = "marionette:ms3d_face_flags";  // uint16 / face
 inline constexpr const char *kSmoothingGroup = "marionette:smoothing";   // uint8 / face
 inline constexpr const char *kSourceVertexCount = "marionette:source_vertex_count"; // int / mesh
+inline constexpr const char *kStoredMs3dWeights = "marionette:ms3d_weights"; // StoredMs3dWeights
+
+/// The weight bytes of one vertex exactly as an MS3D file stored them (the vertex record's
+/// boneId, the vertex extra record's bone ids and percents). MilkShape writes the same weights in
+/// several ways (a single bone as (0,0,0) or (100,0,0), percents summing to 99, ids on unused
+/// slots): saving writes these bytes again as long as they still decode to the vertex's
+/// weights, so an unchanged file is written back byte for byte (see ms3dconversion.cpp).
+struct StoredMs3dWeights
+{
+    std::int8_t boneId = -1;
+    std::int8_t boneIds[3] = {-1, -1, -1};
+    std::uint8_t weights[3] = {0, 0, 0};
+    std::uint8_t present = 0; ///< 0: nothing stored for this vertex
+};
 
 std::span<SkinInfluences> weights(Mesh &mesh);
 std::span<const SkinInfluences> weights(const Mesh &mesh);
@@ -34,6 +48,9 @@ std::span<const int> sourceVertex(const Mesh &mesh);
 /// Vertices that stand for file vertices (the rest are duplicates); n_vertices() if never set.
 int sourceVertexCount(const Mesh &mesh);
 void setSourceVertexCount(Mesh &mesh, int count);
+
+std::span<StoredMs3dWeights> storedMs3dWeights(Mesh &mesh);
+std::span<const StoredMs3dWeights> storedMs3dWeights(const Mesh &mesh);
 
 std::span<std::uint8_t> vertexFlags(Mesh &mesh);
 std::span<const std::uint8_t> vertexFlags(const Mesh &mesh);

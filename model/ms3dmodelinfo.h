@@ -22,6 +22,11 @@ struct Ms3dModelInfo
     bool hasModelComment = false;
     /// Vertex-extra sub-version the file had (1..3), 0 if none; describes the source file.
     int vertexExtraSubVersion = 0;
+    /// How many of the four optional 1.8 blocks (comments, vertex extra, joint extra, model
+    /// extra; they are positional) the file had. Saving writes as many, or more when the content
+    /// needs a later one, so a file from an older MilkShape keeps its layout. 4 for content that
+    /// did not come from an MS3D file. Describes the source file.
+    int optionalBlocks = 4;
 
     friend bool operator==(const Ms3dModelInfo &, const Ms3dModelInfo &) = default;
 };

@@ -47,8 +47,10 @@ struct RigJoint
     bool hasColor = false;
     /// MS3D editor flags (selected, dirty, ...), kept for a faithful round trip.
     std::uint8_t ms3dFlags = 0;
-    /// Parent name exactly as a file gave it when it matched no joint (the joint is then a root);
-    /// written back as long as the joint stays a root, so such files survive a round trip.
+    /// Parent name exactly as a file gave it, when that is not the parent's own name: a name that
+    /// matched no joint (the joint is then a root), or the spelling of one matched ignoring case.
+    /// Written back while it still applies (the root's parent name still names no joint, the
+    /// parent's name still equals it ignoring case), so such files survive a round trip.
     QString unresolvedParentName;
 
     bool operator==(const RigJoint &other) const;

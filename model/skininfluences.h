@@ -8,9 +8,12 @@
 
 namespace marionette {
 
-/// Skin weights of one vertex: up to 4 (joint, weight) slots, filled in order from slot 0, sorted
-/// by descending weight, weights > 0 summing to 1 (or no slot at all: an unskinned vertex, which
-/// stays at its bind position). Floats inside; MS3D's whole percents are converted at the edge.
+/// Skin weights of one vertex: up to 4 (joint, weight) slots, filled in order from slot 0, weights
+/// > 0 summing to 1 (or no slot at all: an unskinned vertex, which stays at its bind position).
+/// The slots are in no particular order: a file's order is kept as read (MilkShape's influence
+/// order survives a round trip), and fromPairs() puts new weights strongest first. Compare
+/// weights of one joint with weightOf(), not by slot. Floats inside; MS3D's whole percents are
+/// converted at the edge.
 struct SkinInfluences
 {
     static constexpr int kMaxInfluences = 4;
@@ -31,7 +34,8 @@ struct SkinInfluences
     static SkinInfluences fromPairs(std::span<const std::pair<JointId, float>> pairs);
 
     /// These weights as MS3D stores them: whole percents summing to 100 (largest-remainder
-    /// rounding), decoded back to floats exactly as the MS3D reader decodes them. Weights in this
+    /// rounding), decoded back to floats exactly as the MS3D reader decodes them, slots in the
+    /// same order. Weights in this
     /// form survive a save and reload bit for bit; every weight-producing path applies it.
     SkinInfluences quantisedToPercent() const;
     bool isQuantisedToPercent() const { return *this == quantisedToPercent(); }

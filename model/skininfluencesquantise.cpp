@@ -27,18 +27,6 @@ SkinInfluences SkinInfluences::quantisedToPercent() const
         result.joints[i] = joints[decoded.items[i].joint];
         result.weights[i] = decoded.items[i].weight;
     }
-    // Keep the canonical order (descending weight, then joint id) of fromPairs().
-    for (int i = 1; i < decoded.count; ++i) {
-        for (int k = i; k > 0; --k) {
-            const bool swap = result.weights[k] > result.weights[k - 1] ||
-                              (result.weights[k] == result.weights[k - 1] &&
-                               result.joints[k] < result.joints[k - 1]);
-            if (!swap)
-                break;
-            std::swap(result.weights[k], result.weights[k - 1]);
-            std::swap(result.joints[k], result.joints[k - 1]);
-        }
-    }
     return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include "marionetteblock.h"
 #include "ms3dhierarchy.h"
+#include "ms3dnames.h"
 #include "ms3dweights.h"
 #include "ms3dwriter.h"
 
@@ -104,6 +105,32 @@ void buildMesh(const Ms3dFile &file, Mesh *out, QStringList *warnings, qsizetype
     }
 }
 
+/// The weights as the file stored them, when they still decode to the same influences (same
+/// joints in the same slots, same percents) and name only joints that exist: MilkShape writes
+/// the same weights in several ways, and an unchanged file must be written back as it was.
+void reuseStoredWeights(const meshprops::StoredMs3dWeights &stored, const Ms3dInfluence *influences,
+                        int n, int jointCount, Ms3dEncodedWeights *encoded)
+{
+    Ms3dVertexExtraRecord extra;
+    std::copy_n(stored.boneIds, 3, extra.boneIds);
+    std::copy_n(stored.weights, 3, extra.weights);
+    const Ms3dInfluences decoded = decodeMs3dInfluences(stored.boneId, &extra, 100);
+    if (decoded.count != n || stored.boneId >= jointCount)
+        return;
+    for (int k = 0; k < 3; ++k) {
+        if (stored.boneIds[k] >= jointCount)
+            return;
+    }
+    for (int k = 0; k < n; ++k) {
+        if (decoded.items[k].joint != influences[k].joint ||
+            decoded.items[k].weight != influences[k].weight)
+            return;
+    }
+    encoded->boneId = stored.boneId;
+    std::copy_n(stored.boneIds, 3, encoded->boneIds);
+    std::copy_n(stored.weights, 3, encoded->weights);
+}
+
 /// True when the document holds something only Marionette's block can carry.
 bool hasMarionetteData(const DocumentContent &content)
 {
@@ -176,9 +203,27 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
     const bool hasBlock =
         file.comments.hasModelComment &&
         MarionetteBlock::extract(file.comments.modelComment, &userComment, &block, warnings);
-    QHash<QString, const MarionetteJointData *> jointData;
+    // Matched by name: the k-th entry of a name goes to the k-th joint bearing it (a file with
+    // duplicate names would otherwise give every duplicate the same data).
+    QHash<QString, QList<const MarionetteJointData *>> jointData;
     for (const MarionetteJointData &j : block.joints)
-        jointData.insert(j.name, &j);
+        jointData[j.name].append(&j);
+
+    // Joint names as MS3D needs them: unique (parents are found by name) and storable. The
+    // first joint of a name keeps it (children named it as their parent and were attached to
+    // it), later ones become "B.001", ...
+    QStringList fileNames;
+    for (const Ms3dJoint &fj : file.joints)
+        fileNames << text(fj.name);
+    QStringList renamed;
+    const QStringList jointNames = Ms3dNames::fixed(fileNames, true, &renamed);
+    if (!renamed.isEmpty() && warnings)
+        warnings->append(QCoreApplication::translate(
+                             "Ms3dFormat",
+                             "joint names were changed so that each is unique and MS3D can store "
+                             "it (children attach to the first joint of a repeated name): %1")
+                             .arg(renamed.join(QStringLiteral(", "))));
+    QHash<QString, int> occurrences;
 
     // Joints: JointId = file index + 1, so weights and comments map without a table.
     std::vector<RigJoint> joints;
@@ -187,11 +232,17 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         const Ms3dJoint &fj = file.joints[i];
         RigJoint j;
         j.id = JointId{static_cast<std::uint32_t>(i + 1)};
-        j.name = text(fj.name);
-        if (parents[i] >= 0)
+        j.name = jointNames[i];
+        const QString fileName = fileNames[i];
+        const int occurrence = occurrences[fileName]++;
+        if (parents[i] >= 0) {
             j.parent = JointId{static_cast<std::uint32_t>(parents[i] + 1)};
-        else if (!fj.parentName.isEmpty())
+            // Matched ignoring case: the file's spelling is kept for writing back.
+            if (fj.parentName != file.joints[parents[i]].name)
+                j.unresolvedParentName = text(fj.parentName);
+        } else if (!fj.parentName.isEmpty()) {
             j.unresolvedParentName = text(fj.parentName);
+        }
         j.offset = toVector(fj.position);
         j.restRotation = toVector(fj.rotation);
         j.ms3dFlags = fj.flags;
@@ -200,7 +251,7 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
             j.color = file.jointExtra.colors[i];
             j.hasColor = true;
         }
-        if (const MarionetteJointData *d = jointData.value(j.name)) {
+        if (const MarionetteJointData *d = jointData.value(fileName).value(occurrence)) {
             j.hanimName = d->hanimName;
             j.type = d->type;
             j.axis = d->axis;
@@ -239,6 +290,11 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
     info.hasModelComment = file.comments.hasModelComment && (!hasBlock || !userComment.isEmpty());
     info.modelComment = text(userComment);
     info.vertexExtraSubVersion = file.vertexExtra.present ? file.vertexExtra.subVersion : 0;
+    info.optionalBlocks = file.modelExtra.present    ? 4
+                          : file.jointExtra.present  ? 3
+                          : file.vertexExtra.present ? 2
+                          : file.comments.present    ? 1
+                                                     : 0;
 
     if (hasBlock) {
         content.hanimTemplate = block.hanimTemplate;
@@ -300,6 +356,21 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         auto source = meshprops::sourceVertex(out->mesh);
         for (size_t v = file.vertices.size(); v < out->mesh.n_vertices(); ++v)
             weights[v] = weights[source[v]];
+        // The stored bytes, for writing them back unchanged (percent scale only: sub-version 1
+        // weights on the 0..255 scale are always re-encoded as percents).
+        if (file.vertexExtra.present && scale == 100) {
+            auto stored = meshprops::storedMs3dWeights(out->mesh);
+            for (qsizetype v = 0; v < file.vertices.size(); ++v) {
+                meshprops::StoredMs3dWeights &s = stored[v];
+                s.boneId = file.vertices[v].boneId;
+                if (v < file.vertexExtra.records.size()) {
+                    const Ms3dVertexExtraRecord &r = file.vertexExtra.records[v];
+                    std::copy_n(r.boneIds, 3, s.boneIds);
+                    std::copy_n(r.weights, 3, s.weights);
+                }
+                s.present = 1;
+            }
+        }
     }
     return true;
 }
@@ -374,6 +445,8 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
     file.vertexExtra.subVersion = 2;
     file.vertexExtra.records.resize(vertexCount);
     int notWholePercent = -1;
+    bool multiInfluence = false;
+    const auto stored = meshprops::storedMs3dWeights(mesh);
     for (int v = 0; v < vertexCount; ++v) {
         Ms3dVertex &fv = file.vertices[v];
         const OpenMesh::Vec3f p = mesh.point(Mesh::VertexHandle(v));
@@ -398,7 +471,10 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
         }
         if (notWholePercent < 0 && !w.isQuantisedToPercent())
             notWholePercent = v;
-        const Ms3dEncodedWeights encoded = encodeMs3dInfluences(influences, n);
+        multiInfluence = multiInfluence || n > 1;
+        Ms3dEncodedWeights encoded = encodeMs3dInfluences(influences, n);
+        if (v < static_cast<int>(stored.size()) && stored[v].present)
+            reuseStoredWeights(stored[v], influences, n, rig.jointCount(), &encoded);
         fv.boneId = encoded.boneId;
         Ms3dVertexExtraRecord &extra = file.vertexExtra.records[v];
         std::copy_n(encoded.boneIds, 3, extra.boneIds);
@@ -525,10 +601,29 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
             return fail(QCoreApplication::translate(
                             "Ms3dFormat", "joint %1 has no name; MS3D refers to joints by name")
                             .arg(i));
-        if (const RigJoint *parent = rig.joint(j.parent))
-            fj.parentName = parent->name.toLatin1();
-        else
-            fj.parentName = j.unresolvedParentName.toLatin1().left(Ms3dLimits::MaxNameLength);
+        if (const RigJoint *parent = rig.joint(j.parent)) {
+            const bool fileSpelling =
+                !j.unresolvedParentName.isEmpty() && j.unresolvedParentName != parent->name &&
+                j.unresolvedParentName.compare(parent->name, Qt::CaseInsensitive) == 0 &&
+                rig.findByName(j.unresolvedParentName).isValid() == false;
+            fj.parentName = (fileSpelling ? j.unresolvedParentName : parent->name).toLatin1();
+        } else if (!j.unresolvedParentName.isEmpty()) {
+            // Kept for a faithful round trip only while it still names no joint: a joint renamed
+            // to it since must not become this joint's parent at the next load (as the reader
+            // resolves, case-insensitively too).
+            bool wouldResolve = false;
+            for (const RigJoint &other : rig.joints())
+                wouldResolve = wouldResolve ||
+                               other.name.compare(j.unresolvedParentName, Qt::CaseInsensitive) == 0;
+            if (!wouldResolve)
+                fj.parentName = j.unresolvedParentName.toLatin1().left(Ms3dLimits::MaxNameLength);
+            else if (warnings)
+                warnings->append(QCoreApplication::translate(
+                                     "Ms3dFormat",
+                                     "joint '%1' is saved as a root: the parent '%2' its file "
+                                     "named was not found, and a joint of that name exists now")
+                                     .arg(j.name, j.unresolvedParentName));
+        }
         fj.flags = j.ms3dFlags;
         toFloats(j.offset, fj.position);
         toFloats(j.restRotation, fj.rotation);
@@ -566,10 +661,31 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
     file.modelExtra.transparencyMode = info.transparencyMode;
     file.modelExtra.alphaRef = info.alphaRef;
 
+    // The optional blocks the source file had, and any later one the content needs.
+    int blocks = std::clamp(info.optionalBlocks, 0, 4);
+    bool anyColour = false;
+    for (const RigJoint &j : rig.joints())
+        anyColour = anyColour || j.hasColor;
+    if (info.jointSize != 1.0f || info.transparencyMode != 0 || info.alphaRef != 0.5f)
+        blocks = 4;
+    else if (anyColour)
+        blocks = std::max(blocks, 3);
+    else if (multiInfluence)
+        blocks = std::max(blocks, 2);
+    else if (!file.comments.isEmpty())
+        blocks = std::max(blocks, 1);
+    file.comments.present = blocks >= 1;
+    file.vertexExtra.present = blocks >= 2;
+    if (!file.vertexExtra.present)
+        file.vertexExtra.records.clear();
+    file.jointExtra.present = blocks >= 3;
+    if (!file.jointExtra.present)
+        file.jointExtra.colors.clear();
+    file.modelExtra.present = blocks >= 4;
+
     QString limitsProblem;
     if (!checkMs3dLimits(file, &limitsProblem))
         return fail(limitsProblem);
-    Q_UNUSED(warnings);
     *out = std::move(file);
     return true;
 }

@@ -1,5 +1,6 @@
 #include "ms3dweights.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -15,19 +16,10 @@ struct Share
     int percent;
 };
 
-/// Insertion sort (a handful of items; std::sort trips GCC's array-bounds analysis on
-/// 4-element arrays) by `less`.
-template <typename T, typename Less> void insertionSort(T *items, int n, Less less)
-{
-    for (int i = 1; i < n; ++i)
-        for (int k = i; k > 0 && less(items[k], items[k - 1]); --k)
-            std::swap(items[k], items[k - 1]);
-}
-
-/// Largest-remainder rounding of shares[0..n) (sorted by descending weight) to whole
-/// percents summing to 100; shares that round to 0 are removed and the rest rounded again.
-/// exact(i) gives share i's floor and remainder. Returns the number kept; *lost counts the
-/// removed ones.
+/// Largest-remainder rounding of shares[0..n) (in slot order) to whole percents summing to
+/// 100; shares that round to 0 are removed and the rest rounded again. exact(i) gives share i's
+/// floor and remainder. The order of the shares is kept. Returns the number kept; *lost counts
+/// the removed ones.
 template <typename Exact> int roundToPercents(Share *shares, int n, Exact exact, int *lost)
 {
     while (n > 0) {
@@ -39,7 +31,7 @@ template <typename Exact> int roundToPercents(Share *shares, int n, Exact exact,
             remainders[i] = remainder;
             sum += floor;
         }
-        // Ties go to the earlier (stronger) share, so the order stays descending.
+        // Ties go to the earlier slot, so equal inputs give the same result every time.
         for (int deficit = 100 - sum; deficit > 0; --deficit) {
             int best = 0;
             for (int i = 1; i < n; ++i)
@@ -57,16 +49,23 @@ template <typename Exact> int roundToPercents(Share *shares, int n, Exact exact,
         *lost += n - kept;
         n = kept;
     }
-    // Canonical order by the final percents: descending, then ascending joint.
-    insertionSort(shares, n, [](const Share &a, const Share &b) {
-        return a.percent != b.percent ? a.percent > b.percent : a.joint < b.joint;
-    });
     return n;
 }
 
-bool byWeightThenJoint(const Share &a, const Share &b)
+/// Keeps the 4 strongest of shares[0..n) in their order (of equal weights the later ones go
+/// first). Returns the number kept.
+int keepStrongest(Share *shares, int n, int keep)
 {
-    return a.weight != b.weight ? a.weight > b.weight : a.joint < b.joint;
+    while (n > keep) {
+        int weakest = n - 1;
+        for (int i = n - 2; i >= 0; --i)
+            if (shares[i].weight < shares[weakest].weight)
+                weakest = i;
+        for (int i = weakest; i + 1 < n; ++i)
+            shares[i] = shares[i + 1];
+        --n;
+    }
+    return n;
 }
 
 } // namespace
@@ -112,7 +111,6 @@ Ms3dInfluences decodeMs3dInfluences(qint8 boneId, const Ms3dVertexExtraRecord *e
         return result;
     // Rule 8: the valid slots' shares of their total, on the whole-percent grid (exact integer
     // largest remainder). For an ordinary record (total = 100) this is the stored percent.
-    insertionSort(shares, n, byWeightThenJoint);
     int lost = 0;
     n = roundToPercents(
         shares, n,
@@ -141,25 +139,27 @@ Ms3dInfluences ms3dVertexInfluences(const Ms3dFile &file, int vertex, int scale)
 
 Ms3dEncodedWeights encodeMs3dInfluences(const Ms3dInfluence *influences, int count, int *dropped)
 {
-    // Merge by joint (0..127 is everything a signed byte index can hold).
-    double byJoint[Ms3dLimits::MaxJoints] = {};
+    // Merge by joint (0..127 is everything a signed byte index can hold), in the order given:
+    // the slots keep the influences' order (a file's order survives a round trip).
+    int slotOf[Ms3dLimits::MaxJoints];
+    std::fill(slotOf, slotOf + Ms3dLimits::MaxJoints, -1);
+    Share shares[Ms3dLimits::MaxJoints];
+    int n = 0;
     for (int i = 0; i < count; ++i) {
         const Ms3dInfluence &in = influences[i];
         if (in.joint < 0 || in.joint >= Ms3dLimits::MaxJoints || !std::isfinite(in.weight) ||
             in.weight <= 0)
             continue;
-        byJoint[in.joint] += in.weight;
+        if (slotOf[in.joint] < 0) {
+            slotOf[in.joint] = n;
+            shares[n++] = Share{in.joint, 0, 0};
+        }
+        shares[slotOf[in.joint]].weight += in.weight;
     }
-    Share shares[Ms3dLimits::MaxJoints];
-    int n = 0;
-    for (int j = 0; j < Ms3dLimits::MaxJoints; ++j)
-        if (byJoint[j] > 0)
-            shares[n++] = Share{j, byJoint[j], 0};
-    insertionSort(shares, n, byWeightThenJoint);
     int lost = 0;
     if (n > 4) { // keep the 4 strongest
         lost += n - 4;
-        n = 4;
+        n = keepStrongest(shares, n, 4);
     }
     n = roundToPercents(
         shares, n,

@@ -23,14 +23,16 @@
 //    full scale (Woman4 has vertices summing to 99; a weight on a -1 slot; a sum above 100;
 //    the 0..255 scale) is read as the valid slots' proportions, rather than the viewer's
 //    shrink towards the origin. Decoded weights are therefore always k/100.
-// Influences come out sorted by descending weight, then ascending joint: a canonical order,
-// so two decodes compare equal with ==; encoding uses the same order for the slots.
+// Influences come out in the file's slot order (boneId, then boneIds[0..2]; a repeated joint
+// where it first appears): MilkShape's order is the user's, and a round trip keeps it.
 //
-// Encoding follows "Writing weights (recommended)": whole percents summing to exactly 100
-// (largest-remainder rounding), strongest bone in boneId, then boneIds[0..2] with no gaps,
-// unused slots -1 / 0, a single bone as (100,0,0), a 4th influence only through a positive
-// remainder; influences beyond 4 and those rounding to 0 are dropped and the rest
-// renormalised. Because decoded weights are whole percents summing to 100,
+// Encoding follows "Writing weights (recommended)" except for the order: whole percents summing
+// to exactly 100 (largest-remainder rounding, ties to the earlier slot), the influences in the
+// order given (the first in boneId, then boneIds[0..2]) with no gaps, unused slots -1 / 0, a
+// single bone as (100,0,0), a 4th influence only through a positive remainder; influences beyond
+// 4 (the weakest) and those rounding to 0 are dropped and the rest renormalised. New weights
+// come strongest first (SkinInfluences::fromPairs()), which is the recommended order for
+// readers that only look at boneId. Because decoded weights are whole percents summing to 100,
 // decode(encode(decode(x))) == decode(x) holds exactly for every record, and
 // encode(decode(encode(y))) == encode(y) for any input y.
 
@@ -48,7 +50,7 @@ struct Ms3dInfluence
     bool operator==(const Ms3dInfluence &) const = default;
 };
 
-/// Up to 4 influences of one vertex, in canonical order (weight descending, joint ascending).
+/// Up to 4 influences of one vertex, in slot order.
 struct Ms3dInfluences
 {
     int count = 0;
@@ -84,9 +86,9 @@ Ms3dInfluences decodeMs3dInfluences(qint8 boneId, const Ms3dVertexExtraRecord *e
 /// Effective influences of vertex `vertex` of a file (scale as from ms3dWeightScale).
 Ms3dInfluences ms3dVertexInfluences(const Ms3dFile &file, int vertex, int scale);
 
-/// Encodes any number of influences (joint, weight). Joints outside 0..127 and weights that
-/// are not finite and positive are ignored; duplicates are merged. *dropped (if given) is set
-/// to the number of influences that did not fit (beyond 4, or rounding to 0 %).
+/// Encodes any number of influences (joint, weight), keeping their order. Joints outside 0..127
+/// and weights that are not finite and positive are ignored; duplicates are merged. *dropped (if
+/// given) is set to the number of influences that did not fit (beyond 4, or rounding to 0 %).
 Ms3dEncodedWeights encodeMs3dInfluences(const Ms3dInfluence *influences, int count,
                                         int *dropped = nullptr);
 

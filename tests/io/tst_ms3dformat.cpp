@@ -7,10 +7,12 @@
 #include "model/io/formatregistry.h"
 #include "model/io/ms3dformat.h"
 #include "model/io/ms3dreader.h"
+#include "model/io/ms3dsamplegenerator.h"
 #include "model/io/ms3dweights.h"
 #include "model/io/ms3dwriter.h"
 #include "model/meshbuilder.h"
 #include "model/meshproperties.h"
+#include "tests/skiporfail.h"
 
 #include <QBuffer>
 #include <QDir>
@@ -125,6 +127,26 @@ DocumentContent makeProject()
     return c;
 }
 
+QByteArray readAllBytes(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// Index of the first byte where a and b differ (-1 when equal); prints the neighbourhood.
+qsizetype firstByteDifference(const QByteArray &a, const QByteArray &b)
+{
+    qsizetype i = 0;
+    while (i < a.size() && i < b.size() && a[i] == b[i])
+        ++i;
+    if (i == a.size() && i == b.size())
+        return -1;
+    qWarning("sizes %lld and %lld; first difference at byte %lld: %s vs %s", qint64(a.size()),
+             qint64(b.size()), qint64(i), a.mid(i, 8).toHex().constData(),
+             b.mid(i, 8).toHex().constData());
+    return i;
+}
+
 /// Where two fingerprints first differ, as the name of the section (for failure messages).
 QByteArray firstDifference(const QByteArray &a, const QByteArray &b)
 {
@@ -236,6 +258,188 @@ private Q_SLOTS:
         QCOMPARE(raw.joints.size(), 3);
     }
 
+    void influenceOrderSurvivesASave()
+    {
+        // Issue 10 §4: MilkShape's slot order is the user's. A vertex whose weaker bone is in
+        // boneId, a single bone written the legacy way (0,0,0) and one written (100,0,0), a
+        // record whose percents sum to 99: a save writes each as it was; a vertex whose weights
+        // change gets the recommended encoding, and the others stay as they were.
+        Ms3dSampleOptions options;
+        options.rings = 4;
+        options.segments = 3;
+        options.joints = 4;
+        options.groups = 2;
+        Ms3dFile raw = generateMs3dSample(options);
+        QVERIFY(raw.vertices.size() >= 4 && raw.vertexExtra.present);
+        auto set = [&](int v, int boneId, std::array<int, 3> ids, std::array<int, 3> weights) {
+            raw.vertices[v].boneId = qint8(boneId);
+            for (int k = 0; k < 3; ++k) {
+                raw.vertexExtra.records[v].boneIds[k] = qint8(ids[k]);
+                raw.vertexExtra.records[v].weights[k] = quint8(weights[k]);
+            }
+        };
+        set(0, 1, {3, -1, -1}, {30, 70, 0}); // weaker first
+        set(1, 2, {-1, -1, -1}, {0, 0, 0});  // legacy single bone
+        set(2, 2, {-1, -1, -1}, {100, 0, 0});
+        set(3, 0, {1, 2, -1}, {60, 20, 19}); // sums to 99
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("order.ms3d"));
+        IoError error;
+        QVERIFY(writeMs3dFile(path, raw, {}, &error, nullptr));
+        const QByteArray before = readAllBytes(path);
+
+        DocumentContent content;
+        QVERIFY2(Ms3dFormat().read(path, &content, &error, nullptr), qPrintable(error.message()));
+        const SkinInfluences &w0 = meshprops::weights(content.mesh)[0];
+        QCOMPARE(w0.joints[0], JointId{2}); // file joint 1, weight 30 %, stays in slot 0
+        QCOMPARE(w0.weights[0], 0.3f);
+        QCOMPARE(w0.joints[1], JointId{4});
+        const QString again = dir.filePath(QStringLiteral("again.ms3d"));
+        QVERIFY(Ms3dFormat().write(again, content, {}, &error, nullptr));
+        QCOMPARE(firstByteDifference(readAllBytes(again), before), qsizetype(-1));
+
+        // A changed vertex is re-encoded; the others keep their bytes.
+        meshprops::weights(content.mesh)[3] = SkinInfluences::single(JointId{2});
+        QVERIFY(Ms3dFormat().write(again, content, {}, &error, nullptr));
+        Ms3dFile written;
+        QVERIFY(readMs3dFile(again, &written, &error, nullptr));
+        QCOMPARE(written.vertices[3].boneId, qint8(1));
+        QCOMPARE(written.vertexExtra.records[3].weights[0], quint8(100));
+        for (int v : {0, 1, 2}) {
+            QCOMPARE(written.vertices[v].boneId, raw.vertices[v].boneId);
+            QCOMPARE(written.vertexExtra.records[v], raw.vertexExtra.records[v]);
+        }
+    }
+
+    void fileWithoutExtraBlocksKeepsItsLayout()
+    {
+        // A pre-1.8 file (no comments, vertex extra, joint extra or model extra block) is
+        // written back without them while nothing needs them.
+        Ms3dSampleOptions options;
+        options.rings = 3;
+        options.segments = 3;
+        options.joints = 2;
+        options.groups = 1;
+        options.comments = false;
+        Ms3dFile raw = generateMs3dSample(options);
+        raw.comments = {};
+        raw.vertexExtra = {};
+        raw.jointExtra = {};
+        raw.modelExtra = {};
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("old.ms3d"));
+        IoError error;
+        QVERIFY(writeMs3dFile(path, raw, {}, &error, nullptr));
+        DocumentContent content;
+        QVERIFY2(Ms3dFormat().read(path, &content, &error, nullptr), qPrintable(error.message()));
+        const QString again = dir.filePath(QStringLiteral("again.ms3d"));
+        QVERIFY(Ms3dFormat().write(again, content, {}, &error, nullptr));
+        QCOMPARE(firstByteDifference(readAllBytes(again), readAllBytes(path)), qsizetype(-1));
+        // A joint colour needs the joint extra block (and the two before it).
+        RigJoint j = content.rig.joints()[0];
+        j.hasColor = true;
+        j.color = {0.5f, 0.25f, 1.0f};
+        QVERIFY(content.rig.setJoint(j));
+        QVERIFY(Ms3dFormat().write(again, content, {}, &error, nullptr));
+        Ms3dFile written;
+        QVERIFY(readMs3dFile(again, &written, &error, nullptr));
+        QVERIFY(written.comments.present && written.vertexExtra.present &&
+                written.jointExtra.present && !written.modelExtra.present);
+        QCOMPARE(written.jointExtra.colors[0], j.color);
+    }
+
+    void duplicateJointNamesAreMadeUnique()
+    {
+        // Issue 10 §3: two joints named "B" (the file's children of "B" attach to the first,
+        // as every reader does). On load the second becomes "B.001", with a warning, so a save
+        // cannot attach the second one's children to the first.
+        Ms3dSampleOptions options;
+        options.rings = 3;
+        options.segments = 3;
+        options.joints = 4;
+        options.groups = 1;
+        Ms3dFile raw = generateMs3dSample(options);
+        raw.joints[0].name = "root";
+        raw.joints[0].parentName.clear();
+        raw.joints[1].name = "B";
+        raw.joints[1].parentName = "root";
+        raw.joints[2].name = "B";
+        raw.joints[2].parentName = "root";
+        raw.joints[3].name = "C";
+        raw.joints[3].parentName = "B";
+        raw.comments.jointComments.clear();
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("dup.ms3d"));
+        IoError error;
+        QVERIFY(writeMs3dFile(path, raw, {}, &error, nullptr));
+        DocumentContent content;
+        QStringList warnings;
+        QVERIFY2(Ms3dFormat().read(path, &content, &error, &warnings), qPrintable(error.message()));
+        QVERIFY2(warnings.join(' ').contains(QStringLiteral("B.001")),
+                 qPrintable(warnings.join('|')));
+        const Rig &rig = content.rig;
+        QCOMPARE(rig.joint(JointId{2})->name, QStringLiteral("B"));
+        QCOMPARE(rig.joint(JointId{3})->name, QStringLiteral("B.001"));
+        QCOMPARE(rig.joint(JointId{4})->parent, JointId{2});
+        // Saved and read again: the same hierarchy, names unique, nothing more to rename.
+        DocumentContent reloaded;
+        warnings.clear();
+        QVERIFY(saveAndReload(content, dir.filePath(QStringLiteral("again.ms3d")), &reloaded,
+                              &warnings));
+        QVERIFY2(!warnings.join(' ').contains(QStringLiteral("unique")),
+                 qPrintable(warnings.join('|')));
+        QCOMPARE(reloaded.rig.joint(JointId{3})->name, QStringLiteral("B.001"));
+        QCOMPARE(reloaded.rig.joint(JointId{3})->parent, JointId{1});
+        QCOMPARE(reloaded.rig.joint(JointId{4})->parent, JointId{2});
+    }
+
+    void unresolvedParentIsNotResolvedByARename()
+    {
+        // Issue 10 §3: "arm" names a parent "torso" that the file does not have: it is a root
+        // that remembers the name (written back unchanged). Renaming "hip" to "torso" must not
+        // make "arm" its child at the next load, nor make a cycle Save refuses.
+        Ms3dSampleOptions options;
+        options.rings = 3;
+        options.segments = 3;
+        options.joints = 3;
+        options.groups = 1;
+        Ms3dFile raw = generateMs3dSample(options);
+        raw.joints[0].name = "arm";
+        raw.joints[0].parentName = "torso";
+        raw.joints[1].name = "hip";
+        raw.joints[1].parentName = "arm";
+        raw.joints[2].name = "knee";
+        raw.joints[2].parentName = "hip";
+        raw.comments.jointComments.clear();
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("arm.ms3d"));
+        IoError error;
+        QVERIFY(writeMs3dFile(path, raw, {}, &error, nullptr));
+        DocumentContent content;
+        QVERIFY2(Ms3dFormat().read(path, &content, &error, nullptr), qPrintable(error.message()));
+        QVERIFY(!content.rig.joint(JointId{1})->parent.isValid());
+        QCOMPARE(content.rig.joint(JointId{1})->unresolvedParentName, QStringLiteral("torso"));
+
+        // Unchanged: the name is written back as the file had it.
+        const QString same = dir.filePath(QStringLiteral("same.ms3d"));
+        QVERIFY(Ms3dFormat().write(same, content, {}, &error, nullptr));
+        Ms3dFile written;
+        QVERIFY(readMs3dFile(same, &written, &error, nullptr));
+        QCOMPARE(written.joints[0].parentName, QByteArray("torso"));
+
+        RigJoint hip = *content.rig.joint(JointId{2});
+        hip.name = QStringLiteral("Torso"); // the reader also matches ignoring case
+        QVERIFY(content.rig.setJoint(hip));
+        DocumentContent reloaded;
+        QStringList warnings;
+        QVERIFY(saveAndReload(content, dir.filePath(QStringLiteral("renamed.ms3d")), &reloaded,
+                              &warnings));
+        QVERIFY(!reloaded.rig.joint(JointId{1})->parent.isValid());
+        QCOMPARE(reloaded.rig.joint(JointId{2})->parent, JointId{1});
+        QVERIFY2(warnings.join(' ').contains(QStringLiteral("root")),
+                 qPrintable(warnings.join('|')));
+    }
+
     void damagedBlockIsAWarning_data()
     {
         QTest::addColumn<QByteArray>("from");
@@ -332,7 +536,7 @@ private Q_SLOTS:
     {
         QFETCH(QString, file);
         if (file.isEmpty())
-            QSKIP(
+            MARIONETTE_SKIP(
                 qPrintable(QStringLiteral("no MS3D samples in %1 (a fresh clone has no ../shared)")
                                .arg(samplesDir())));
         const QString path = samplesDir() + QLatin1Char('/') + file;
@@ -349,6 +553,14 @@ private Q_SLOTS:
         QCOMPARE(firstDifference(Document::fingerprint(reloaded), Document::fingerprint(content)),
                  QByteArray("equal"));
 
+        // Issue 10 §4: saving an unchanged file writes the same file, byte for byte, except for
+        // the fields docs/ms3d-projects.md lists as garbage or recomputed, which are exactly what
+        // the raw writer normalises (tst_ms3dwriter checks that part against the file itself).
+        const QByteArray expected = writeMs3d(original);
+        QVERIFY(!expected.isEmpty());
+        const QByteArray saved = readAllBytes(dir.filePath(file));
+        QCOMPARE(firstByteDifference(saved, expected), qsizetype(-1));
+
         // Every MilkShape section of the file is reproduced.
         Ms3dFile written;
         QVERIFY(readMs3dFile(dir.filePath(file), &written, &error, nullptr));
@@ -356,8 +568,8 @@ private Q_SLOTS:
         for (qsizetype v = 0; v < original.vertices.size(); ++v) {
             Ms3dVertex a = original.vertices[v], b = written.vertices[v];
             a.referenceCount = b.referenceCount = 0; // recomputed on write
-            a.boneId = b.boneId = 0;                 // compared as decoded influences below
             QVERIFY2(a == b, qPrintable(QStringLiteral("vertex %1").arg(v)));
+            // Influences in MilkShape's slot order, not re-sorted by weight.
             QCOMPARE(ms3dVertexInfluences(written, int(v), 100),
                      ms3dVertexInfluences(original, int(v), ms3dWeightScale(original.vertexExtra)));
         }

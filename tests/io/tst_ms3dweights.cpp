@@ -3,6 +3,7 @@
 // sample (this is what makes weights survive a save).
 
 #include "ms3dsamples.h"
+#include "tests/skiporfail.h"
 
 #include "model/io/ms3dreader.h"
 #include "model/io/ms3dsamplegenerator.h"
@@ -113,9 +114,13 @@ void TestMs3dWeights::decodeRules_data()
     QTest::addRow("rule 8: thirds on the percent grid")
         << 1 << true << record({2, 3, -1}, {10, 10, 10}) << 100
         << influences({{1, 0.34f}, {2, 0.33f}, {3, 0.33f}});
-    QTest::addRow("canonical order: equal weights by joint")
+    // Issue 10 §4: influences come out in the file's slot order, not sorted by weight.
+    QTest::addRow("slot order: equal weights keep their slots")
         << 7 << true << record({2, -1, -1}, {50, 50, 0}) << 100
-        << influences({{2, 0.5f}, {7, 0.5f}});
+        << influences({{7, 0.5f}, {2, 0.5f}});
+    QTest::addRow("slot order: the weaker bone in boneId stays first")
+        << 3 << true << record({5, 6, -1}, {10, 70, 20}) << 100
+        << influences({{3, 0.1f}, {5, 0.7f}, {6, 0.2f}});
 }
 
 void TestMs3dWeights::decodeRules()
@@ -159,14 +164,14 @@ void TestMs3dWeights::encodeRecommended_data()
     QTest::addRow("nothing: boneId -1") << influences({}) << enc(-1, {-1, -1, -1}, {0, 0, 0});
     QTest::addRow("single bone: (100,0,0)")
         << influences({{5, 0.3f}}) << enc(5, {-1, -1, -1}, {100, 0, 0});
-    QTest::addRow("strongest in boneId")
-        << influences({{1, 0.2f}, {2, 0.8f}}) << enc(2, {1, -1, -1}, {80, 20, 0});
+    QTest::addRow("order kept: the first influence in boneId")
+        << influences({{1, 0.2f}, {2, 0.8f}}) << enc(1, {2, -1, -1}, {20, 80, 0});
     QTest::addRow("largest remainder: thirds sum to 100")
         << influences({{1, 1.0f / 3}, {2, 1.0f / 3}, {3, 1.0f / 3}})
         << enc(1, {2, 3, -1}, {34, 33, 33});
     QTest::addRow("4th influence through the remainder")
         << influences({{1, 0.1f}, {2, 0.2f}, {3, 0.3f}, {4, 0.4f}})
-        << enc(4, {3, 2, 1}, {40, 30, 20});
+        << enc(1, {2, 3, 4}, {10, 20, 30});
     QTest::addRow("unnormalised input renormalised")
         << influences({{1, 2.0f}, {2, 2.0f}}) << enc(1, {2, -1, -1}, {50, 50, 0});
 }
@@ -182,12 +187,13 @@ void TestMs3dWeights::encodeRecommended()
 
 void TestMs3dWeights::encodeDrops()
 {
-    // Five influences: the weakest goes, the rest is renormalised to 100.
+    // Five influences: the weakest goes, the rest is renormalised to 100 and keeps its order.
     const Ms3dInfluence five[] = {{0, 0.3f}, {1, 0.25f}, {2, 0.2f}, {3, 0.15f}, {4, 0.1f}};
     int dropped = 0;
     Ms3dEncodedWeights e = encodeMs3dInfluences(five, 5, &dropped);
     QCOMPARE(dropped, 1);
     QCOMPARE(e.boneId, qint8(0));
+    QCOMPARE(e.boneIds[0], qint8(1));
     QCOMPARE(e.boneIds[2], qint8(3));
     QCOMPARE(int(e.weights[0]) + e.weights[1] + e.weights[2], 100 - 17); // 0.15/0.9 = 16.7 → 17
     // A weight that rounds to 0 % is dropped.
@@ -208,7 +214,7 @@ void TestMs3dWeights::samplesRoundTrip()
 {
     const QStringList paths = presentSamplePaths();
     if (paths.isEmpty())
-        QSKIP(qPrintable(QStringLiteral("no sample found in %1").arg(sharedSampleDir())));
+        MARIONETTE_SKIP(qPrintable(QStringLiteral("no sample found in %1").arg(sharedSampleDir())));
     qsizetype checked = 0;
     for (const QString &path : paths) {
         Ms3dFile f;
@@ -262,7 +268,7 @@ void TestMs3dWeights::randomRoundTrip()
             QVERIFY(stored == 100 || e.boneIds[2] >= 0);
         }
     }
-    // The benchmark model's weights are already canonical.
+    // The benchmark model has multi-influence vertices.
     Ms3dSampleOptions options;
     options.rings = 20;
     options.segments = 8;
