@@ -59,7 +59,18 @@ private:
     QWidget *m_allowed;
 };
 
+FileLoader::ReadFunction &readFunction()
+{
+    static FileLoader::ReadFunction function;
+    return function;
+}
+
 } // namespace
+
+void FileLoader::setReadFunctionForTests(ReadFunction read)
+{
+    readFunction() = std::move(read);
+}
 
 FileLoader::Result FileLoader::read(const QString &path, QWidget *progressParent,
                                     const QString &label)
@@ -73,13 +84,15 @@ FileLoader::Result FileLoader::read(const QString &path, QWidget *progressParent
     };
     auto shared = std::make_shared<Shared>();
 
-    QFuture<Result> future = QtConcurrent::run([path, shared]() {
+    const ReadFunction readFile =
+        readFunction() ? readFunction() : ReadFunction(&FormatRegistry::readFile);
+    QFuture<Result> future = QtConcurrent::run([path, shared, readFile]() {
         Result result;
         ReadOptions options;
         options.cancel = &shared->cancel;
         options.progress = [shared](int percent) { shared->percent.store(percent); };
-        result.ok = FormatRegistry::readFile(path, result.content.get(), &result.error,
-                                             &result.warnings, options);
+        options.notes = &result.notes;
+        result.ok = readFile(path, result.content.get(), &result.error, &result.warnings, options);
         result.cancelled = !result.ok && shared->cancel.load();
         return result;
     });

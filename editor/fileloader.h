@@ -2,7 +2,10 @@
 
 #include "model/documentcontent.h"
 
+#include "model/io/fileformat.h"
 #include "model/io/ioerror.h"
+
+#include <functional>
 #include <memory>
 
 #include <QString>
@@ -27,8 +30,21 @@ public:
         /// DocumentContent moved by value deep-copies its OpenMesh mesh each time.
         std::unique_ptr<DocumentContent> content = std::make_unique<DocumentContent>();
         IoError error;
+        /// Data the read lost or changed (worth a dialog).
         QStringList warnings;
+        /// Normal import steps (polygons split, names made MS3D-safe, a missing .mtl): for the
+        /// status bar or an import report (ReadOptions::notes).
+        QStringList notes;
     };
+
+    /// What reads the file on the worker thread: FormatRegistry::readFile() unless a test set
+    /// another.
+    using ReadFunction =
+        std::function<bool(const QString &path, DocumentContent *out, IoError *error,
+                           QStringList *warnings, const ReadOptions &options)>;
+    /// For tests: reads through `read` instead (empty: the real read again), so that a test can
+    /// make a read last until it is cancelled, whatever the machine's speed.
+    static void setReadFunctionForTests(ReadFunction read);
 
     /// Reads `path` (any registered format, by extension). `progressParent` owns the progress
     /// dialog (window-modal), `label` is its text.

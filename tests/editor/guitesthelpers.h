@@ -9,12 +9,15 @@
 #include "model/document.h"
 
 #include <QAbstractSpinBox>
+#include <QApplication>
+#include <QDialog>
 #include <QDir>
 #include <QFile>
 #include <QImage>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPainter>
+#include <QPointer>
 #include <QQueue>
 #include <QScreen>
 #include <QStandardPaths>
@@ -22,9 +25,11 @@
 #include <QStringList>
 #include <QTemporaryDir>
 #include <QTextStream>
+#include <QTimer>
 #include <QVector3D>
 #include <QtTest>
 
+#include <functional>
 #include <optional>
 
 namespace marionette::testing {
@@ -129,6 +134,40 @@ inline bool writeSketchPng(const QString &path, int w, int h, const char *format
     p.drawLine(QPointF(w / 2.0, h * 0.55), QPointF(w * 0.6, h * 0.95));
     p.end();
     return image.save(path, format);
+}
+
+/// Answers the next modal dialog with `answer` (which may check it with QVERIFY/QCOMPARE and
+/// should close it): call it right before what opens the dialog. The dialog is closed whatever
+/// happens in `answer`, even when a check in it fails (QVERIFY returns from `answer`, not from
+/// the test), and after `timeoutMs` at the latest, so a modal exec() can never hang the test;
+/// a failed check still fails the test. Returns nothing: use variables the lambda sets.
+inline void answerNextDialog(QObject *context, std::function<void(QDialog *)> answer,
+                             int timeoutMs = 20000)
+{
+    auto attempt = std::make_shared<std::function<void(int)>>();
+    *attempt = [context, answer, timeoutMs, attempt](int waited) {
+        QPointer<QDialog> dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+        if (!dialog) {
+            if (waited >= timeoutMs) {
+                QTest::qFail("no modal dialog appeared", __FILE__, __LINE__);
+                return;
+            }
+            QTimer::singleShot(10, context, [attempt, waited] { (*attempt)(waited + 10); });
+            return;
+        }
+        // Whatever answer() does or fails to do, the dialog goes: first right after it, and a
+        // dialog answer() left open on purpose (to be closed by a later event) by the timeout.
+        QTimer::singleShot(timeoutMs, dialog, [dialog] {
+            if (dialog && dialog->isVisible()) {
+                QTest::qFail("the dialog was still open", __FILE__, __LINE__);
+                dialog->reject();
+            }
+        });
+        answer(dialog);
+        if (dialog && dialog->isVisible() && QTest::currentTestFailed())
+            dialog->reject();
+    };
+    QTimer::singleShot(0, context, [attempt] { (*attempt)(0); });
 }
 
 /// Answers the window's dialogs: messages are recorded, questions and file dialogs take the

@@ -220,9 +220,7 @@ private Q_SLOTS:
         PromptRecorder prompts(window.prompts());
         int rows = 0;
         QStringList keys;
-        QTimer::singleShot(0, &window, [&] {
-            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
-            QVERIFY(dialog);
+        answerNextDialog(&window, [&](QDialog *dialog) {
             auto *table = dialog->findChild<QTableWidget *>();
             QVERIFY(table);
             rows = table->rowCount();

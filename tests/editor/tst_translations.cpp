@@ -98,9 +98,7 @@ private Q_SLOTS:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         bool seen = false;
-        QTimer::singleShot(0, &window, [&seen] {
-            auto *dialog = qobject_cast<QDialog *>(QApplication::activeModalWidget());
-            QVERIFY(dialog);
+        answerNextDialog(&window, [&seen](QDialog *dialog) {
             auto *language = dialog->findChild<QComboBox *>(QStringLiteral("languageBox"));
             auto *autosave = dialog->findChild<QSpinBox *>(QStringLiteral("autosaveBox"));
             QVERIFY(language && autosave);

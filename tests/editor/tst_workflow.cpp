@@ -5,6 +5,7 @@
 #include "guitesthelpers.h"
 
 #include "editor/editorstate.h"
+#include "editor/fileloader.h"
 #include "editor/mainactions.h"
 #include "editor/mainwindow.h"
 #include "editor/panels/referenceimagespanel.h"
@@ -26,9 +27,12 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSlider>
+#include <QThread>
 #include <QTimer>
 #include <QUndoStack>
 #include <QWindow>
+
+#include <atomic>
 
 using namespace marionette;
 using namespace marionette::testing;
@@ -497,23 +501,34 @@ private Q_SLOTS:
 
     void longReadShowsProgressAndCanBeCancelled()
     {
-        // A large grid: reading it takes long enough for the progress dialog to appear.
-        const QString big = m_dir.filePath("big.obj");
-        {
-            QFile f(big);
-            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Text));
-            QTextStream out(&f);
-            const int n = 700;
-            for (int i = 0; i <= n; ++i)
-                for (int j = 0; j <= n; ++j)
-                    out << "v " << i * 0.01 << ' ' << j * 0.01 << " 0\n";
-            for (int i = 0; i < n; ++i)
-                for (int j = 0; j < n; ++j) {
-                    const int a = i * (n + 1) + j + 1, b = a + 1, c = a + n + 1, d = c + 1;
-                    out << "f " << a << ' ' << c << ' ' << d << "\nf " << a << ' ' << d << ' ' << b
-                        << '\n';
+        // The read is made to last until it is cancelled (FileLoader's test seam), so the
+        // progress dialog must appear whatever the machine's speed, and its Cancel must stop
+        // the read and leave the document as it was.
+        const QString file = m_dir.filePath("slow.obj");
+        QVERIFY(writeBoxObj(file, QVector3D(0, 0, 0), QVector3D(1, 1, 1)));
+        std::atomic<bool> sawCancel{false};
+        FileLoader::setReadFunctionForTests([&sawCancel](const QString &, DocumentContent *,
+                                                         IoError *error, QStringList *,
+                                                         const ReadOptions &options) {
+            QElapsedTimer waited;
+            waited.start();
+            for (int percent = 0; waited.elapsed() < 60000; percent = (percent + 1) % 100) {
+                if (options.cancel && options.cancel->load()) {
+                    sawCancel = true;
+                    error->reason = QStringLiteral("cancelled");
+                    return false;
                 }
-        }
+                options.progress(percent);
+                QThread::msleep(5);
+            }
+            error->reason = QStringLiteral("never cancelled");
+            return false;
+        });
+        struct Restore
+        {
+            ~Restore() { FileLoader::setReadFunctionForTests({}); }
+        } restore;
+
         MainWindow window;
         PromptRecorder prompts(window.prompts());
         window.show();
@@ -523,7 +538,6 @@ private Q_SLOTS:
         // progress dialog shows, press its Cancel button.
         int ticks = 0;
         bool cancelled = false;
-        QElapsedTimer timer;
         QTimer poll;
         connect(&poll, &QTimer::timeout, &window, [&] {
             ++ticks;
@@ -535,16 +549,11 @@ private Q_SLOTS:
             }
         });
         poll.start(20);
-        timer.start();
-        const bool imported = window.importFile(big);
+        const bool imported = window.importFile(file);
         poll.stop();
         QVERIFY(ticks > 0);
-        if (!cancelled) {
-            // This machine read 980,000 triangles before the dialog's delay: nothing to cancel.
-            QVERIFY2(imported && timer.elapsed() < 1000,
-                     qPrintable(QString::number(timer.elapsed())));
-            return;
-        }
+        QVERIFY2(cancelled, "the progress dialog never appeared");
+        QVERIFY(sawCancel);
         QVERIFY(!imported);
         QVERIFY2(!prompts.hasErrors(), qPrintable(prompts.texts().join('\n')));
         QCOMPARE(window.document()->fingerprint(), before);
