@@ -3,6 +3,7 @@
 #   tools/dev.sh run   [FILE]   install what is missing, build (release), open the editor
 #   tools/dev.sh test           install, build, run every test (ctest), exit non-zero on failure
 #   tools/dev.sh bench [ARGS]   install, build, run marionette-bench and marionette-viewport-bench
+#   tools/dev.sh fuzz [SECONDS] install, build the libFuzzer targets, run each for SECONDS (300)
 #   tools/dev.sh deps           only install the Debian packages that are missing
 # Environment: JOBS (parallel build jobs, default: number of cores), SKIP_ASAN=1 (test: skip the
 # AddressSanitizer pass over the file readers).
@@ -96,8 +97,9 @@ case "$cmd" in
       # suites are built in the asan preset: the whole tree twice would not fit CI's time.
       asan_tests=(
         tst_ms3dreader tst_ms3dcorpus tst_ms3dformat tst_ms3dweights tst_ms3dwriter
-        tst_openmeshformat tst_openmeshhostile tst_deformedmesh tst_commandsequence
-        tst_clifk tst_clidh tst_skeletonjson tst_cli_info
+        tst_openmeshformat tst_openmeshhostile tst_openmeshgroups tst_openmeshtriangulation
+        tst_openmeshlogcapture tst_ms3dfit tst_deformedmesh tst_commandsequence
+        tst_clifk tst_clidh tst_skeletonjson tst_cli_info tst_cli_convert
         tst_skeleton tst_doflimits tst_localtoworldjob tst_skinningjob tst_dhtable tst_ikjob
       )
       build asan --target marionette-cli "${asan_tests[@]}"
@@ -119,8 +121,34 @@ case "$cmd" in
     # The 3D views need a display: under Xvfb unless one is there.
     xvfb build/release/tests/bench/marionette-viewport-bench "$@"
     ;;
+  fuzz)
+    # Every libFuzzer target (tests/fuzz) for SECONDS each, one after the other, on a corpus
+    # kept in build/release/tests/fuzz/work/<target> (grown by earlier runs) plus the seeds in
+    # tests/fuzz/corpus/<target>. Crashes are saved as build/release/tests/fuzz/crash-*; the
+    # last lines of each run (executions, coverage) are printed.
+    install_deps
+    seconds=${1:-300}
+    build release --target fuzz_targets
+    fuzz_dir=build/release/tests/fuzz
+    status=0
+    for target in $(ls "$fuzz_dir"/clang/ | grep '^fuzz_' | grep -v '\.' ); do
+      name=${target#fuzz_}
+      mkdir -p "$fuzz_dir/work/$name"
+      seeds=(tests/fuzz/corpus/"$name")
+      if [[ $name == ms3d* ]] && [ -d ../shared/testdata/ms3d ]; then
+        seeds+=(../shared/testdata/ms3d)
+      fi
+      echo "dev.sh: $target for ${seconds}s"
+      (cd "$fuzz_dir" && MARIONETTE_FUZZ_SEED_DIR="work/$name" "clang/$target" \
+         -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=20 \
+         -print_final_stats=1 "work/$name" "${seeds[@]/#/$here/}" 2>&1 |
+         grep -E 'stat::number_of_executed_units|stat::peak_rss|cov:.*(DONE|exec/s)|ERROR|SUMMARY' |
+         tail -n 4) || status=1
+    done
+    exit $status
+    ;;
   *)
-    echo "usage: tools/dev.sh run [FILE] | test | bench [benchmark args] | deps" >&2
+    echo "usage: tools/dev.sh run [FILE] | test | bench [benchmark args] | fuzz [SECONDS] | deps" >&2
     exit 2
     ;;
 esac

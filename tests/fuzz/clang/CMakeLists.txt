@@ -1,24 +1,55 @@
-# A separate small project, configured by ../CMakeLists.txt with clang++, so that the
-# libFuzzer target does not depend on (or disturb) the main compiler's build. It compiles the
-# MS3D codec sources directly with coverage and sanitizer instrumentation.
+# A separate small project, configured by ../CMakeLists.txt with clang++, so that the libFuzzer
+# targets do not depend on (or disturb) the main compiler's build. It compiles what the readers
+# need (kinematics, the model without Document and commands, the CLI's JSON readers) once, with
+# coverage and sanitizer instrumentation, into one library the targets share.
 cmake_minimum_required(VERSION 3.25)
 project(MarionetteFuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+find_package(OpenMesh REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(NOT MARIONETTE_SOURCE_DIR)
   message(FATAL_ERROR "MARIONETTE_SOURCE_DIR must point at the repository root")
 endif()
-set(io ${MARIONETTE_SOURCE_DIR}/model/io)
-add_executable(fuzz_ms3dreader
-  ${MARIONETTE_SOURCE_DIR}/tests/fuzz/fuzz_ms3dreader.cpp
-  ${io}/ms3dfile.cpp ${io}/ms3dhierarchy.cpp ${io}/ms3dreader.cpp ${io}/ms3dweights.cpp
-  ${io}/ms3dwriter.cpp ${io}/ms3dlimits.cpp ${io}/ms3dsamplegenerator.cpp)
-target_include_directories(fuzz_ms3dreader PRIVATE ${MARIONETTE_SOURCE_DIR})
-target_link_libraries(fuzz_ms3dreader PRIVATE Qt6::Core)
+set(src ${MARIONETTE_SOURCE_DIR})
+
 # vptr checks need RTTI of every polymorphic type, including Qt's uninstrumented ones.
-set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr
-    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-target_compile_options(fuzz_ms3dreader PRIVATE -g -O1 ${sanitizers})
-target_link_options(fuzz_ms3dreader PRIVATE ${sanitizers})
+set(sanitizers address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+file(GLOB fuzz_model_sources CONFIGURE_DEPENDS
+     ${src}/kinematics/*.cpp ${src}/model/*.cpp ${src}/model/io/*.cpp)
+# Document (a QObject with its undo stack) and what needs it are not readers.
+list(FILTER fuzz_model_sources EXCLUDE REGEX ".*/model/document[a-z]*\\.cpp$")
+list(APPEND fuzz_model_sources ${src}/cli/jsonutil.cpp ${src}/cli/skeletonjson.cpp
+     ${src}/cli/posejson.cpp ${src}/cli/dhjson.cpp)
+add_library(fuzz_model STATIC ${fuzz_model_sources})
+target_include_directories(fuzz_model PUBLIC ${src})
+target_compile_definitions(fuzz_model PUBLIC _USE_MATH_DEFINES)
+target_link_libraries(fuzz_model PUBLIC Qt6::Core Qt6::Gui OpenMeshCore OpenMeshTools
+                      Eigen3::Eigen)
+target_compile_options(fuzz_model PUBLIC -g -O1 -fsanitize=fuzzer-no-link,${sanitizers}
+                       -Wno-deprecated-copy -Wno-deprecated-declarations)
+
+function(marionette_fuzz_target name source)
+  add_executable(${name} ${src}/tests/fuzz/${source})
+  target_link_libraries(${name} PRIVATE fuzz_model)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,${sanitizers})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,${sanitizers})
+  if(ARGN)
+    target_compile_definitions(${name} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+marionette_fuzz_target(fuzz_ms3dreader fuzz_ms3dreader.cpp)
+marionette_fuzz_target(fuzz_ms3ddocument fuzz_ms3ddocument.cpp)
+marionette_fuzz_target(fuzz_json fuzz_json.cpp)
+marionette_fuzz_target(fuzz_marionetteblock fuzz_marionetteblock.cpp)
+# One reader target per format; PLY and STL twice, fed ASCII or binary seeds.
+foreach(target obj:obj off:off ply_ascii:ply ply_binary:ply stl_ascii:stl stl_binary:stl om:om)
+  string(REPLACE ":" ";" parts ${target})
+  list(GET parts 0 name)
+  list(GET parts 1 extension)
+  marionette_fuzz_target(fuzz_${name} fuzz_meshreader.cpp FUZZ_EXTENSION="${extension}")
+endforeach()
