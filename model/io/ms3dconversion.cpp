@@ -192,6 +192,26 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         group.triangleOrder.assign(g.triangleIndices.begin(), g.triangleIndices.end());
         content.groups.push_back(group);
     }
+    // A name that fills its whole 32-byte field (no NUL) cannot be written again: cut to 31, so
+    // the document can always be saved (nothing else changes; the warning says what did).
+    {
+        QStringList names, renamed;
+        for (const MeshGroup &g : content.groups)
+            names << g.name;
+        names = Ms3dNames::fixed(names, false, &renamed);
+        for (size_t g = 0; g < content.groups.size(); ++g)
+            content.groups[g].name = names[qsizetype(g)];
+        names.clear();
+        for (const Material &m : content.materials)
+            names << m.name;
+        names = Ms3dNames::fixed(names, false, &renamed);
+        for (size_t m = 0; m < content.materials.size(); ++m)
+            content.materials[m].name = names[qsizetype(m)];
+        if (!renamed.isEmpty() && warnings)
+            warnings->append(QCoreApplication::translate(
+                                 "Ms3dFormat", "names cut to the 31 characters MS3D can store: %1")
+                                 .arg(renamed.join(QStringLiteral(", "))));
+    }
     for (const Ms3dComment &c : file.comments.groupComments)
         content.groups[c.index].comment = text(c.text);
     for (const Ms3dComment &c : file.comments.materialComments)
@@ -402,7 +422,10 @@ bool contentToMs3d(const DocumentContent &content, Ms3dFile *out, QString *probl
         return fail(QCoreApplication::translate("Ms3dFormat", "%1 materials: MS3D holds at most %2")
                         .arg(content.materials.size())
                         .arg(Ms3dLimits::MaxMaterials));
-    const int groupCount = std::max<int>(1, static_cast<int>(content.groups.size()));
+    // Triangles need a group to be in; a file without triangles may have none (and keeps it so).
+    const int groupCount = mesh.n_faces() == 0 && content.groups.empty()
+                               ? 0
+                               : std::max<int>(1, static_cast<int>(content.groups.size()));
     if (groupCount > Ms3dLimits::MaxGroups)
         return fail(QCoreApplication::translate("Ms3dFormat", "%1 groups: MS3D holds at most %2")
                         .arg(groupCount)

@@ -96,11 +96,12 @@ bool ObjParser::parse(const char *data, qint64 size, OpenMeshPolygonSoup *soup, 
                         .arg(OpenMeshPrecheck::describeStart(data, size)));
 
     OpenMeshPolygonSoup &s = *soup;
-    // Virtual reservations (pages are only touched when used): an OBJ line is rarely shorter
-    // than 20 bytes, so this spares most regrowth copies of big files.
-    s.positions.reserve(static_cast<size_t>(size / 64));
-    s.polygonStart.reserve(static_cast<size_t>(size / 48) + 1);
-    s.cornerVertex.reserve(static_cast<size_t>(size / 16));
+    // Reserved for the most the file can hold ("v 0 0 0", "f 1 2 3" are 8 bytes a line, a
+    // corner at least 2): only address space, the pages are touched as they fill, and no
+    // vector is ever copied to grow (which for 2M faces cost as much as parsing them).
+    s.positions.reserve(static_cast<size_t>(size / 8));
+    s.polygonStart.reserve(static_cast<size_t>(size / 8) + 1);
+    s.cornerVertex.reserve(static_cast<size_t>(size / 2));
 
     IndexSpace vertices{"v"}, uvs{"vt"}, normals{"vn"};
     qint64 faceLines = 0;
@@ -281,12 +282,16 @@ bool ObjParser::parse(const char *data, qint64 size, OpenMeshPolygonSoup *soup, 
             }
             if (faceUv && !anyUv) {
                 anyUv = true;
+                s.cornerUvIndex.reserve(s.cornerVertex.capacity());
                 s.cornerUvIndex.assign(s.cornerVertex.size(), -1);
             }
             if (faceNormal && !anyNormal) {
                 anyNormal = true;
+                s.cornerNormalIndex.reserve(s.cornerVertex.capacity());
                 s.cornerNormalIndex.assign(s.cornerVertex.size(), -1);
             }
+            if (s.polygonPart.empty())
+                s.polygonPart.reserve(s.polygonStart.capacity());
             for (const Corner &c : corners) {
                 s.cornerVertex.push_back(c.v);
                 if (anyUv)

@@ -1,5 +1,6 @@
 #include "openmeshprecheck.h"
 
+#include "openmeshomimporter.h"
 #include "openmeshtextscanner.h"
 
 #include <OpenMesh/Core/IO/writer/OMWriter.hh>
@@ -103,6 +104,194 @@ bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
 
 // ---------------------------------------------------------------- OM
 
+// The chunks of an OM file as OpenMesh 9's OMReader walks them, so that none reaches one of its
+// assertions (each typed chunk asserts its dimension: 3D positions and normals, 2D texture
+// coordinates, 3-byte colours, 1-byte status; a string property asserts that it fills its block
+// exactly) and every chunk's data is in the file.
+bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const Failure &fail)
+{
+    const auto version = static_cast<unsigned char>(data[3]);
+    const char meshType = data[2];
+    qint64 at = 16;
+    auto truncated = [&](qint64 chunk) {
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat", "the file ends inside the chunk at byte %1 (truncated?)")
+                        .arg(chunk),
+                    chunk);
+    };
+    auto wrongShape = [&](qint64 chunk, int dimensions) {
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "the chunk at byte %1 has %2-dimensional values where OpenMesh reads "
+                        "another size")
+                        .arg(chunk)
+                        .arg(dimensions),
+                    chunk);
+    };
+    auto u8 = [&](qint64 offset) { return static_cast<unsigned char>(data[offset]); };
+    auto u16 = [&](qint64 offset) { return quint16(u8(offset) | (u8(offset + 1) << 8)); };
+    while (size - at >= 2) {
+        const qint64 chunk = at;
+        const quint16 header = u16(at);
+        at += 2;
+        const bool named = (header >> 1) & 1;
+        const int entity = (header >> 2) & 7;
+        const int type = (header >> 5) & 15;
+        const bool isFloat = (header >> 10) & 1;
+        const int dim = ((header >> 11) & 7) + 1;
+        const int bits = (header >> 14) & 3;
+        QByteArray name;
+        if (named) {
+            if (at >= size || size - at - 1 < u8(at))
+                return truncated(chunk);
+            name = QByteArray(data + at + 1, u8(at));
+            at += 1 + u8(at);
+        }
+        qint64 n = 0;
+        switch (entity) {
+        case 0:
+            n = counts[0];
+            break; // vertex
+        case 2:
+            n = counts[1];
+            break; // face
+        case 4:
+            n = counts[2];
+            break; // edge
+        case 6:
+            n = 2 * qint64(counts[2]);
+            break; // halfedge
+        case 1:
+            n = 1;
+            break; // mesh
+        default:
+            return true; // the sentinel, or what OpenMesh refuses (it stops cleanly)
+        }
+        const qint64 integer = qint64(1) << bits;
+        const qint64 vectorSize = dim * (isFloat ? (qint64(1) << bits) : (qint64(4) << bits));
+        qint64 bytes = 0;
+        auto need = [&](qint64 count, qint64 each, int dimensions) {
+            if (dimensions > 0 && dim != dimensions)
+                return false;
+            bytes = count * each;
+            return true;
+        };
+        bool shapeOk = true;
+        if (type == 6) { // custom: [type name], block size, block
+            if (version > ((2 << 5) | 1)) {
+                if (at >= size || size - at - 1 < u8(at))
+                    return truncated(chunk);
+                at += 1 + u8(at);
+            }
+            if (size - at < 4)
+                return truncated(chunk);
+            quint32 block = 0;
+            std::memcpy(&block, data + at, 4);
+            at += 4;
+            bytes = block;
+            // Marionette's string property: OpenMesh asserts that the string fills its block.
+            if (entity == 1 && name == kOmGroupsProperty &&
+                (block < 2 || size - at < 2 || qint64(u16(at)) + 2 != qint64(block)))
+                return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                        "damaged group list in the chunk at "
+                                                        "byte %1")
+                                .arg(chunk),
+                            chunk);
+        } else if (entity == 0) {
+            switch (type) {
+            case 0: // position
+            case 1: // normal
+                if (bits > 1)
+                    return true; // OpenMesh reads nothing and stops
+                shapeOk = need(n, bits == 0 ? 12 : 24, 3);
+                break;
+            case 2:
+                shapeOk = need(n, 8, 2);
+                break; // texture coordinates
+            case 4:
+                shapeOk = need(n, 3, 3);
+                break; // colours
+            case 3:
+                shapeOk = need(n, 1, 1);
+                break; // status
+            case 7:
+                shapeOk = need(n, integer, 0);
+                break; // topology: one halfedge each
+            default:
+                bytes = n * vectorSize;
+                break;
+            }
+        } else if (entity == 2) {
+            switch (type) {
+            case 7:
+                if (version < (2 << 5)) { // faces as vertex lists
+                    const qint64 corners = meshType == 'T' ? 3 : meshType == 'Q' ? 4 : 0;
+                    if (corners > 0) {
+                        bytes = n * corners * integer;
+                        break;
+                    }
+                    qint64 p = at;
+                    for (qint64 f = 0; f < n; ++f) {
+                        if (size - p < 2)
+                            return truncated(chunk);
+                        p += 2 + qint64(u16(p)) * integer;
+                        if (p > size)
+                            return truncated(chunk);
+                    }
+                    bytes = p - at;
+                } else {
+                    bytes = n * integer;
+                }
+                break;
+            case 1:
+                if (dim != 3)
+                    return wrongShape(chunk, dim);
+                if (bits > 1)
+                    return true;
+                bytes = n * (bits == 0 ? 12 : 24);
+                break;
+            case 4:
+                shapeOk = need(n, 3, 3);
+                break;
+            case 3:
+                shapeOk = need(n, 1, 1);
+                break;
+            default:
+                bytes = n * vectorSize;
+                break;
+            }
+        } else if (entity == 6) {
+            switch (type) {
+            case 7:
+                bytes = qint64(counts[2]) * 6 * integer;
+                break;
+            case 2:
+                shapeOk = need(n, 8, 2);
+                break;
+            case 3:
+                shapeOk = need(n, 1, 1);
+                break;
+            default:
+                bytes = n * vectorSize;
+                break;
+            }
+        } else if (entity == 4) {
+            if (type == 3)
+                shapeOk = need(n, 1, 1);
+            else
+                bytes = n * vectorSize;
+        } else {
+            bytes = vectorSize;
+        }
+        if (!shapeOk)
+            return wrongShape(chunk, dim);
+        if (bytes > size - at)
+            return truncated(chunk);
+        at += bytes;
+    }
+    return true;
+}
+
 bool checkOm(const char *data, qint64 size, OpenMeshFileInfo *info, const Failure &fail)
 {
     if (size < 16 || data[0] != 'O' || data[1] != 'M')
@@ -143,6 +332,8 @@ bool checkOm(const char *data, qint64 size, OpenMeshFileInfo *info, const Failur
                     4);
     if (counts[0] == 0 || counts[1] == 0)
         return fail(QCoreApplication::translate("OpenMeshFormat", "the file has no faces"));
+    if (!checkOmChunks(data, size, counts, fail))
+        return false;
     info->binary = true;
     info->vertices = counts[0];
     info->faces = counts[1];

@@ -189,22 +189,25 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
 
     // Corner data, in order of preference: the file's corner value, its vertex value, the
     // face's normal (STL facets); otherwise MeshBuilder computes normals.
-    auto cornerNormal = [&](int corner, int polygon, OpenMesh::Vec3f *n) {
+    // `invalid` (may be null) counts the file's normals that could not be used.
+    auto cornerNormal = [&](int corner, int polygon, OpenMesh::Vec3f *n, qint64 *invalid) {
         const int v = soup.cornerVertex[corner];
+        qint64 ignored = 0;
+        qint64 &bad = invalid ? *invalid : ignored;
         if (!soup.cornerNormalIndex.empty() && soup.cornerNormalIndex[corner] >= 0) {
             if (unitNormal(soup.normalPool[soup.cornerNormalIndex[corner]], n))
                 return true;
-            ++report->invalidNormals;
+            ++bad;
         }
         if (!soup.hasCornerNormal.empty() && soup.hasCornerNormal[corner]) {
             if (unitNormal(soup.cornerNormals[corner], n))
                 return true;
-            ++report->invalidNormals;
+            ++bad;
         }
         if (!soup.hasVertexNormal.empty() && soup.hasVertexNormal[v]) {
             if (unitNormal(soup.vertexNormals[v], n))
                 return true;
-            ++report->invalidNormals;
+            ++bad;
         }
         if (!soup.hasPolygonNormal.empty() && soup.hasPolygonNormal[polygon])
             return unitNormal(soup.polygonNormals[polygon], n);
@@ -234,10 +237,52 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     };
 
     const int triangleCount = static_cast<int>(triangles.size());
+
+    // Vertex normals per file vertex (duplicates get their source's): the file's own vertex
+    // normal, else the mean of the file's corner normals there, else area-weighted face normals
+    // over every face using the vertex. Worked out on the soup, before the mesh exists, so that
+    // every corner reaches MeshBuilder with its final normal (no second pass over the mesh).
+    std::vector<std::uint8_t> fileNormals(triangleCount, 0);
+    std::vector<OpenMesh::Vec3f> vertexNormal(vertexCount, OpenMesh::Vec3f(0, 0, 0));
+    {
+        std::vector<OpenMesh::Vec3f> cornerSum(vertexCount, OpenMesh::Vec3f(0, 0, 0));
+        std::vector<OpenMesh::Vec3f> areaSum(vertexCount, OpenMesh::Vec3f(0, 0, 0));
+        for (int t = 0; t < triangleCount; ++t) {
+            const auto &c = triangles[t];
+            std::array<OpenMesh::Vec3f, 3> normals;
+            bool allNormals = true;
+            for (int k = 0; k < 3; ++k)
+                allNormals = cornerNormal(c[k], trianglePolygon[t], &normals[k],
+                                          &report->invalidNormals) &&
+                             allNormals;
+            fileNormals[t] = allNormals;
+            const int v[3] = {soup.cornerVertex[c[0]], soup.cornerVertex[c[1]],
+                              soup.cornerVertex[c[2]]};
+            const OpenMesh::Vec3f &p0 = soup.positions[v[0]];
+            const OpenMesh::Vec3f area = (soup.positions[v[1]] - p0) % (soup.positions[v[2]] - p0);
+            for (int k = 0; k < 3; ++k) {
+                if (allNormals)
+                    cornerSum[v[k]] += normals[k];
+                areaSum[v[k]] += area; // |area| = 2 × triangle area
+            }
+        }
+        for (int v = 0; v < vertexCount; ++v) {
+            OpenMesh::Vec3f n;
+            if (!soup.hasVertexNormal.empty() && soup.hasVertexNormal[v] &&
+                unitNormal(soup.vertexNormals[v], &n))
+                vertexNormal[v] = n;
+            else if (unitNormal(cornerSum[v], &n) || unitNormal(areaSum[v], &n))
+                vertexNormal[v] = n;
+        }
+    }
+    if (cancelled(cancel)) {
+        *reason = QCoreApplication::translate("OpenMeshFormat", "cancelled");
+        return false;
+    }
+
     MeshBuilder builder(vertexCount, triangleCount);
     for (int v = 0; v < vertexCount; ++v)
         builder.addVertex(soup.positions[v]);
-    std::vector<std::uint8_t> fileNormals(triangleCount, 0);
     for (int t = 0; t < triangleCount; ++t) {
         if ((t & 0xffff) == 0) {
             if (cancelled(cancel)) {
@@ -251,15 +296,14 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
         std::array<OpenMesh::Vec3f, 3> normals;
         std::array<OpenMesh::Vec2f, 3> uvs{OpenMesh::Vec2f(0, 0), OpenMesh::Vec2f(0, 0),
                                            OpenMesh::Vec2f(0, 0)};
-        bool allNormals = true, anyUv = false;
+        bool anyUv = false;
         for (int k = 0; k < 3; ++k) {
-            allNormals = cornerNormal(c[k], trianglePolygon[t], &normals[k]) && allNormals;
+            if (!fileNormals[t] || !cornerNormal(c[k], trianglePolygon[t], &normals[k], nullptr))
+                normals[k] = vertexNormal[soup.cornerVertex[c[k]]];
             anyUv = cornerUv(c[k], &uvs[k]) || anyUv;
         }
-        fileNormals[t] = allNormals;
         builder.addTriangle(soup.cornerVertex[c[0]], soup.cornerVertex[c[1]],
-                            soup.cornerVertex[c[2]], allNormals ? &normals : nullptr,
-                            anyUv ? &uvs : nullptr);
+                            soup.cornerVertex[c[2]], &normals, anyUv ? &uvs : nullptr);
     }
     report->duplicatedTriangles = builder.duplicatedTriangles();
     // Nothing below can fail: build straight into *out (OpenMesh meshes cannot be moved, only
@@ -267,48 +311,10 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
     *out = DocumentContent();
     builder.finish(&out->mesh);
     Mesh &mesh = out->mesh;
-
-    // Vertex normals per file vertex (duplicates get their source's): the file's own vertex
-    // normal, else the mean of the file's corner normals there, else area-weighted face normals
-    // over every face using the vertex or one of its duplicates (MeshBuilder's update only sees
-    // the faces of each copy).
     const auto source = meshprops::sourceVertex(mesh);
-    std::vector<OpenMesh::Vec3f> cornerSum(vertexCount, OpenMesh::Vec3f(0, 0, 0));
-    std::vector<OpenMesh::Vec3f> areaSum(vertexCount, OpenMesh::Vec3f(0, 0, 0));
-    for (auto face : mesh.faces()) {
-        const bool fromFile = fileNormals[face.idx()];
-        OpenMesh::Vec3f p[3];
-        int s[3];
-        int k = 0;
-        for (auto heh : mesh.fh_range(face)) {
-            const auto vh = mesh.to_vertex_handle(heh);
-            p[k] = mesh.point(vh);
-            s[k] = source[vh.idx()];
-            if (fromFile)
-                cornerSum[s[k]] += mesh.normal(heh);
-            ++k;
-        }
-        const OpenMesh::Vec3f area = (p[1] - p[0]) % (p[2] - p[0]); // |area| = 2 × triangle area
-        for (int j = 0; j < 3; ++j)
-            areaSum[s[j]] += area;
-    }
-    std::vector<OpenMesh::Vec3f> vertexNormal(vertexCount, OpenMesh::Vec3f(0, 0, 0));
-    for (int v = 0; v < vertexCount; ++v) {
-        OpenMesh::Vec3f n;
-        if (!soup.hasVertexNormal.empty() && soup.hasVertexNormal[v] &&
-            unitNormal(soup.vertexNormals[v], &n))
-            vertexNormal[v] = n;
-        else if (unitNormal(cornerSum[v], &n) || unitNormal(areaSum[v], &n))
-            vertexNormal[v] = n;
-    }
-    for (auto vh : mesh.vertices())
-        mesh.set_normal(vh, vertexNormal[source[vh.idx()]]);
-    for (auto face : mesh.faces()) {
-        if (fileNormals[face.idx()])
-            continue;
-        for (auto heh : mesh.fh_range(face))
-            mesh.set_normal(heh, vertexNormal[source[mesh.to_vertex_handle(heh).idx()]]);
-    }
+    auto &normalsOfVertices = mesh.property(mesh.vertex_normals_pph()).data_vector();
+    for (size_t v = 0; v < normalsOfVertices.size(); ++v)
+        normalsOfVertices[v] = vertexNormal[source[v]];
     if (progress)
         progress(95);
 

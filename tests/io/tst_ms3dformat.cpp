@@ -311,6 +311,24 @@ private Q_SLOTS:
         }
     }
 
+    void emptyFileIsWrittenBackAsItWas()
+    {
+        // Found by fuzz_ms3ddocument: a file without triangles and groups got a group "mesh"
+        // added on save.
+        Ms3dFile raw;
+        raw.comments.present = true;
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("empty.ms3d"));
+        IoError error;
+        QVERIFY(writeMs3dFile(path, raw, {}, &error, nullptr));
+        DocumentContent content;
+        QVERIFY2(Ms3dFormat().read(path, &content, &error, nullptr), qPrintable(error.message()));
+        const QString again = dir.filePath(QStringLiteral("again.ms3d"));
+        QVERIFY2(Ms3dFormat().write(again, content, {}, &error, nullptr),
+                 qPrintable(error.message()));
+        QCOMPARE(firstByteDifference(readAllBytes(again), readAllBytes(path)), qsizetype(-1));
+    }
+
     void fileWithoutExtraBlocksKeepsItsLayout()
     {
         // A pre-1.8 file (no comments, vertex extra, joint extra or model extra block) is

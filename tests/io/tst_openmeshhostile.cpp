@@ -122,6 +122,12 @@ private slots:
         QByteArray om("OMT\x42", 4);
         om += raw(quint32(1000000)) + raw(quint32(1)) + raw(quint32(3));
         QTest::newRow("om huge header") << "huge.om" << om << "1000000";
+        // Found by fuzz_om: OpenMesh's OMReader asserts that vertex positions are 3D
+        // (OMReader.cc:313); a 2D position chunk is refused before it reads.
+        QByteArray om2d("OMT\x42", 4);
+        om2d += raw(quint32(3)) + raw(quint32(1)) + raw(quint32(3));
+        om2d += raw(quint16((1 << 10) | (1 << 11))) + QByteArray(3 * 8, '\0');
+        QTest::newRow("om 2d positions") << "flat.om" << om2d << "dimensional";
         QTest::newRow("folder") << "folder.obj" << QByteArray() << "folder";
 
         // Issue 10 §1: face lines OpenMesh's OBJ reader asserted on (OBJReader.cc:633,
