@@ -285,11 +285,20 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                 return fail(QCoreApplication::translate("OpenMeshFormat", "unknown PLY format %1")
                                 .arg(quoted(kind)),
                             lineOffset);
+            // OpenMesh reads ">> kind >> version" (a float); a version it cannot read leaves its
+            // stream failed, and its header loop then never ends (found by fuzz_ply_ascii).
+            std::string_view version, extra;
+            if (!words.next(&version) || !isReadableFloat(version) || words.next(&extra))
+                return fail(QCoreApplication::translate("OpenMeshFormat", "bad format line %1")
+                                .arg(quoted(line)),
+                            lineOffset);
         } else if (keyword == "element") {
             std::string_view name, count;
             PlyElement element;
+            std::string_view extra;
             if (!words.next(&name) || !words.next(&count) ||
-                !parseUnsigned(count, &element.count, std::numeric_limits<quint32>::max()))
+                !parseUnsigned(count, &element.count, std::numeric_limits<quint32>::max()) ||
+                words.next(&extra))
                 return fail(QCoreApplication::translate("OpenMeshFormat", "bad element line %1")
                                 .arg(quoted(line)),
                             lineOffset);
@@ -324,8 +333,11 @@ bool checkPly(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
                             .arg(quoted(line)),
                         lineOffset);
             }
-            std::string_view name;
-            words.next(&name);
+            std::string_view name, extra;
+            if (!words.next(&name) || words.next(&extra))
+                return fail(QCoreApplication::translate("OpenMeshFormat", "bad property line %1")
+                                .arg(quoted(line)),
+                            lineOffset);
             property.name = std::string(name);
             elements.back().properties.push_back(std::move(property));
         } else {

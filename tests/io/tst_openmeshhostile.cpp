@@ -128,6 +128,19 @@ private slots:
         om2d += raw(quint32(3)) + raw(quint32(1)) + raw(quint32(3));
         om2d += raw(quint16((1 << 10) | (1 << 11))) + QByteArray(3 * 8, '\0');
         QTest::newRow("om 2d positions") << "flat.om" << om2d << "dimensional";
+        // Found by fuzz_ply_ascii and fuzz_ply_binary: a format line whose version OpenMesh
+        // cannot read sent its header parser into an endless loop.
+        const QByteArray plyBody = "element vertex 3\nproperty float x\nproperty float y\n"
+                                   "property float z\nelement face 1\n"
+                                   "property list uchar int vertex_indices\nend_header\n";
+        QTest::newRow("ply format version not a number")
+            << "version.ply"
+            << QByteArray("ply\nformat ascii ply\nformat ascii 1.0\n") + plyBody +
+                   "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+            << "format line";
+        QTest::newRow("ply binary format version garbage")
+            << "version2.ply" << QByteArray("ply\nformat binary_big_endian \x89\xb0\n") + plyBody
+            << "format line";
         QTest::newRow("folder") << "folder.obj" << QByteArray() << "folder";
 
         // Issue 10 §1: face lines OpenMesh's OBJ reader asserted on (OBJReader.cc:633,
