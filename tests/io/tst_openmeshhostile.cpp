@@ -126,7 +126,7 @@ private slots:
         // (OMReader.cc:313); a 2D position chunk is refused before it reads.
         QByteArray om2d("OMT\x42", 4);
         om2d += raw(quint32(3)) + raw(quint32(1)) + raw(quint32(3));
-        om2d += raw(quint16((1 << 10) | (1 << 11))) + QByteArray(3 * 8, '\0');
+        om2d += raw(quint16((1 << 10) | (1 << 11))) + QByteArray(64, '\0');
         QTest::newRow("om 2d positions") << "flat.om" << om2d << "dimensional";
         // Found by fuzz_ply_ascii and fuzz_ply_binary: a format line whose version OpenMesh
         // cannot read sent its header parser into an endless loop.
