@@ -212,6 +212,28 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
                                  "Ms3dFormat", "names cut to the 31 characters MS3D can store: %1")
                                  .arg(renamed.join(QStringLiteral(", "))));
     }
+    // A group's list must name exactly the triangles that say they are in it (MilkShape's own
+    // files always do); otherwise saving rebuilds the lists from the triangles, and says so now.
+    {
+        std::vector<std::vector<int>> ofGroup(content.groups.size());
+        for (qsizetype t = 0; t < file.triangles.size(); ++t) {
+            const int g = file.triangles[t].groupIndex;
+            if (g < static_cast<int>(ofGroup.size()))
+                ofGroup[g].push_back(static_cast<int>(t));
+        }
+        int inconsistent = 0;
+        for (size_t g = 0; g < content.groups.size(); ++g) {
+            std::vector<int> listed = content.groups[g].triangleOrder;
+            std::sort(listed.begin(), listed.end());
+            inconsistent += listed != ofGroup[g] ? 1 : 0;
+        }
+        if (inconsistent > 0 && warnings)
+            warnings->append(QCoreApplication::translate(
+                "Ms3dFormat",
+                "%n group triangle list(s) do not match the triangles' groups; they will be "
+                "rebuilt from the triangles when saved",
+                nullptr, inconsistent));
+    }
     for (const Ms3dComment &c : file.comments.groupComments)
         content.groups[c.index].comment = text(c.text);
     for (const Ms3dComment &c : file.comments.materialComments)

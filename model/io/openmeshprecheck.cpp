@@ -128,6 +128,10 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                         .arg(dimensions),
                     chunk);
     };
+    // OpenMesh restores a custom property into the elements that exist when its chunk comes, and
+    // asserts that the data filled it: custom data before its elements are read is refused
+    // (found by fuzz_om).
+    bool haveVertices = false, haveFaces = false, haveEdges = false;
     auto u8 = [&](qint64 offset) { return static_cast<unsigned char>(data[offset]); };
     auto u16 = [&](qint64 offset) { return quint16(u8(offset) | (u8(offset + 1) << 8)); };
     while (size - at >= 2) {
@@ -177,6 +181,14 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
             return true;
         };
         bool shapeOk = true;
+        if (type == 6 &&
+            ((entity == 0 && !haveVertices && n > 0) || (entity == 2 && !haveFaces && n > 0) ||
+             ((entity == 4 || entity == 6) && !haveEdges && n > 0)))
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat",
+                            "the chunk at byte %1 gives data of elements the file has not read yet")
+                            .arg(chunk),
+                        chunk);
         if (type == 6) { // custom: [type name], block size, block
             if (version > ((2 << 5) | 1)) {
                 if (at >= size || size - at - 1 < u8(at))
@@ -204,6 +216,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                 if (bits > 1)
                     return true; // OpenMesh reads nothing and stops
                 shapeOk = need(n, bits == 0 ? 12 : 24, 3);
+                haveVertices = haveVertices || type == 0;
                 break;
             case 2:
                 shapeOk = need(n, 8, 2);
@@ -242,6 +255,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                 } else {
                     bytes = n * integer;
                 }
+                haveFaces = true;
                 break;
             case 1:
                 if (dim != 3)
@@ -264,6 +278,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
             switch (type) {
             case 7:
                 bytes = qint64(counts[2]) * 6 * integer;
+                haveEdges = true;
                 break;
             case 2:
                 shapeOk = need(n, 8, 2);
