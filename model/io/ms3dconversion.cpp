@@ -157,6 +157,17 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
     QList<int> parents;
     if (!resolveMs3dParents(file, fileName, &parents, error, nullptr))
         return false;
+    for (qsizetype i = 0; i < parents.size(); ++i) {
+        if (parents[i] > i) {
+            // The rig keeps parents first (MilkShape's viewer needs it): the save changes the
+            // file's joint order, so say so now.
+            if (warnings)
+                warnings->append(QCoreApplication::translate(
+                    "Ms3dFormat", "joints were reordered so that each parent comes before its "
+                                  "children; saving writes them in that order"));
+            break;
+        }
+    }
 
     DocumentContent content;
     // The mesh is built last, straight into *out, once nothing can fail any more; its warning

@@ -225,7 +225,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                 shapeOk = need(n, 3, 3);
                 break; // colours
             case 3:
-                shapeOk = need(n, 1, 1);
+                shapeOk = need(n, 4, 1);
                 break; // status
             case 7:
                 shapeOk = need(n, integer, 0);
@@ -268,7 +268,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                 shapeOk = need(n, 3, 3);
                 break;
             case 3:
-                shapeOk = need(n, 1, 1);
+                shapeOk = need(n, 4, 1);
                 break;
             default:
                 bytes = n * vectorSize;
@@ -284,7 +284,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                 shapeOk = need(n, 8, 2);
                 break;
             case 3:
-                shapeOk = need(n, 1, 1);
+                shapeOk = need(n, 4, 1);
                 break;
             default:
                 bytes = n * vectorSize;
@@ -292,7 +292,7 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
             }
         } else if (entity == 4) {
             if (type == 3)
-                shapeOk = need(n, 1, 1);
+                shapeOk = need(n, 4, 1);
             else
                 bytes = n * vectorSize;
         } else {

@@ -59,6 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (file.comments.modelComment.contains("-----BEGIN MARIONETTE") ||
         said.contains(QLatin1String("ignoring case")) || said.contains(QLatin1String("unique")) ||
         said.contains(QLatin1String("names cut")) || said.contains(QLatin1String("rebuilt")) ||
+        said.contains(QLatin1String("reordered")) ||
         said.contains(QLatin1String("saved as a root")))
         return 0;
     const QByteArray expected = writeMs3d(file);
