@@ -189,6 +189,13 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                             "the chunk at byte %1 gives data of elements the file has not read yet")
                             .arg(chunk),
                         chunk);
+        // OpenMesh looks an anonymous custom chunk up under the name of the last named one (or
+        // none): its data could land in a property of another shape. Writers name them all.
+        if (type == 6 && name.isEmpty())
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat", "the chunk at byte %1 holds data without a name")
+                            .arg(chunk),
+                        chunk);
         if (type == 6) { // custom: [type name], block size, block
             if (version > ((2 << 5) | 1)) {
                 if (at >= size || size - at - 1 < u8(at))
