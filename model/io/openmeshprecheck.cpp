@@ -3,6 +3,8 @@
 #include "openmeshomimporter.h"
 #include "openmeshtextscanner.h"
 
+#include "model/meshproperties.h"
+
 #include <OpenMesh/Core/IO/writer/OMWriter.hh>
 
 #include <QCoreApplication>
@@ -208,6 +210,40 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
             std::memcpy(&block, data + at, 4);
             at += 4;
             bytes = block;
+            // OpenMesh restores a custom chunk into a property of the same name when the mesh has
+            // one (Marionette's own, or, from format 2.2 on, one it makes from the type named in
+            // the file) and asserts that the data filled it: only Marionette's properties, with
+            // exactly their size, are let through (found by fuzz_om).
+            struct Known
+            {
+                int entity;
+                const char *name;
+                qint64 each;
+            };
+            static const Known known[] = {{0, meshprops::kSourceVertex, 4},
+                                          {1, meshprops::kSourceVertexCount, 4},
+                                          {2, meshprops::kFaceGroup, 4}};
+            bool mine = false;
+            for (const Known &k : known) {
+                if (name == k.name) {
+                    mine = true;
+                    if (entity != k.entity || qint64(block) != n * k.each)
+                        return fail(
+                            QCoreApplication::translate(
+                                "OpenMeshFormat", "damaged property %1 in the chunk at byte %2")
+                                .arg(QString::fromLatin1(name))
+                                .arg(chunk),
+                            chunk);
+                }
+            }
+            if (!mine && name != kOmGroupsProperty && version > ((2 << 5) | 1))
+                return fail(QCoreApplication::translate(
+                                "OpenMeshFormat",
+                                "the chunk at byte %1 holds a property (%2) Marionette does not "
+                                "read; OpenMesh would check it with an assertion")
+                                .arg(chunk)
+                                .arg(QString::fromLatin1(name.left(40))),
+                            chunk);
             // Marionette's string property: OpenMesh asserts that the string fills its block.
             if (entity == 1 && name == kOmGroupsProperty &&
                 (block < 2 || size - at < 2 || qint64(u16(at)) + 2 != qint64(block)))
