@@ -183,9 +183,11 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
             return true;
         };
         bool shapeOk = true;
-        if (type == 6 &&
-            ((entity == 0 && !haveVertices && n > 0) || (entity == 2 && !haveFaces && n > 0) ||
-             ((entity == 4 || entity == 6) && !haveEdges && n > 0)))
+        // Faces of files before format 2.0 are vertex lists that OpenMeshOmImporter keeps apart
+        // from the mesh, which then has no faces to restore face data into.
+        if (type == 6 && ((entity == 0 && !haveVertices && n > 0) ||
+                          (entity == 2 && (!haveFaces || version < (2 << 5)) && n > 0) ||
+                          ((entity == 4 || entity == 6) && !haveEdges && n > 0)))
             return fail(QCoreApplication::translate(
                             "OpenMeshFormat",
                             "the chunk at byte %1 gives data of elements the file has not read yet")
