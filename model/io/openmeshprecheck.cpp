@@ -1,6 +1,9 @@
 #include "openmeshprecheck.h"
 
+#include "openmeshomimporter.h"
 #include "openmeshtextscanner.h"
+
+#include "model/meshproperties.h"
 
 #include <OpenMesh/Core/IO/writer/OMWriter.hh>
 
@@ -21,47 +24,6 @@ namespace marionette {
 namespace {
 
 using namespace openmeshscan;
-
-// ---------------------------------------------------------------- OBJ
-
-bool checkObj(const char *data, qint64 size, OpenMeshFileInfo *info, const Failure &fail)
-{
-    const qint64 probe = std::min<qint64>(size, 4096);
-    if (std::memchr(data, '\0', static_cast<size_t>(probe)))
-        return fail(QCoreApplication::translate(
-                        "OpenMeshFormat", "binary data, not an OBJ text file (it starts with %1)")
-                        .arg(OpenMeshPrecheck::describeStart(data, size)),
-                    0);
-    qint64 vertices = 0, faces = 0;
-    const char *p = data;
-    const char *end = data + size;
-    while (p < end) {
-        while (p < end && (*p == ' ' || *p == '\t'))
-            ++p;
-        if (p + 1 < end && (p[1] == ' ' || p[1] == '\t')) {
-            if (*p == 'v')
-                ++vertices;
-            else if (*p == 'f')
-                ++faces;
-        }
-        const void *nl = std::memchr(p, '\n', static_cast<size_t>(end - p));
-        p = nl ? static_cast<const char *>(nl) + 1 : end;
-    }
-    if (vertices == 0)
-        return fail(QCoreApplication::translate(
-                        "OpenMeshFormat",
-                        "no vertices (“v” lines): this does not look like an OBJ file (it starts "
-                        "with %1)")
-                        .arg(OpenMeshPrecheck::describeStart(data, size)));
-    if (faces == 0)
-        return fail(QCoreApplication::translate(
-            "OpenMeshFormat", "the file has %n vertices but no faces (“f” lines)", nullptr,
-            static_cast<int>(std::min<qint64>(vertices, INT_MAX))));
-    info->vertices = vertices;
-    info->faces = faces;
-    info->corners = size / 2 + 3;
-    return true;
-}
 
 // ---------------------------------------------------------------- STL
 
@@ -144,6 +106,252 @@ bool checkStl(const char *data, qint64 size, OpenMeshFileInfo *info, const Failu
 
 // ---------------------------------------------------------------- OM
 
+// The chunks of an OM file as OpenMesh 9's OMReader walks them, so that none reaches one of its
+// assertions (each typed chunk asserts its dimension: 3D positions and normals, 2D texture
+// coordinates, 3-byte colours, 1-byte status; a string property asserts that it fills its block
+// exactly) and every chunk's data is in the file.
+bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const Failure &fail)
+{
+    const auto version = static_cast<unsigned char>(data[3]);
+    const char meshType = data[2];
+    qint64 at = 16;
+    auto truncated = [&](qint64 chunk) {
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat", "the file ends inside the chunk at byte %1 (truncated?)")
+                        .arg(chunk),
+                    chunk);
+    };
+    auto wrongShape = [&](qint64 chunk, int dimensions) {
+        return fail(QCoreApplication::translate(
+                        "OpenMeshFormat",
+                        "the chunk at byte %1 has %2-dimensional values where OpenMesh reads "
+                        "another size")
+                        .arg(chunk)
+                        .arg(dimensions),
+                    chunk);
+    };
+    // OpenMesh restores a custom property into the elements that exist when its chunk comes, and
+    // asserts that the data filled it: custom data before its elements are read is refused
+    // (found by fuzz_om).
+    bool haveVertices = false, haveFaces = false, haveEdges = false;
+    auto u8 = [&](qint64 offset) { return static_cast<unsigned char>(data[offset]); };
+    auto u16 = [&](qint64 offset) { return quint16(u8(offset) | (u8(offset + 1) << 8)); };
+    while (size - at >= 2) {
+        const qint64 chunk = at;
+        const quint16 header = u16(at);
+        at += 2;
+        const bool named = (header >> 1) & 1;
+        const int entity = (header >> 2) & 7;
+        const int type = (header >> 5) & 15;
+        const bool isFloat = (header >> 10) & 1;
+        const int dim = ((header >> 11) & 7) + 1;
+        const int bits = (header >> 14) & 3;
+        QByteArray name;
+        if (named) {
+            if (at >= size || size - at - 1 < u8(at))
+                return truncated(chunk);
+            name = QByteArray(data + at + 1, u8(at));
+            at += 1 + u8(at);
+        }
+        qint64 n = 0;
+        switch (entity) {
+        case 0:
+            n = counts[0];
+            break; // vertex
+        case 2:
+            n = counts[1];
+            break; // face
+        case 4:
+            n = counts[2];
+            break; // edge
+        case 6:
+            n = 2 * qint64(counts[2]);
+            break; // halfedge
+        case 1:
+            n = 1;
+            break; // mesh
+        default:
+            return true; // the sentinel, or what OpenMesh refuses (it stops cleanly)
+        }
+        const qint64 integer = qint64(1) << bits;
+        const qint64 vectorSize = dim * (isFloat ? (qint64(1) << bits) : (qint64(4) << bits));
+        qint64 bytes = 0;
+        auto need = [&](qint64 count, qint64 each, int dimensions) {
+            if (dimensions > 0 && dim != dimensions)
+                return false;
+            bytes = count * each;
+            return true;
+        };
+        bool shapeOk = true;
+        // Faces of files before format 2.0 are vertex lists that OpenMeshOmImporter keeps apart
+        // from the mesh, which then has no faces to restore face data into.
+        if (type == 6 && ((entity == 0 && !haveVertices && n > 0) ||
+                          (entity == 2 && (!haveFaces || version < (2 << 5)) && n > 0) ||
+                          ((entity == 4 || entity == 6) && !haveEdges && n > 0)))
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat",
+                            "the chunk at byte %1 gives data of elements the file has not read yet")
+                            .arg(chunk),
+                        chunk);
+        // OpenMesh looks an anonymous custom chunk up under the name of the last named one (or
+        // none): its data could land in a property of another shape. Writers name them all.
+        if (type == 6 && name.isEmpty())
+            return fail(QCoreApplication::translate(
+                            "OpenMeshFormat", "the chunk at byte %1 holds data without a name")
+                            .arg(chunk),
+                        chunk);
+        if (type == 6) { // custom: [type name], block size, block
+            if (version > ((2 << 5) | 1)) {
+                if (at >= size || size - at - 1 < u8(at))
+                    return truncated(chunk);
+                at += 1 + u8(at);
+            }
+            if (size - at < 4)
+                return truncated(chunk);
+            quint32 block = 0;
+            std::memcpy(&block, data + at, 4);
+            at += 4;
+            bytes = block;
+            // OpenMesh restores a custom chunk into a property of the same name when the mesh has
+            // one (Marionette's own, or, from format 2.2 on, one it makes from the type named in
+            // the file) and asserts that the data filled it: only Marionette's properties, with
+            // exactly their size, are let through (found by fuzz_om).
+            struct Known
+            {
+                int entity;
+                const char *name;
+                qint64 each;
+            };
+            static const Known known[] = {{0, meshprops::kSourceVertex, 4},
+                                          {1, meshprops::kSourceVertexCount, 4},
+                                          {2, meshprops::kFaceGroup, 4}};
+            bool mine = false;
+            for (const Known &k : known) {
+                if (name == k.name) {
+                    mine = true;
+                    if (entity != k.entity || qint64(block) != n * k.each)
+                        return fail(
+                            QCoreApplication::translate(
+                                "OpenMeshFormat", "damaged property %1 in the chunk at byte %2")
+                                .arg(QString::fromLatin1(name))
+                                .arg(chunk),
+                            chunk);
+                }
+            }
+            if (!mine && name != kOmGroupsProperty && version > ((2 << 5) | 1))
+                return fail(QCoreApplication::translate(
+                                "OpenMeshFormat",
+                                "the chunk at byte %1 holds a property (%2) Marionette does not "
+                                "read; OpenMesh would check it with an assertion")
+                                .arg(chunk)
+                                .arg(QString::fromLatin1(name.left(40))),
+                            chunk);
+            // Marionette's string property: OpenMesh asserts that the string fills its block.
+            if (entity == 1 && name == kOmGroupsProperty &&
+                (block < 2 || size - at < 2 || qint64(u16(at)) + 2 != qint64(block)))
+                return fail(QCoreApplication::translate("OpenMeshFormat",
+                                                        "damaged group list in the chunk at "
+                                                        "byte %1")
+                                .arg(chunk),
+                            chunk);
+        } else if (entity == 0) {
+            switch (type) {
+            case 0: // position
+            case 1: // normal
+                if (bits > 1)
+                    return true; // OpenMesh reads nothing and stops
+                shapeOk = need(n, bits == 0 ? 12 : 24, 3);
+                haveVertices = haveVertices || type == 0;
+                break;
+            case 2:
+                shapeOk = need(n, 8, 2);
+                break; // texture coordinates
+            case 4:
+                shapeOk = need(n, 3, 3);
+                break; // colours
+            case 3:
+                shapeOk = need(n, 4, 1);
+                break; // status
+            case 7:
+                shapeOk = need(n, integer, 0);
+                break; // topology: one halfedge each
+            default:
+                bytes = n * vectorSize;
+                break;
+            }
+        } else if (entity == 2) {
+            switch (type) {
+            case 7:
+                if (version < (2 << 5)) { // faces as vertex lists
+                    const qint64 corners = meshType == 'T' ? 3 : meshType == 'Q' ? 4 : 0;
+                    if (corners > 0) {
+                        bytes = n * corners * integer;
+                        break;
+                    }
+                    qint64 p = at;
+                    for (qint64 f = 0; f < n; ++f) {
+                        if (size - p < 2)
+                            return truncated(chunk);
+                        p += 2 + qint64(u16(p)) * integer;
+                        if (p > size)
+                            return truncated(chunk);
+                    }
+                    bytes = p - at;
+                } else {
+                    bytes = n * integer;
+                }
+                haveFaces = true;
+                break;
+            case 1:
+                if (dim != 3)
+                    return wrongShape(chunk, dim);
+                if (bits > 1)
+                    return true;
+                bytes = n * (bits == 0 ? 12 : 24);
+                break;
+            case 4:
+                shapeOk = need(n, 3, 3);
+                break;
+            case 3:
+                shapeOk = need(n, 4, 1);
+                break;
+            default:
+                bytes = n * vectorSize;
+                break;
+            }
+        } else if (entity == 6) {
+            switch (type) {
+            case 7:
+                bytes = qint64(counts[2]) * 6 * integer;
+                haveEdges = true;
+                break;
+            case 2:
+                shapeOk = need(n, 8, 2);
+                break;
+            case 3:
+                shapeOk = need(n, 4, 1);
+                break;
+            default:
+                bytes = n * vectorSize;
+                break;
+            }
+        } else if (entity == 4) {
+            if (type == 3)
+                shapeOk = need(n, 4, 1);
+            else
+                bytes = n * vectorSize;
+        } else {
+            bytes = vectorSize;
+        }
+        if (!shapeOk)
+            return wrongShape(chunk, dim);
+        if (bytes > size - at)
+            return truncated(chunk);
+        at += bytes;
+    }
+    return true;
+}
+
 bool checkOm(const char *data, qint64 size, OpenMeshFileInfo *info, const Failure &fail)
 {
     if (size < 16 || data[0] != 'O' || data[1] != 'M')
@@ -184,6 +392,8 @@ bool checkOm(const char *data, qint64 size, OpenMeshFileInfo *info, const Failur
                     4);
     if (counts[0] == 0 || counts[1] == 0)
         return fail(QCoreApplication::translate("OpenMeshFormat", "the file has no faces"));
+    if (!checkOmChunks(data, size, counts, fail))
+        return false;
     info->binary = true;
     info->vertices = counts[0];
     info->faces = counts[1];
@@ -218,8 +428,6 @@ bool OpenMeshPrecheck::check(const char *data, qint64 size, const QString &forma
     *info = {};
     if (size == 0)
         return fail(QCoreApplication::translate("OpenMeshFormat", "the file is empty"), 0);
-    if (format == QLatin1String("obj"))
-        return checkObj(data, size, info, fail);
     if (format == QLatin1String("off"))
         return checkOff(data, size, info, fail);
     if (format == QLatin1String("ply"))
@@ -229,47 +437,6 @@ bool OpenMeshPrecheck::check(const char *data, qint64 size, const QString &forma
     if (format == QLatin1String("om"))
         return checkOm(data, size, info, fail);
     return fail(QCoreApplication::translate("OpenMeshFormat", "unsupported format"));
-}
-
-qint64 OpenMeshPrecheck::findUnreadableObjVertex(const char *data, qint64 size, QString *lineText)
-{
-    Scanner s{data, data, data + size};
-    qint64 lineNumber = 0;
-    while (s.p < s.end) {
-        ++lineNumber;
-        const std::string_view line = s.line();
-        Scanner words{line.data(), line.data(), line.data() + line.size()};
-        std::string_view keyword;
-        if (!words.next(&keyword) || keyword != "v")
-            continue;
-        // OpenMesh: stream >> x >> y >> z; the vertex is dropped when that fails.
-        bool ok = true;
-        for (int k = 0; k < 3 && ok; ++k) {
-            std::string_view token;
-            if (!words.next(&token)) {
-                ok = false;
-                break;
-            }
-            // stream >> float reads the longest numeric prefix; only its failure drops a vertex.
-            std::string prefix;
-            for (char c : token) {
-                if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '+' || c == '-' ||
-                      c == '.' || c == 'e' || c == 'E'))
-                    break;
-                prefix += c;
-            }
-            errno = 0;
-            char *stop = nullptr;
-            const float value = std::strtof(prefix.c_str(), &stop);
-            ok = !prefix.empty() && stop != prefix.c_str() && errno != ERANGE && value == value;
-        }
-        if (!ok) {
-            if (lineText)
-                *lineText = QString::fromLatin1(line.data(), static_cast<qsizetype>(line.size()));
-            return lineNumber;
-        }
-    }
-    return 0;
 }
 
 } // namespace marionette

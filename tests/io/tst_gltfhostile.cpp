@@ -215,9 +215,9 @@ private Q_SLOTS:
 
     void fuzzSeedsAreValid()
     {
-        // The fuzz target's seed corpus (tests/fuzz/corpus/gltf): small valid files of each
+        // The fuzz target's seed corpus (tests/fuzz/corpus/gltfreader): small valid files of each
         // kind. MARIONETTE_WRITE_GLTF_CORPUS=1 writes them again from the generators here.
-        const QDir corpus(QStringLiteral(MARIONETTE_SOURCE_DIR "/tests/fuzz/corpus/gltf"));
+        const QDir corpus(QStringLiteral(MARIONETTE_SOURCE_DIR "/tests/fuzz/corpus/gltfreader"));
         if (qEnvironmentVariableIsSet("MARIONETTE_WRITE_GLTF_CORPUS")) {
             QVERIFY(corpus.mkpath("."));
             auto save = [&corpus](const char *name, const QByteArray &bytes) {
