@@ -38,5 +38,6 @@ if(MARIONETTE_TS_FILES)
     TS_FILES ${MARIONETTE_TS_FILES}
     SOURCES ${MARIONETTE_I18N_SOURCES}
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS -no-obsolete -locations none)
+    # -I: sources include each other from the repository root ("editor/tools/...").
+    LUPDATE_OPTIONS -no-obsolete -locations none -I ${CMAKE_SOURCE_DIR})
 endif()

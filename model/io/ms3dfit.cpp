@@ -15,6 +15,8 @@ namespace {
 
 QString tr(const char *text)
 {
+    // Every literal passed here is marked QT_TRANSLATE_NOOP("Ms3dFit", ...) or written as a
+    // QCoreApplication::translate() call, so lupdate files it under this context.
     return QCoreApplication::translate("Ms3dFit", text);
 }
 
@@ -53,15 +55,15 @@ std::vector<Ms3dFitProblem> ms3dFitProblems(const DocumentContent &content)
     std::vector<Ms3dFitProblem> out;
     const Mesh &mesh = content.mesh;
     countProblem(&out, Kind::Vertices, meshprops::sourceVertexCount(mesh), Ms3dLimits::MaxVertices,
-                 "%1 vertices: MS3D holds at most %2");
+                 QT_TRANSLATE_NOOP("Ms3dFit", "%1 vertices: MS3D holds at most %2"));
     countProblem(&out, Kind::Triangles, qint64(mesh.n_faces()), Ms3dLimits::MaxTriangles,
-                 "%1 triangles: MS3D holds at most %2");
+                 QT_TRANSLATE_NOOP("Ms3dFit", "%1 triangles: MS3D holds at most %2"));
     countProblem(&out, Kind::Groups, qint64(content.groups.size()), Ms3dLimits::MaxGroups,
-                 "%1 groups: MS3D holds at most %2");
+                 QT_TRANSLATE_NOOP("Ms3dFit", "%1 groups: MS3D holds at most %2"));
     countProblem(&out, Kind::Materials, qint64(content.materials.size()), Ms3dLimits::MaxMaterials,
-                 "%1 materials: MS3D holds at most %2");
+                 QT_TRANSLATE_NOOP("Ms3dFit", "%1 materials: MS3D holds at most %2"));
     countProblem(&out, Kind::Joints, content.rig.jointCount(), Ms3dLimits::MaxJoints,
-                 "%1 joints: MS3D holds at most %2");
+                 QT_TRANSLATE_NOOP("Ms3dFit", "%1 joints: MS3D holds at most %2"));
     {
         std::vector<qint64> perGroup(content.groups.size(), 0);
         for (int g : meshprops::faceGroup(mesh)) {
@@ -70,33 +72,41 @@ std::vector<Ms3dFitProblem> ms3dFitProblems(const DocumentContent &content)
         }
         for (size_t g = 0; g < perGroup.size(); ++g) {
             if (perGroup[g] > Ms3dLimits::MaxGroupTriangles)
-                out.push_back({Kind::GroupTriangles, int(g),
-                               tr("group “%1” has %2 triangles: MS3D holds at most %3 per group")
-                                   .arg(content.groups[g].name)
-                                   .arg(perGroup[g])
-                                   .arg(Ms3dLimits::MaxGroupTriangles),
-                               false});
+                out.push_back(
+                    {Kind::GroupTriangles, int(g),
+                     QCoreApplication::translate(
+                         "Ms3dFit", "group “%1” has %2 triangles: MS3D holds at most %3 per group")
+                         .arg(content.groups[g].name)
+                         .arg(perGroup[g])
+                         .arg(Ms3dLimits::MaxGroupTriangles),
+                     false});
         }
     }
     for (size_t g = 0; g < content.groups.size(); ++g) {
         if (!Ms3dNames::fits(content.groups[g].name))
-            out.push_back({Kind::GroupName, int(g),
-                           tr("group name “%1”: MS3D stores at most 31 Latin-1 characters")
-                               .arg(content.groups[g].name),
-                           true});
+            out.push_back(
+                {Kind::GroupName, int(g),
+                 QCoreApplication::translate(
+                     "Ms3dFit", "group name “%1”: MS3D stores at most 31 Latin-1 characters")
+                     .arg(content.groups[g].name),
+                 true});
     }
     for (size_t m = 0; m < content.materials.size(); ++m) {
         const Material &material = content.materials[m];
         if (!Ms3dNames::fits(material.name))
-            out.push_back({Kind::MaterialName, int(m),
-                           tr("material name “%1”: MS3D stores at most 31 Latin-1 characters")
-                               .arg(material.name),
-                           true});
+            out.push_back(
+                {Kind::MaterialName, int(m),
+                 QCoreApplication::translate(
+                     "Ms3dFit", "material name “%1”: MS3D stores at most 31 Latin-1 characters")
+                     .arg(material.name),
+                 true});
         for (const QString *path : {&material.texture, &material.alphaMap}) {
             if (!storablePath(*path))
                 out.push_back(
                     {Kind::TexturePath, int(m),
-                     tr("texture path “%1”: MS3D stores at most 127 Latin-1 characters").arg(*path),
+                     QCoreApplication::translate(
+                         "Ms3dFit", "texture path “%1”: MS3D stores at most 127 Latin-1 characters")
+                         .arg(*path),
                      !shortenedPath(*path).isEmpty()});
         }
     }
@@ -106,7 +116,9 @@ std::vector<Ms3dFitProblem> ms3dFitProblems(const DocumentContent &content)
         if (j.name.isEmpty() || !Ms3dNames::fits(j.name) || jointNames.contains(j.name))
             out.push_back(
                 {Kind::JointName, i,
-                 tr("joint name “%1”: MS3D needs a unique name of at most 31 Latin-1 characters")
+                 QCoreApplication::translate(
+                     "Ms3dFit",
+                     "joint name “%1”: MS3D needs a unique name of at most 31 Latin-1 characters")
                      .arg(j.name),
                  true});
         jointNames.insert(j.name);
@@ -115,7 +127,8 @@ std::vector<Ms3dFitProblem> ms3dFitProblems(const DocumentContent &content)
             (keys->rotation.size() > size_t(Ms3dLimits::MaxKeysPerChannel) ||
              keys->translation.size() > size_t(Ms3dLimits::MaxKeysPerChannel)))
             out.push_back({Kind::Keys, i,
-                           tr("joint “%1” has more than %2 keys in a channel")
+                           QCoreApplication::translate(
+                               "Ms3dFit", "joint “%1” has more than %2 keys in a channel")
                                .arg(j.name)
                                .arg(Ms3dLimits::MaxKeysPerChannel),
                            false});
@@ -124,11 +137,13 @@ std::vector<Ms3dFitProblem> ms3dFitProblems(const DocumentContent &content)
     const int vertexCount = std::min<int>(meshprops::sourceVertexCount(mesh), int(weights.size()));
     for (int v = 0; v < vertexCount; ++v) {
         if (!weights[v].isQuantisedToPercent()) {
-            out.push_back({Kind::Weights, v,
-                           tr("vertex %1 has weights that are not whole percents (MS3D stores "
-                              "whole percents)")
-                               .arg(v),
-                           true});
+            out.push_back(
+                {Kind::Weights, v,
+                 QCoreApplication::translate(
+                     "Ms3dFit", "vertex %1 has weights that are not whole percents (MS3D stores "
+                                "whole percents)")
+                     .arg(v),
+                 true});
             break; // one line says it; the fit rounds them all
         }
     }
@@ -178,7 +193,9 @@ Ms3dFit planMs3dFit(const DocumentContent &content)
             if (shortened.isEmpty())
                 continue;
             changes->emplace_back(int(m), shortened);
-            fit.report << tr("texture path “%1” shortened to “%2”").arg(*path, shortened);
+            fit.report << QCoreApplication::translate("Ms3dFit",
+                                                      "texture path “%1” shortened to “%2”")
+                              .arg(*path, shortened);
         }
     }
     const auto weights = meshprops::weights(content.mesh);

@@ -15,7 +15,8 @@ foreach(ts ${ts_files})
   set(copy "${WORK_DIR}/${name}")
   file(COPY_FILE "${ts}" "${copy}")
   execute_process(
-    COMMAND "${LUPDATE}" -silent -extensions cpp,h "${SOURCE_DIR}/model" "${SOURCE_DIR}/cli"
+    COMMAND "${LUPDATE}" -silent -I "${SOURCE_DIR}" -extensions cpp,h "${SOURCE_DIR}/model"
+            "${SOURCE_DIR}/cli"
             "${SOURCE_DIR}/editor"
             -ts "${copy}" -no-obsolete -locations none
     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)

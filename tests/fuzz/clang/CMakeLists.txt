@@ -23,9 +23,12 @@ file(GLOB fuzz_model_sources CONFIGURE_DEPENDS
 # Document (a QObject with its undo stack) and what needs it are not readers.
 list(FILTER fuzz_model_sources EXCLUDE REGEX ".*/model/document(edit|preview)?\\.cpp$")
 list(FILTER fuzz_model_sources EXCLUDE REGEX ".*/model/undohistory\\.cpp$")
+# H-Anim names (glTF import maps joint aliases) with the resources they read.
+list(APPEND fuzz_model_sources ${src}/model/hanim/hanimnames.cpp ${src}/resources/hanim/hanim.qrc)
 list(APPEND fuzz_model_sources ${src}/cli/jsonutil.cpp ${src}/cli/skeletonjson.cpp
      ${src}/cli/posejson.cpp ${src}/cli/dhjson.cpp)
 add_library(fuzz_model STATIC ${fuzz_model_sources})
+set_target_properties(fuzz_model PROPERTIES AUTORCC ON)
 target_include_directories(fuzz_model PUBLIC ${src})
 target_compile_definitions(fuzz_model PUBLIC _USE_MATH_DEFINES)
 # glTF goes through tinygltf (header-only, its implementation in model/io) and nlohmann-json.
