@@ -2,6 +2,83 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es" sourcelanguage="en">
 <context>
+    <name>AnimationEdit</name>
+    <message>
+        <source>A pose needs a name.</source>
+        <translation>Una pose necesita un nombre.</translation>
+    </message>
+    <message>
+        <source>Pose &apos;%1&apos; needs a frame of 1 or more (not %2).</source>
+        <translation>La pose &apos;%1&apos; necesita un fotograma de 1 o más (no %2).</translation>
+    </message>
+</context>
+<context>
+    <name>AutoWeights</name>
+    <message>
+        <source>There is no skeleton to weigh the mesh to: add or insert one first.</source>
+        <translation>No hay ningún esqueleto al que asignar los pesos de la malla: añada o inserte uno antes.</translation>
+    </message>
+    <message>
+        <source>The mesh has no vertices.</source>
+        <translation>La malla no tiene vértices.</translation>
+    </message>
+    <message>
+        <source>The mesh has a vertex with a coordinate that is not a finite number.</source>
+        <translation>La malla tiene un vértice con una coordenada que no es un número finito.</translation>
+    </message>
+    <message>
+        <source>Vertex %1 does not exist.</source>
+        <translation>El vértice %1 no existe.</translation>
+    </message>
+    <message>
+        <source>A joint chosen for automatic weights does not exist.</source>
+        <translation>Una articulación elegida para los pesos automáticos no existe.</translation>
+    </message>
+    <message>
+        <source>Automatic weights were cancelled.</source>
+        <translation>Se han cancelado los pesos automáticos.</translation>
+    </message>
+    <message>
+        <source>There is no skeleton to weigh the mesh to.</source>
+        <translation>No hay ningún esqueleto al que asignar los pesos de la malla.</translation>
+    </message>
+    <message>
+        <source>A joint&apos;s position is not a finite number.</source>
+        <translation>La posición de una articulación no es un número finito.</translation>
+    </message>
+    <message>
+        <source>The skeleton has no length: all its joints are at one point.</source>
+        <translation>El esqueleto no tiene longitud: todas sus articulaciones están en un mismo punto.</translation>
+    </message>
+    <message>
+        <source>The heat equation of this mesh cannot be solved (its matrix is not positive definite).</source>
+        <translation>La ecuación del calor de esta malla no se puede resolver (su matriz no es definida positiva).</translation>
+    </message>
+</context>
+<context>
+    <name>BvhFormat</name>
+    <message>
+        <source>BVH motion</source>
+        <translation>Movimiento BVH</translation>
+    </message>
+    <message>
+        <source>BVH files can be exported, not read</source>
+        <translation>Los archivos BVH se pueden exportar, pero no leer</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1</source>
+        <translation>no se puede escribir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>the document has no skeleton to write</source>
+        <translation>el documento no tiene ningún esqueleto que escribir</translation>
+    </message>
+    <message>
+        <source>the skeleton has %1 roots; BVH allows one, so an extra root joint holds them</source>
+        <translation>el esqueleto tiene %1 raíces; BVH admite una, así que una articulación raíz adicional las contiene</translation>
+    </message>
+</context>
+<context>
     <name>Cli</name>
     <message>
         <source>marionette-cli: %1: %2</source>
@@ -26,10 +103,6 @@
     <message>
         <source>forward kinematics: world matrices of a posed skeleton</source>
         <translation>cinemática directa: matrices de mundo de un esqueleto en una pose</translation>
-    </message>
-    <message>
-        <source>Denavit-Hartenberg chain: A_i and T from a DH table</source>
-        <translation>cadena de Denavit-Hartenberg: A_i y T a partir de una tabla DH</translation>
     </message>
     <message>
         <source>what a model file holds: counts, influences, MS3D details</source>
@@ -64,6 +137,30 @@ Comandos:
     <message>
         <source>marionette-cli: warning: %1: %2</source>
         <translation>marionette-cli: aviso: %1: %2</translation>
+    </message>
+    <message>
+        <source>Denavit-Hartenberg chain: A_i and T from a table or a rig</source>
+        <translation>cadena de Denavit-Hartenberg: A_i y T a partir de una tabla o de un esqueleto</translation>
+    </message>
+    <message>
+        <source>inverse kinematics: a pose that puts a joint on a target</source>
+        <translation>cinemática inversa: una pose que lleva una articulación a un objetivo</translation>
+    </message>
+    <message>
+        <source>range-of-motion sweep of one joint as posed meshes</source>
+        <translation>barrido del rango de movimiento de una articulación como mallas en pose</translation>
+    </message>
+    <message>
+        <source>reach envelope of a joint: point cloud and voxel hull</source>
+        <translation>envolvente de alcance de una articulación: nube de puntos y envolvente de vóxeles</translation>
+    </message>
+    <message>
+        <source>automatic skin weights for a rig (bone heat, envelope)</source>
+        <translation>pesos de piel automáticos para un esqueleto (calor de huesos, envolvente)</translation>
+    </message>
+    <message>
+        <source>marionette-cli: note: %1: %2</source>
+        <translation>marionette-cli: nota: %1: %2</translation>
     </message>
 </context>
 <context>
@@ -124,6 +221,14 @@ Comandos:
         <source>Unknown shading &apos;%1&apos; (expected solid, wireframe, solid-wireframe or xray).</source>
         <translation>Sombreado desconocido &apos;%1&apos; (se espera solid, wireframe, solid-wireframe o xray).</translation>
     </message>
+    <message>
+        <source>Colour the mesh by the weights of &lt;joint&gt; (joint or H-Anim name; &quot;influences&quot;: by influence count).</source>
+        <translation>Colorear la malla según los pesos de &lt;joint&gt; (nombre de articulación o nombre H-Anim; &quot;influences&quot;: según el número de influencias).</translation>
+    </message>
+    <message>
+        <source>--weights needs a joint name.</source>
+        <translation>--weights necesita un nombre de articulación.</translation>
+    </message>
 </context>
 <context>
     <name>ConvertCommand</name>
@@ -151,13 +256,16 @@ Comandos:
         <source>--compatible only changes MS3D output; ignored</source>
         <translation>--compatible solo afecta a la salida MS3D; se ignora</translation>
     </message>
+    <message numerus="yes">
+        <source>%n vertices&apos; weights rounded to whole percents, as MS3D stores them</source>
+        <translation>
+            <numerusform>%n vértice con los pesos redondeados a porcentajes enteros, como los guarda MS3D</numerusform>
+            <numerusform>%n vértices con los pesos redondeados a porcentajes enteros, como los guarda MS3D</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>DhCommand</name>
-    <message>
-        <source>marionette-cli dh: Denavit-Hartenberg link matrices A_i and T = A_1…A_n.</source>
-        <translation>marionette-cli dh: matrices de eslabón de Denavit-Hartenberg A_i y T = A_1…A_n.</translation>
-    </message>
     <message>
         <source>DH table (DH.json).</source>
         <translation>Tabla DH (DH.json).</translation>
@@ -167,12 +275,48 @@ Comandos:
         <translation>archivo</translation>
     </message>
     <message>
-        <source>marionette-cli dh --table DH.json</source>
-        <translation>marionette-cli dh --table DH.json</translation>
+        <source>no joint &apos;%1&apos;</source>
+        <translation>no existe la articulación &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>--table is required</source>
-        <translation>--table es obligatorio</translation>
+        <source>&apos;%1&apos; is not below &apos;%2&apos;: there is no chain from %2 to %1</source>
+        <translation>&apos;%1&apos; no está por debajo de &apos;%2&apos;: no hay ninguna cadena de %2 a %1</translation>
+    </message>
+    <message>
+        <source>marionette-cli dh: Denavit-Hartenberg link matrices A_i and T = A_1…A_n, from a DH table or derived from a chain of a skeleton.</source>
+        <translation>marionette-cli dh: matrices de eslabón de Denavit-Hartenberg A_i y T = A_1…A_n, a partir de una tabla DH o derivadas de una cadena de un esqueleto.</translation>
+    </message>
+    <message>
+        <source>Skeleton (SKEL.json) or rigged model (.ms3d).</source>
+        <translation>Esqueleto (SKEL.json) o modelo con esqueleto (.ms3d).</translation>
+    </message>
+    <message>
+        <source>The chain ROOT END (two joint names; END below ROOT), with --from.</source>
+        <translation>La cadena ROOT END (dos nombres de articulación; END por debajo de ROOT), con --from.</translation>
+    </message>
+    <message>
+        <source>root end</source>
+        <translation>raíz final</translation>
+    </message>
+    <message>
+        <source>Joint angles in degrees (POSE.json), with --from.</source>
+        <translation>Ángulos de las articulaciones en grados (POSE.json), con --from.</translation>
+    </message>
+    <message>
+        <source>marionette-cli dh --table DH.json | --from MODEL.ms3d --chain ROOT END [--pose POSE.json]</source>
+        <translation>marionette-cli dh --table DH.json | --from MODEL.ms3d --chain ROOT END [--pose POSE.json]</translation>
+    </message>
+    <message>
+        <source>give either --table or --from</source>
+        <translation>indique --table o --from</translation>
+    </message>
+    <message>
+        <source>--from needs --chain ROOT END</source>
+        <translation>--from necesita --chain ROOT END</translation>
+    </message>
+    <message>
+        <source>--chain and --pose go with --from</source>
+        <translation>--chain y --pose van con --from</translation>
     </message>
 </context>
 <context>
@@ -249,6 +393,429 @@ Comandos:
     <message>
         <source>cannot write files of type &apos;.%1&apos;</source>
         <translation>no se pueden escribir archivos de tipo &apos;.%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>GltfFormat</name>
+    <message>
+        <source>accessor %1 does not exist</source>
+        <translation>el accesor %1 no existe</translation>
+    </message>
+    <message>
+        <source>accessor %1: %2</source>
+        <translation>accesor %1: %2</translation>
+    </message>
+    <message>
+        <source>unknown component type %1</source>
+        <translation>tipo de componente desconocido %1</translation>
+    </message>
+    <message>
+        <source>has %1 components per element where %2 are needed</source>
+        <translation>tiene %1 componentes por elemento donde se necesitan %2</translation>
+    </message>
+    <message>
+        <source>sparse accessors are not supported</source>
+        <translation>no se admiten los accesores dispersos</translation>
+    </message>
+    <message>
+        <source>%1 elements is more than this reader accepts (%2)</source>
+        <translation>%1 elementos son más de los que admite este lector (%2)</translation>
+    </message>
+    <message>
+        <source>buffer view %1 does not exist</source>
+        <translation>la vista de búfer %1 no existe</translation>
+    </message>
+    <message>
+        <source>buffer %1 does not exist</source>
+        <translation>el búfer %1 no existe</translation>
+    </message>
+    <message>
+        <source>byte stride %1 does not fit elements of %2 bytes</source>
+        <translation>el paso en bytes %1 no encaja con elementos de %2 bytes</translation>
+    </message>
+    <message>
+        <source>its buffer view lies outside its buffer (%1 bytes)</source>
+        <translation>su vista de búfer queda fuera de su búfer (%1 bytes)</translation>
+    </message>
+    <message>
+        <source>%1 elements do not fit in its buffer view (%2 bytes)</source>
+        <translation>%1 elementos no caben en su vista de búfer (%2 bytes)</translation>
+    </message>
+    <message>
+        <source>accessor %1: integer components where floats or normalised integers are needed</source>
+        <translation>accesor %1: componentes enteras donde se necesitan flotantes o enteros normalizados</translation>
+    </message>
+    <message>
+        <source>accessor %1: element %2 is not a finite number</source>
+        <translation>accesor %1: el elemento %2 no es un número finito</translation>
+    </message>
+    <message>
+        <source>accessor %1: unsigned integers are needed</source>
+        <translation>accesor %1: se necesitan enteros sin signo</translation>
+    </message>
+    <message>
+        <source>buffer view %1: buffer %2 does not exist</source>
+        <translation>vista de búfer %1: el búfer %2 no existe</translation>
+    </message>
+    <message>
+        <source>buffer view %1 does not fit its buffer</source>
+        <translation>la vista de búfer %1 no cabe en su búfer</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1</source>
+        <translation>no se puede escribir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>glTF 2.0 binary</source>
+        <translation>glTF 2.0 binario</translation>
+    </message>
+    <message>
+        <source>glTF 2.0</source>
+        <translation>glTF 2.0</translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>no se puede abrir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <source>node %1 has an invalid transform</source>
+        <translation>el nodo %1 tiene una transformación no válida</translation>
+    </message>
+    <message>
+        <source>node %1 has a child %2 that does not exist</source>
+        <translation>el nodo %1 tiene un hijo %2 que no existe</translation>
+    </message>
+    <message>
+        <source>node %1 is a child of more than one node</source>
+        <translation>el nodo %1 es hijo de más de un nodo</translation>
+    </message>
+    <message>
+        <source>the node hierarchy has a cycle</source>
+        <translation>la jerarquía de nodos tiene un ciclo</translation>
+    </message>
+    <message>
+        <source>the scene lists a node %1 that does not exist</source>
+        <translation>la escena enumera un nodo %1 que no existe</translation>
+    </message>
+    <message>
+        <source>its Marionette data has an unknown format</source>
+        <translation>sus datos de Marionette tienen un formato desconocido</translation>
+    </message>
+    <message>
+        <source>its Marionette data has no valid version</source>
+        <translation>sus datos de Marionette no tienen una versión válida</translation>
+    </message>
+    <message>
+        <source>the Marionette data was written by a newer version; what this version understands was read</source>
+        <translation>los datos de Marionette los escribió una versión más reciente; se ha leído lo que esta versión entiende</translation>
+    </message>
+    <message>
+        <source>its Marionette project block is damaged</source>
+        <translation>su bloque de proyecto de Marionette está dañado</translation>
+    </message>
+    <message>
+        <source>its Marionette joint data is damaged</source>
+        <translation>sus datos de articulaciones de Marionette están dañados</translation>
+    </message>
+    <message>
+        <source>its Marionette material data is damaged</source>
+        <translation>sus datos de materiales de Marionette están dañados</translation>
+    </message>
+    <message>
+        <source>its Marionette animation data is damaged</source>
+        <translation>sus datos de animación de Marionette están dañados</translation>
+    </message>
+    <message>
+        <source>its Marionette mesh data is damaged</source>
+        <translation>sus datos de malla de Marionette están dañados</translation>
+    </message>
+    <message>
+        <source>buffer view %1 does not have the size its project data says</source>
+        <translation>la vista de búfer %1 no tiene el tamaño que indican sus datos de proyecto</translation>
+    </message>
+    <message>
+        <source>its mesh has %1 primitives where the project data has %2</source>
+        <translation>su malla tiene %1 primitivas donde los datos de proyecto tienen %2</translation>
+    </message>
+    <message>
+        <source>its project data has impossible counts</source>
+        <translation>sus datos de proyecto tienen recuentos imposibles</translation>
+    </message>
+    <message>
+        <source>its project data lists more joints than the file has nodes</source>
+        <translation>sus datos de proyecto enumeran más articulaciones que nodos tiene el archivo</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has no project data</source>
+        <translation>la articulación &apos;%1&apos; no tiene datos de proyecto</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; has invalid project data</source>
+        <translation>la articulación &apos;%1&apos; tiene datos de proyecto no válidos</translation>
+    </message>
+    <message>
+        <source>its project skeleton: %1</source>
+        <translation>su esqueleto de proyecto: %1</translation>
+    </message>
+    <message>
+        <source>primitive %1 does not match the project data</source>
+        <translation>la primitiva %1 no coincide con los datos de proyecto</translation>
+    </message>
+    <message>
+        <source>primitive %1 has an index out of range</source>
+        <translation>la primitiva %1 tiene un índice fuera de rango</translation>
+    </message>
+    <message>
+        <source>its mesh does not match the project data</source>
+        <translation>su malla no coincide con los datos de proyecto</translation>
+    </message>
+    <message>
+        <source>its loose vertices do not match the project data</source>
+        <translation>sus vértices sueltos no coinciden con los datos de proyecto</translation>
+    </message>
+    <message>
+        <source>some vertices of the project are not in the file</source>
+        <translation>algunos vértices del proyecto no están en el archivo</translation>
+    </message>
+    <message>
+        <source>its normal data does not match the project data</source>
+        <translation>sus datos de normales no coinciden con los datos de proyecto</translation>
+    </message>
+    <message>
+        <source>its animation keys do not match the project data</source>
+        <translation>sus claves de animación no coinciden con los datos de proyecto</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n triangle(s) share edges or corners in a way a manifold mesh cannot; they were kept with their own copies of the corners</source>
+        <translation>
+            <numerusform>%n triángulo comparte aristas o esquinas de un modo que una malla variedad no admite; se conservó con sus propias copias de las esquinas</numerusform>
+            <numerusform>%n triángulos comparten aristas o esquinas de un modo que una malla variedad no admite; se conservaron con sus propias copias de las esquinas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the file is truncated: %1 bytes, a GLB header needs 20</source>
+        <translation>el archivo está truncado: %1 bytes; una cabecera GLB necesita 20</translation>
+    </message>
+    <message>
+        <source>GLB version %1; only glTF 2.0 is supported</source>
+        <translation>GLB versión %1; solo se admite glTF 2.0</translation>
+    </message>
+    <message>
+        <source>the file is truncated: its header says %1 bytes, it has %2</source>
+        <translation>el archivo está truncado: su cabecera indica %1 bytes y tiene %2</translation>
+    </message>
+    <message>
+        <source>the GLB&apos;s first chunk is not a JSON chunk that fits in the file</source>
+        <translation>el primer fragmento del GLB no es un fragmento JSON que quepa en el archivo</translation>
+    </message>
+    <message>
+        <source>the GLB&apos;s binary chunk is truncated</source>
+        <translation>el fragmento binario del GLB está truncado</translation>
+    </message>
+    <message>
+        <source>the file is truncated: its binary chunk needs %1 bytes, %2 are there</source>
+        <translation>el archivo está truncado: su fragmento binario necesita %1 bytes y hay %2</translation>
+    </message>
+    <message>
+        <source>the file is larger than 2 GB</source>
+        <translation>el archivo ocupa más de 2 GB</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>el archivo está vacío</translation>
+    </message>
+    <message>
+        <source>its JSON is nested more than %1 levels deep</source>
+        <translation>su JSON está anidado a más de %1 niveles de profundidad</translation>
+    </message>
+    <message>
+        <source>the buffer file &apos;%1&apos; it refers to is missing or cannot be read</source>
+        <translation>el archivo de búfer &apos;%1&apos; al que hace referencia falta o no se puede leer</translation>
+    </message>
+    <message>
+        <source>not a valid glTF 2.0 file: %1</source>
+        <translation>no es un archivo glTF 2.0 válido: %1</translation>
+    </message>
+    <message>
+        <source>unknown error</source>
+        <translation>error desconocido</translation>
+    </message>
+    <message>
+        <source>%1 vertices: an MS3D file holds at most %2; save the project as glTF</source>
+        <translation>%1 vértices: un archivo MS3D admite como mucho %2; guarde el proyecto como glTF</translation>
+    </message>
+    <message>
+        <source>%1 triangles: an MS3D file holds at most %2; save the project as glTF</source>
+        <translation>%1 triángulos: un archivo MS3D admite como mucho %2; guarde el proyecto como glTF</translation>
+    </message>
+    <message>
+        <source>%1 joints: an MS3D file holds at most %2</source>
+        <translation>%1 articulaciones: un archivo MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 groups: an MS3D file holds at most %2</source>
+        <translation>%1 grupos: un archivo MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 materials: an MS3D file holds at most %2</source>
+        <translation>%1 materiales: un archivo MS3D admite como mucho %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n name(s) longer than 31 characters or not Latin-1, which MS3D cannot hold (first: &apos;%1&apos;)</source>
+        <translation>
+            <numerusform>%n nombre de más de 31 caracteres o no Latin-1, que MS3D no puede guardar (el primero: &apos;%1&apos;)</numerusform>
+            <numerusform>%n nombres de más de 31 caracteres o no Latin-1, que MS3D no puede guardar (el primero: &apos;%1&apos;)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the Marionette project data in the file was not used (%1); it was read as a plain glTF</source>
+        <translation>no se han usado los datos de proyecto de Marionette del archivo (%1); se ha leído como un glTF normal</translation>
+    </message>
+    <message>
+        <source>index %1 (at %2) is out of range: the primitive has %3 vertices</source>
+        <translation>el índice %1 (en %2) está fuera de rango: la primitiva tiene %3 vértices</translation>
+    </message>
+    <message>
+        <source>JOINTS_%1/WEIGHTS_%1 do not have one entry per vertex</source>
+        <translation>JOINTS_%1/WEIGHTS_%1 no tienen una entrada por vértice</translation>
+    </message>
+    <message>
+        <source>vertex %1 names joint %2; the skin has %3</source>
+        <translation>el vértice %1 nombra la articulación %2; la piel tiene %3</translation>
+    </message>
+    <message>
+        <source>its attributes do not all have %1 vertices</source>
+        <translation>no todos sus atributos tienen %1 vértices</translation>
+    </message>
+    <message>
+        <source>more than %1 triangles</source>
+        <translation>más de %1 triángulos</translation>
+    </message>
+    <message>
+        <source>material &apos;%1&apos;: its embedded texture is not kept (a project refers to texture files)</source>
+        <translation>material &apos;%1&apos;: no se conserva su textura incrustada (un proyecto hace referencia a archivos de textura)</translation>
+    </message>
+    <message>
+        <source>node %1 uses mesh %2, which does not exist</source>
+        <translation>el nodo %1 usa la malla %2, que no existe</translation>
+    </message>
+    <message>
+        <source>node %1 uses skin %2, which does not exist</source>
+        <translation>el nodo %1 usa la piel %2, que no existe</translation>
+    </message>
+    <message>
+        <source>mesh %1, primitive %2: %3</source>
+        <translation>malla %1, primitiva %2: %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n primitive(s) of points or lines, or without positions, were skipped</source>
+        <translation>
+            <numerusform>se ha omitido %n primitiva de puntos o líneas, o sin posiciones</numerusform>
+            <numerusform>se han omitido %n primitivas de puntos o líneas, o sin posiciones</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices had more than 4 joint influences; the 4 strongest were kept and renormalised</source>
+        <translation>
+            <numerusform>%n vértice tenía más de 4 influencias de articulación; se conservaron las 4 más fuertes y se renormalizaron</numerusform>
+            <numerusform>%n vértices tenían más de 4 influencias de articulación; se conservaron las 4 más fuertes y se renormalizaron</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>its skeleton: %1</source>
+        <translation>su esqueleto: %1</translation>
+    </message>
+    <message>
+        <source>only the first of %1 animations was read</source>
+        <translation>solo se ha leído la primera de %1 animaciones</translation>
+    </message>
+    <message>
+        <source>an animation channel was skipped: %1</source>
+        <translation>se ha omitido un canal de animación: %1</translation>
+    </message>
+    <message>
+        <source>an animation channel was skipped: its input and output counts differ</source>
+        <translation>se ha omitido un canal de animación: sus recuentos de entrada y salida son distintos</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n animation channel(s) not on a joint&apos;s rotation or translation were ignored</source>
+        <translation>
+            <numerusform>se ha ignorado %n canal de animación que no es de rotación ni de traslación de una articulación</numerusform>
+            <numerusform>se han ignorado %n canales de animación que no son de rotación ni de traslación de una articulación</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n animation channel(s) with step or cubic interpolation were read as linear keys</source>
+        <translation>
+            <numerusform>%n canal de animación con interpolación escalonada o cúbica se ha leído como claves lineales</numerusform>
+            <numerusform>%n canales de animación con interpolación escalonada o cúbica se han leído como claves lineales</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>skin %1 lists node %2, which does not exist</source>
+        <translation>la piel %1 enumera el nodo %2, que no existe</translation>
+    </message>
+    <message>
+        <source>skin %1 lists node %2 twice</source>
+        <translation>la piel %1 enumera dos veces el nodo %2</translation>
+    </message>
+    <message>
+        <source>skin %1: %2</source>
+        <translation>piel %1: %2</translation>
+    </message>
+    <message>
+        <source>skin %1 has fewer inverse bind matrices than joints</source>
+        <translation>la piel %1 tiene menos matrices de enlace inversas que articulaciones</translation>
+    </message>
+    <message>
+        <source>skin %1: inverse bind matrix %2 cannot be inverted</source>
+        <translation>piel %1: la matriz de enlace inversa %2 no se puede invertir</translation>
+    </message>
+    <message>
+        <source>skin %1 has joints outside the node hierarchy</source>
+        <translation>la piel %1 tiene articulaciones fuera de la jerarquía de nodos</translation>
+    </message>
+    <message>
+        <source>material &apos;%1&apos;: texture &apos;%2&apos; not found; written without it</source>
+        <translation>material &apos;%1&apos;: no se ha encontrado la textura &apos;%2&apos;; se ha escrito sin ella</translation>
+    </message>
+    <message>
+        <source>material &apos;%1&apos;: texture &apos;%2&apos; cannot be read; written without it</source>
+        <translation>material &apos;%1&apos;: la textura &apos;%2&apos; no se puede leer; se ha escrito sin ella</translation>
+    </message>
+    <message>
+        <source>material &apos;%1&apos;: texture &apos;%2&apos; is not an image Qt can read; written without it</source>
+        <translation>material &apos;%1&apos;: la textura &apos;%2&apos; no es una imagen que Qt pueda leer; se ha escrito sin ella</translation>
+    </message>
+    <message>
+        <source>material &apos;%1&apos;: texture &apos;%2&apos; converted to PNG (glTF allows only PNG and JPEG)</source>
+        <translation>material &apos;%1&apos;: la textura &apos;%2&apos; se ha convertido a PNG (glTF solo admite PNG y JPEG)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n animation key(s) with repeated, negative or invalid times are not in the glTF animation (the project data keeps them)</source>
+        <translation>
+            <numerusform>%n clave de animación con tiempos repetidos, negativos o no válidos no está en la animación glTF (los datos de proyecto la conservan)</numerusform>
+            <numerusform>%n claves de animación con tiempos repetidos, negativos o no válidos no están en la animación glTF (los datos de proyecto las conservan)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices have weights that do not sum to 1 or name a missing joint; glTF readers see them normalised (the project keeps them)</source>
+        <translation>
+            <numerusform>%n vértice tiene pesos que no suman 1 o que nombran una articulación que falta; los lectores de glTF lo ven normalizado (el proyecto lo conserva)</numerusform>
+            <numerusform>%n vértices tienen pesos que no suman 1 o que nombran una articulación que falta; los lectores de glTF los ven normalizados (el proyecto los conserva)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the glTF data could not be serialised</source>
+        <translation>no se han podido serializar los datos glTF</translation>
+    </message>
+    <message>
+        <source>the model is too large for a .glb file (4 GB)</source>
+        <translation>el modelo es demasiado grande para un archivo .glb (4 GB)</translation>
     </message>
 </context>
 <context>
@@ -451,6 +1018,93 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>IkCommand</name>
+    <message>
+        <source>marionette-cli ik: inverse kinematics. Moves a joint to a target point by turning the joints above it within their limits (damped least squares, CCD as a fallback) and prints the pose.</source>
+        <translation>marionette-cli ik: cinemática inversa. Lleva una articulación a un punto objetivo girando las articulaciones que tiene por encima dentro de sus límites (mínimos cuadrados amortiguados, con CCD como alternativa) e imprime la pose.</translation>
+    </message>
+    <message>
+        <source>Skeleton (SKEL.json) or rigged model (.ms3d).</source>
+        <translation>Esqueleto (SKEL.json) o modelo con esqueleto (.ms3d).</translation>
+    </message>
+    <message>
+        <source>Joint that should reach the target.</source>
+        <translation>Articulación que debe alcanzar el objetivo.</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>articulación</translation>
+    </message>
+    <message>
+        <source>Target point X Y Z in model units (metres for JSON).</source>
+        <translation>Punto objetivo X Y Z en unidades del modelo (metros para JSON).</translation>
+    </message>
+    <message>
+        <source>x y z</source>
+        <translation>x y z</translation>
+    </message>
+    <message>
+        <source>Number of joints above the effector that may move (default: up to the first pinned joint or the root).</source>
+        <translation>Número de articulaciones por encima del efector que se pueden mover (por defecto: hasta la primera articulación fijada o la raíz).</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Joint that must stay where it is (repeat, or separate with commas).</source>
+        <translation>Articulación que debe quedarse donde está (repítalo o sepárelas con comas).</translation>
+    </message>
+    <message>
+        <source>Start pose (POSE.json, degrees); default: rest.</source>
+        <translation>Pose inicial (POSE.json, grados); por defecto: reposo.</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>archivo</translation>
+    </message>
+    <message>
+        <source>Most solver iterations (default 500).</source>
+        <translation>Número máximo de iteraciones del resolvedor (por defecto 500).</translation>
+    </message>
+    <message>
+        <source>marionette-cli ik IN --effector J --target X Y Z [--chain N] [--pin J…] [--pose POSE.json]</source>
+        <translation>marionette-cli ik IN --effector J --target X Y Z [--chain N] [--pin J…] [--pose POSE.json]</translation>
+    </message>
+    <message>
+        <source>--effector and --target are required</source>
+        <translation>--effector y --target son obligatorios</translation>
+    </message>
+    <message>
+        <source>--target must be three finite numbers</source>
+        <translation>--target deben ser tres números finitos</translation>
+    </message>
+    <message>
+        <source>--chain must be a whole number of 1 or more</source>
+        <translation>--chain debe ser un número entero de 1 o más</translation>
+    </message>
+    <message>
+        <source>--iterations must be a whole number of 1 or more</source>
+        <translation>--iterations debe ser un número entero de 1 o más</translation>
+    </message>
+    <message>
+        <source>no joint &apos;%1&apos;</source>
+        <translation>no existe la articulación &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the effector &apos;%1&apos; cannot be pinned</source>
+        <translation>el efector &apos;%1&apos; no se puede fijar</translation>
+    </message>
+    <message>
+        <source>no joint can move &apos;%1&apos; without moving a pinned joint</source>
+        <translation>ninguna articulación puede mover &apos;%1&apos; sin mover una articulación fijada</translation>
+    </message>
+    <message>
+        <source>marionette-cli: note: %1: the target was not reached (out of reach, or blocked by the limits or pins); the closest pose found is %2 away</source>
+        <translation>marionette-cli: nota: %1: no se ha alcanzado el objetivo (fuera de alcance o bloqueado por los límites o las fijaciones); la pose más cercana encontrada está a %2</translation>
+    </message>
+</context>
+<context>
     <name>InfoCommand</name>
     <message>
         <source>no such file</source>
@@ -535,12 +1189,31 @@ Comandos:
         <translation>no existe el archivo</translation>
     </message>
     <message>
-        <source>cannot read: %1</source>
-        <translation>no se puede leer: %1</translation>
-    </message>
-    <message>
         <source>malformed JSON at byte %1: %2</source>
         <translation>JSON mal formado en el byte %1: %2</translation>
+    </message>
+    <message>
+        <source>cannot create the file: %1</source>
+        <translation>no se puede crear el archivo: %1</translation>
+    </message>
+    <message>
+        <source>writing failed: %1</source>
+        <translation>falló la escritura: %1</translation>
+    </message>
+</context>
+<context>
+    <name>LimitPresets</name>
+    <message>
+        <source>%1: the preset&apos;s %2 limits do not fit this %3 joint; kept as it was</source>
+        <translation>%1: los límites %2 del preajuste no encajan con esta articulación %3; se ha dejado como estaba</translation>
+    </message>
+    <message>
+        <source>%1 and %2 are different joint types; not mirrored</source>
+        <translation>%1 y %2 son tipos de articulación distintos; no se han reflejado</translation>
+    </message>
+    <message>
+        <source>%1 and %2 have hinge axes that are not mirror images; not mirrored</source>
+        <translation>%1 y %2 tienen ejes de bisagra que no son simétricos; no se han reflejado</translation>
     </message>
 </context>
 <context>
@@ -552,10 +1225,6 @@ Comandos:
     <message>
         <source>joint &apos;%1&apos;: a vector is missing or not three finite numbers</source>
         <translation>articulación &apos;%1&apos;: falta un vector o no son tres números finitos</translation>
-    </message>
-    <message>
-        <source>joint &apos;%1&apos;: limits are not three [min, max] pairs</source>
-        <translation>articulación &apos;%1&apos;: los límites no son tres pares [mín, máx]</translation>
     </message>
     <message>
         <source>joint &apos;%1&apos;: %2</source>
@@ -592,6 +1261,14 @@ Comandos:
     <message>
         <source>Marionette data of %1 ignored</source>
         <translation>datos de Marionette de %1 descartados</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: the limits are not three [min, max] pairs with valid locks and swing-twist values</source>
+        <translation>articulación &apos;%1&apos;: los límites no son tres pares [min, max] con bloqueos y valores de swing-twist válidos</translation>
+    </message>
+    <message>
+        <source>named pose &apos;%1&apos; ignored: it needs a unique name and a frame of 1 or more</source>
+        <translation>pose con nombre &apos;%1&apos; descartada: necesita un nombre único y un fotograma de 1 o más</translation>
     </message>
 </context>
 <context>
@@ -640,6 +1317,720 @@ Comandos:
     <message>
         <source>the file has no rig (no joints)</source>
         <translation>el archivo no tiene esqueleto (no hay articulaciones)</translation>
+    </message>
+    <message numerus="yes">
+        <source>the mesh (%n triangles)</source>
+        <translation>
+            <numerusform>la malla (%n triángulo)</numerusform>
+            <numerusform>la malla (%n triángulos)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 files do not hold everything; not written: %2</source>
+        <translation>los archivos %1 no lo contienen todo; no se ha escrito: %2</translation>
+    </message>
+</context>
+<context>
+    <name>Modelling</name>
+    <message>
+        <source>The group does not exist.</source>
+        <translation>El grupo no existe.</translation>
+    </message>
+    <message>
+        <source>The comment contains &apos;%1&apos;, which MS3D files cannot store (they hold Latin-1 characters only).</source>
+        <translation>El comentario contiene &apos;%1&apos;, que los archivos MS3D no pueden guardar (solo admiten caracteres Latin-1).</translation>
+    </message>
+    <message>
+        <source>Select the faces for the new group first.</source>
+        <translation>Seleccione antes las caras del nuevo grupo.</translation>
+    </message>
+    <message>
+        <source>Regroup</source>
+        <translation>Reagrupado</translation>
+    </message>
+    <message numerus="yes">
+        <source>Regroup %n face(s)</source>
+        <translation>
+            <numerusform>Reagrupar %n cara</numerusform>
+            <numerusform>Reagrupar %n caras</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The group &apos;%1&apos; has no faces to split.</source>
+        <translation>El grupo &apos;%1&apos; no tiene caras que dividir.</translation>
+    </message>
+    <message>
+        <source>The group &apos;%1&apos; is in one piece; select some of its faces and use Regroup to split it.</source>
+        <translation>El grupo &apos;%1&apos; es de una sola pieza; seleccione algunas de sus caras y use Reagrupar para dividirlo.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Split group %1 into %n part(s)</source>
+        <translation>
+            <numerusform>Dividir el grupo %1 en %n parte</numerusform>
+            <numerusform>Dividir el grupo %1 en %n partes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate group %1</source>
+        <translation>Duplicar el grupo %1</translation>
+    </message>
+    <message>
+        <source>Delete group %1</source>
+        <translation>Eliminar el grupo %1</translation>
+    </message>
+    <message>
+        <source>Rename group %1 to %2</source>
+        <translation>Renombrar el grupo %1 a %2</translation>
+    </message>
+    <message>
+        <source>Edit the comment of group %1</source>
+        <translation>Editar el comentario del grupo %1</translation>
+    </message>
+    <message>
+        <source>Hide group %1</source>
+        <translation>Ocultar el grupo %1</translation>
+    </message>
+    <message>
+        <source>Show group %1</source>
+        <translation>Mostrar el grupo %1</translation>
+    </message>
+    <message>
+        <source>The material does not exist.</source>
+        <translation>El material no existe.</translation>
+    </message>
+    <message>
+        <source>Remove the material of group %1</source>
+        <translation>Quitar el material del grupo %1</translation>
+    </message>
+    <message>
+        <source>Give group %1 material %2</source>
+        <translation>Asignar al grupo %1 el material %2</translation>
+    </message>
+    <message>
+        <source>The alpha map path &apos;%1&apos; contains &apos;%2&apos;, which MS3D files cannot store (Latin-1 only). Rename the file or its folder.</source>
+        <translation>La ruta del mapa alfa &apos;%1&apos; contiene &apos;%2&apos;, que los archivos MS3D no pueden guardar (solo Latin-1). Cambie el nombre del archivo o de su carpeta.</translation>
+    </message>
+    <message>
+        <source>The texture path &apos;%1&apos; contains &apos;%2&apos;, which MS3D files cannot store (Latin-1 only). Rename the file or its folder.</source>
+        <translation>La ruta de la textura &apos;%1&apos; contiene &apos;%2&apos;, que los archivos MS3D no pueden guardar (solo Latin-1). Cambie el nombre del archivo o de su carpeta.</translation>
+    </message>
+    <message>
+        <source>The alpha map path &apos;%1&apos; has %2 characters; MS3D files hold at most %3. Put the image next to the project or in its textures folder.</source>
+        <translation>La ruta del mapa alfa &apos;%1&apos; tiene %2 caracteres; los archivos MS3D admiten como mucho %3. Ponga la imagen junto al proyecto o en su carpeta de texturas.</translation>
+    </message>
+    <message>
+        <source>The texture path &apos;%1&apos; has %2 characters; MS3D files hold at most %3. Put the image next to the project or in its textures folder.</source>
+        <translation>La ruta de la textura &apos;%1&apos; tiene %2 caracteres; los archivos MS3D admiten como mucho %3. Ponga la imagen junto al proyecto o en su carpeta de texturas.</translation>
+    </message>
+    <message>
+        <source>The ambient colour</source>
+        <translation>El color ambiente</translation>
+    </message>
+    <message>
+        <source>The diffuse colour</source>
+        <translation>El color difuso</translation>
+    </message>
+    <message>
+        <source>The specular colour</source>
+        <translation>El color especular</translation>
+    </message>
+    <message>
+        <source>The emissive colour</source>
+        <translation>El color emisivo</translation>
+    </message>
+    <message>
+        <source>%1 has a component outside 0 to 1.</source>
+        <translation>%1 tiene una componente fuera del intervalo de 0 a 1.</translation>
+    </message>
+    <message>
+        <source>The shininess must be between 0 and 128.</source>
+        <translation>El brillo debe estar entre 0 y 128.</translation>
+    </message>
+    <message>
+        <source>The transparency (opacity, 1 = opaque) must be between 0 and 1.</source>
+        <translation>La transparencia (opacidad, 1 = opaco) debe estar entre 0 y 1.</translation>
+    </message>
+    <message>
+        <source>MS3D files hold at most %1 materials.</source>
+        <translation>Los archivos MS3D admiten como mucho %1 materiales.</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation>Material</translation>
+    </message>
+    <message>
+        <source>Add material %1</source>
+        <translation>Añadir el material %1</translation>
+    </message>
+    <message>
+        <source>Delete material %1</source>
+        <translation>Eliminar el material %1</translation>
+    </message>
+    <message>
+        <source>Rename material %1 to %2</source>
+        <translation>Renombrar el material %1 a %2</translation>
+    </message>
+    <message>
+        <source>Edit material %1</source>
+        <translation>Editar el material %1</translation>
+    </message>
+    <message>
+        <source>The position of the vertex is not a finite number.</source>
+        <translation>La posición del vértice no es un número finito.</translation>
+    </message>
+    <message>
+        <source>Add vertex</source>
+        <translation>Añadir vértice</translation>
+    </message>
+    <message>
+        <source>A triangle needs three existing vertices.</source>
+        <translation>Un triángulo necesita tres vértices existentes.</translation>
+    </message>
+    <message>
+        <source>A triangle needs three different vertices; pick three distinct ones.</source>
+        <translation>Un triángulo necesita tres vértices diferentes; elija tres distintos.</translation>
+    </message>
+    <message>
+        <source>The view direction is not a valid direction.</source>
+        <translation>La dirección de la vista no es una dirección válida.</translation>
+    </message>
+    <message>
+        <source>The group for the triangle does not exist.</source>
+        <translation>El grupo del triángulo no existe.</translation>
+    </message>
+    <message>
+        <source>The three vertices lie on one line, so they make no triangle; move one of them first.</source>
+        <translation>Los tres vértices están en una misma línea, así que no forman un triángulo; mueva antes uno de ellos.</translation>
+    </message>
+    <message>
+        <source>The triangle is seen edge-on in this view; pick its vertices in a view that shows it.</source>
+        <translation>En esta vista el triángulo se ve de canto; elija sus vértices en una vista que lo muestre.</translation>
+    </message>
+    <message>
+        <source>These three vertices already make a triangle.</source>
+        <translation>Estos tres vértices ya forman un triángulo.</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>Grupo</translation>
+    </message>
+    <message>
+        <source>Add triangle</source>
+        <translation>Añadir triángulo</translation>
+    </message>
+    <message>
+        <source>Select the faces to extrude first.</source>
+        <translation>Seleccione antes las caras que extruir.</translation>
+    </message>
+    <message>
+        <source>The extrusion distance must be a number other than zero.</source>
+        <translation>La distancia de extrusión debe ser un número distinto de cero.</translation>
+    </message>
+    <message>
+        <source>The extrusion direction is not a valid direction.</source>
+        <translation>La dirección de extrusión no es una dirección válida.</translation>
+    </message>
+    <message>
+        <source>The selected faces point in opposite directions at vertex %1; extrude them along a direction instead.</source>
+        <translation>Las caras seleccionadas apuntan en direcciones opuestas en el vértice %1; extrúyalas en una dirección dada.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Extrude %n face(s)</source>
+        <translation>
+            <numerusform>Extruir %n cara</numerusform>
+            <numerusform>Extruir %n caras</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the faces to duplicate first.</source>
+        <translation>Seleccione antes las caras que duplicar.</translation>
+    </message>
+    <message>
+        <source>The offset is not a finite number.</source>
+        <translation>El desplazamiento no es un número finito.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n face(s)</source>
+        <translation>
+            <numerusform>Duplicar %n cara</numerusform>
+            <numerusform>Duplicar %n caras</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the faces to delete first.</source>
+        <translation>Seleccione antes las caras que eliminar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n face(s)</source>
+        <translation>
+            <numerusform>Eliminar %n cara</numerusform>
+            <numerusform>Eliminar %n caras</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the vertices to delete first.</source>
+        <translation>Seleccione antes los vértices que eliminar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n vertex(es)</source>
+        <translation>
+            <numerusform>Eliminar %n vértice</numerusform>
+            <numerusform>Eliminar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the faces to turn round first.</source>
+        <translation>Seleccione antes las caras a las que dar la vuelta.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reverse winding of %n face(s)</source>
+        <translation>
+            <numerusform>Invertir el sentido de %n cara</numerusform>
+            <numerusform>Invertir el sentido de %n caras</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Smoothing groups are numbered 1 to 32 (0 makes faces flat); %1 is none of them.</source>
+        <translation>Los grupos de suavizado se numeran del 1 al 32 (0 deja las caras planas); %1 no es ninguno de ellos.</translation>
+    </message>
+    <message>
+        <source>Select the faces to put in a smoothing group first.</source>
+        <translation>Seleccione antes las caras que poner en un grupo de suavizado.</translation>
+    </message>
+    <message>
+        <source>Set smoothing group %1</source>
+        <translation>Fijar el grupo de suavizado %1</translation>
+    </message>
+    <message>
+        <source>There are no faces to smooth.</source>
+        <translation>No hay caras que suavizar.</translation>
+    </message>
+    <message>
+        <source>Select the faces to smooth first.</source>
+        <translation>Seleccione antes las caras que suavizar.</translation>
+    </message>
+    <message>
+        <source>Smooth all</source>
+        <translation>Suavizar todo</translation>
+    </message>
+    <message numerus="yes">
+        <source>Smooth %n face(s)</source>
+        <translation>
+            <numerusform>Suavizar %n cara</numerusform>
+            <numerusform>Suavizar %n caras</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n triangle(s) would collapse into a line or a point (the first would be triangle %1). Move their corners apart, or delete those triangles first.</source>
+        <translation>
+            <numerusform>%n triángulo se reduciría a una línea o a un punto (el triángulo %1). Separe sus esquinas o elimine antes ese triángulo.</numerusform>
+            <numerusform>%n triángulos se reducirían a una línea o a un punto (el primero sería el triángulo %1). Separe sus esquinas o elimine antes esos triángulos.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>A triangle would use a vertex that does not exist.</source>
+        <translation>Un triángulo usaría un vértice que no existe.</translation>
+    </message>
+    <message>
+        <source>The model would have %1 vertices; MS3D files hold at most %2. Delete or weld vertices first.</source>
+        <translation>El modelo tendría %1 vértices; los archivos MS3D admiten como mucho %2. Elimine o suelde vértices antes.</translation>
+    </message>
+    <message>
+        <source>The model would have %1 triangles; MS3D files hold at most %2. Delete triangles first.</source>
+        <translation>El modelo tendría %1 triángulos; los archivos MS3D admiten como mucho %2. Elimine triángulos antes.</translation>
+    </message>
+    <message>
+        <source>The model would have %1 groups; MS3D files hold at most %2. Delete or merge groups first.</source>
+        <translation>El modelo tendría %1 grupos; los archivos MS3D admiten como mucho %2. Elimine o fusione grupos antes.</translation>
+    </message>
+    <message>
+        <source>The model would have %1 materials; MS3D files hold at most %2. Delete materials first.</source>
+        <translation>El modelo tendría %1 materiales; los archivos MS3D admiten como mucho %2. Elimine materiales antes.</translation>
+    </message>
+    <message>
+        <source>A vertex would be moved beyond the range of coordinates a model can hold.</source>
+        <translation>Un vértice quedaría fuera del rango de coordenadas que puede contener un modelo.</translation>
+    </message>
+    <message>
+        <source>Group &apos;%1&apos; would have %2 triangles; MS3D groups hold at most %3. Split the group first.</source>
+        <translation>El grupo &apos;%1&apos; tendría %2 triángulos; los grupos MS3D admiten como mucho %3. Divida antes el grupo.</translation>
+    </message>
+    <message>
+        <source>A normal or texture coordinate would not be a finite number.</source>
+        <translation>Una normal o una coordenada de textura no sería un número finito.</translation>
+    </message>
+    <message>
+        <source>A group name cannot be empty.</source>
+        <translation>El nombre de un grupo no puede estar vacío.</translation>
+    </message>
+    <message>
+        <source>A material name cannot be empty.</source>
+        <translation>El nombre de un material no puede estar vacío.</translation>
+    </message>
+    <message>
+        <source>The group name &apos;%1&apos; contains &apos;%2&apos;, which MS3D files cannot store (they hold Latin-1 letters, digits and signs only). Use &apos;%3&apos; instead.</source>
+        <translation>El nombre de grupo &apos;%1&apos; contiene &apos;%2&apos;, que los archivos MS3D no pueden guardar (solo admiten letras, dígitos y signos Latin-1). Use &apos;%3&apos; en su lugar.</translation>
+    </message>
+    <message>
+        <source>The material name &apos;%1&apos; contains &apos;%2&apos;, which MS3D files cannot store (they hold Latin-1 letters, digits and signs only). Use &apos;%3&apos; instead.</source>
+        <translation>El nombre de material &apos;%1&apos; contiene &apos;%2&apos;, que los archivos MS3D no pueden guardar (solo admiten letras, dígitos y signos Latin-1). Use &apos;%3&apos; en su lugar.</translation>
+    </message>
+    <message>
+        <source>The group name &apos;%1&apos; has %2 characters; MS3D files hold at most %3. Shorten it, for example to &apos;%4&apos;.</source>
+        <translation>El nombre de grupo &apos;%1&apos; tiene %2 caracteres; los archivos MS3D admiten como mucho %3. Acórtelo, por ejemplo a &apos;%4&apos;.</translation>
+    </message>
+    <message>
+        <source>The material name &apos;%1&apos; has %2 characters; MS3D files hold at most %3. Shorten it, for example to &apos;%4&apos;.</source>
+        <translation>El nombre de material &apos;%1&apos; tiene %2 caracteres; los archivos MS3D admiten como mucho %3. Acórtelo, por ejemplo a &apos;%4&apos;.</translation>
+    </message>
+    <message>
+        <source>%1 must be between %2 and %3 (it is %4).</source>
+        <translation>%1 debe estar entre %2 y %3 (es %4).</translation>
+    </message>
+    <message>
+        <source>The model would have %1 vertices and %2 triangles; MS3D files hold at most %3 of each. %4</source>
+        <translation>El modelo tendría %1 vértices y %2 triángulos; los archivos MS3D admiten como mucho %3 de cada. %4</translation>
+    </message>
+    <message>
+        <source>The group for the new primitive does not exist.</source>
+        <translation>El grupo de la nueva primitiva no existe.</translation>
+    </message>
+    <message>
+        <source>The number of slices</source>
+        <translation>El número de segmentos</translation>
+    </message>
+    <message>
+        <source>The number of stacks</source>
+        <translation>El número de anillos</translation>
+    </message>
+    <message>
+        <source>The number of subdivisions</source>
+        <translation>El número de subdivisiones</translation>
+    </message>
+    <message>
+        <source>The number of sides</source>
+        <translation>El número de lados</translation>
+    </message>
+    <message>
+        <source>The number of divisions</source>
+        <translation>El número de divisiones</translation>
+    </message>
+    <message>
+        <source>The position or size of the primitive is not a finite number.</source>
+        <translation>La posición o el tamaño de la primitiva no es un número finito.</translation>
+    </message>
+    <message>
+        <source>The size of the primitive must be greater than zero along each axis.</source>
+        <translation>El tamaño de la primitiva debe ser mayor que cero en cada eje.</translation>
+    </message>
+    <message>
+        <source>Use fewer slices or stacks.</source>
+        <translation>Use menos segmentos o anillos.</translation>
+    </message>
+    <message>
+        <source>Sphere</source>
+        <translation>Esfera</translation>
+    </message>
+    <message>
+        <source>Add sphere</source>
+        <translation>Añadir esfera</translation>
+    </message>
+    <message>
+        <source>Use fewer subdivisions.</source>
+        <translation>Use menos subdivisiones.</translation>
+    </message>
+    <message>
+        <source>GeoSphere</source>
+        <translation>Geoesfera</translation>
+    </message>
+    <message>
+        <source>Add geosphere</source>
+        <translation>Añadir geoesfera</translation>
+    </message>
+    <message>
+        <source>Delete triangles first.</source>
+        <translation>Elimine triángulos antes.</translation>
+    </message>
+    <message>
+        <source>Box</source>
+        <translation>Caja</translation>
+    </message>
+    <message>
+        <source>Add box</source>
+        <translation>Añadir caja</translation>
+    </message>
+    <message>
+        <source>Use fewer sides or stacks.</source>
+        <translation>Use menos lados o anillos.</translation>
+    </message>
+    <message>
+        <source>Cylinder</source>
+        <translation>Cilindro</translation>
+    </message>
+    <message>
+        <source>Add cylinder</source>
+        <translation>Añadir cilindro</translation>
+    </message>
+    <message>
+        <source>Use fewer divisions.</source>
+        <translation>Use menos divisiones.</translation>
+    </message>
+    <message>
+        <source>Plane</source>
+        <translation>Plano</translation>
+    </message>
+    <message>
+        <source>Add plane</source>
+        <translation>Añadir plano</translation>
+    </message>
+    <message>
+        <source>The texture &apos;%1&apos; is a folder, not an image file.</source>
+        <translation>La textura &apos;%1&apos; es una carpeta, no un archivo de imagen.</translation>
+    </message>
+    <message>
+        <source>The texture &apos;%1&apos; was not found (looked for it beside the project and in its textures folder, also with other image extensions).</source>
+        <translation>No se ha encontrado la textura &apos;%1&apos; (se ha buscado junto al proyecto y en su carpeta de texturas, también con otras extensiones de imagen).</translation>
+    </message>
+    <message>
+        <source>The texture &apos;%1&apos; (%2) cannot be read as an image: %3.</source>
+        <translation>La textura &apos;%1&apos; (%2) no se puede leer como imagen: %3.</translation>
+    </message>
+    <message>
+        <source>Select the two triangles that share the edge to turn.</source>
+        <translation>Seleccione los dos triángulos que comparten la arista que girar.</translation>
+    </message>
+    <message>
+        <source>These triangles share their edge with other triangles too (a non-manifold edge); Turn Edge needs an edge between exactly two triangles.</source>
+        <translation>Estos triángulos comparten su arista también con otros triángulos (una arista no variedad); Girar arista necesita una arista entre exactamente dos triángulos.</translation>
+    </message>
+    <message>
+        <source>The two triangles do not share an edge.</source>
+        <translation>Los dos triángulos no comparten ninguna arista.</translation>
+    </message>
+    <message>
+        <source>The other diagonal of these two triangles is already an edge; turning this one would duplicate it.</source>
+        <translation>La otra diagonal de estos dos triángulos ya es una arista; girar esta la duplicaría.</translation>
+    </message>
+    <message>
+        <source>Turn edge</source>
+        <translation>Girar arista</translation>
+    </message>
+    <message>
+        <source>Select the faces to subdivide first.</source>
+        <translation>Seleccione antes las caras que subdividir.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Subdivide %n face(s)</source>
+        <translation>
+            <numerusform>Subdividir %n cara</numerusform>
+            <numerusform>Subdividir %n caras</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the faces to map first.</source>
+        <translation>Seleccione antes las caras que mapear.</translation>
+    </message>
+    <message>
+        <source>The selected faces are edge-on in this view; project them from a view that shows them.</source>
+        <translation>En esta vista las caras seleccionadas se ven de canto; proyéctelas desde una vista que las muestre.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Project %n face(s) from the view</source>
+        <translation>
+            <numerusform>Proyectar %n cara desde la vista</numerusform>
+            <numerusform>Proyectar %n caras desde la vista</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the texture coordinates to change first.</source>
+        <translation>Seleccione antes las coordenadas de textura que cambiar.</translation>
+    </message>
+    <message>
+        <source>The transform is not a finite number.</source>
+        <translation>La transformación no es un número finito.</translation>
+    </message>
+    <message>
+        <source>A texture coordinate would not be a finite number.</source>
+        <translation>Una coordenada de textura no sería un número finito.</translation>
+    </message>
+    <message>
+        <source>Move texture coordinates</source>
+        <translation>Mover coordenadas de textura</translation>
+    </message>
+    <message>
+        <source>Scale texture coordinates</source>
+        <translation>Escalar coordenadas de textura</translation>
+    </message>
+    <message>
+        <source>Rotate texture coordinates</source>
+        <translation>Rotar coordenadas de textura</translation>
+    </message>
+    <message>
+        <source>Select the vertices to transform first.</source>
+        <translation>Seleccione antes los vértices que transformar.</translation>
+    </message>
+    <message>
+        <source>The grid step must be a positive number.</source>
+        <translation>El paso de la cuadrícula debe ser un número positivo.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n vertex(es)</source>
+        <translation>
+            <numerusform>Mover %n vértice</numerusform>
+            <numerusform>Mover %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Rotate %n vertex(es)</source>
+        <translation>
+            <numerusform>Rotar %n vértice</numerusform>
+            <numerusform>Rotar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Scale %n vertex(es)</source>
+        <translation>
+            <numerusform>Escalar %n vértice</numerusform>
+            <numerusform>Escalar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Mirror %n vertex(es)</source>
+        <translation>
+            <numerusform>Reflejar %n vértice</numerusform>
+            <numerusform>Reflejar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Flatten %n vertex(es)</source>
+        <translation>
+            <numerusform>Aplanar %n vértice</numerusform>
+            <numerusform>Aplanar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The depth of the plane is not a finite number.</source>
+        <translation>La profundidad del plano no es un número finito.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Align %n vertex(es) to the sketch plane</source>
+        <translation>
+            <numerusform>Alinear %n vértice con el plano del boceto</numerusform>
+            <numerusform>Alinear %n vértices con el plano del boceto</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select at least two vertices to snap together.</source>
+        <translation>Seleccione al menos dos vértices que juntar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Snap %n vertices together</source>
+        <translation>
+            <numerusform>Juntar %n vértice</numerusform>
+            <numerusform>Juntar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select at least two vertices to weld together.</source>
+        <translation>Seleccione al menos dos vértices que soldar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Welding these vertices would collapse %n triangle(s) that use two of them. Delete those triangles first, or weld again removing them.</source>
+        <translation>
+            <numerusform>Soldar estos vértices reduciría %n triángulo que usa dos de ellos. Elimine antes ese triángulo o vuelva a soldar eliminándolo.</numerusform>
+            <numerusform>Soldar estos vértices reduciría %n triángulos que usan dos de ellos. Elimine antes esos triángulos o vuelva a soldar eliminándolos.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Weld %n vertices together</source>
+        <translation>
+            <numerusform>Soldar %n vértice</numerusform>
+            <numerusform>Soldar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n collapsed triangle(s) removed.</source>
+        <translation>
+            <numerusform>Se ha eliminado %n triángulo degenerado.</numerusform>
+            <numerusform>Se han eliminado %n triángulos degenerados.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the vertices to unweld first.</source>
+        <translation>Seleccione antes los vértices que separar.</translation>
+    </message>
+    <message>
+        <source>Unweld vertices</source>
+        <translation>Separar vértices</translation>
+    </message>
+    <message numerus="yes">
+        <source>Unweld %n vertex(es)</source>
+        <translation>
+            <numerusform>Separar %n vértice</numerusform>
+            <numerusform>Separar %n vértices</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>Ms3dFit</name>
+    <message>
+        <source>%1 vertices: MS3D holds at most %2</source>
+        <translation>%1 vértices: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 triangles: MS3D holds at most %2</source>
+        <translation>%1 triángulos: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 groups: MS3D holds at most %2</source>
+        <translation>%1 grupos: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 materials: MS3D holds at most %2</source>
+        <translation>%1 materiales: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>%1 joints: MS3D holds at most %2</source>
+        <translation>%1 articulaciones: MS3D admite como mucho %2</translation>
+    </message>
+    <message>
+        <source>group “%1” has %2 triangles: MS3D holds at most %3 per group</source>
+        <translation>el grupo «%1» tiene %2 triángulos: MS3D admite como mucho %3 por grupo</translation>
+    </message>
+    <message>
+        <source>group name “%1”: MS3D stores at most 31 Latin-1 characters</source>
+        <translation>nombre de grupo «%1»: MS3D guarda como mucho 31 caracteres Latin-1</translation>
+    </message>
+    <message>
+        <source>material name “%1”: MS3D stores at most 31 Latin-1 characters</source>
+        <translation>nombre de material «%1»: MS3D guarda como mucho 31 caracteres Latin-1</translation>
+    </message>
+    <message>
+        <source>texture path “%1”: MS3D stores at most 127 Latin-1 characters</source>
+        <translation>ruta de textura «%1»: MS3D guarda como mucho 127 caracteres Latin-1</translation>
+    </message>
+    <message>
+        <source>joint name “%1”: MS3D needs a unique name of at most 31 Latin-1 characters</source>
+        <translation>nombre de articulación «%1»: MS3D necesita un nombre único de 31 caracteres Latin-1 como mucho</translation>
+    </message>
+    <message>
+        <source>joint “%1” has more than %2 keys in a channel</source>
+        <translation>la articulación «%1» tiene más de %2 claves en un canal</translation>
+    </message>
+    <message>
+        <source>vertex %1 has weights that are not whole percents (MS3D stores whole percents)</source>
+        <translation>el vértice %1 tiene pesos que no son porcentajes enteros (MS3D guarda porcentajes enteros)</translation>
+    </message>
+    <message>
+        <source>texture path “%1” shortened to “%2”</source>
+        <translation>ruta de textura «%1» acortada a «%2»</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices: weights rounded to whole percents</source>
+        <translation>
+            <numerusform>%n vértice: pesos redondeados a porcentajes enteros</numerusform>
+            <numerusform>%n vértices: pesos redondeados a porcentajes enteros</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -734,6 +2125,36 @@ Comandos:
     <message>
         <source>joint &apos;%1&apos; has more than %2 keys in a channel</source>
         <translation>la articulación &apos;%1&apos; tiene más de %2 claves en un canal</translation>
+    </message>
+    <message>
+        <source>joints were reordered so that each parent comes before its children; saving writes them in that order</source>
+        <translation>se han reordenado las articulaciones para que cada padre vaya antes que sus hijas; al guardar se escriben en ese orden</translation>
+    </message>
+    <message>
+        <source>names cut to the 31 characters MS3D can store: %1</source>
+        <translation>nombres recortados a los 31 caracteres que MS3D puede guardar: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n group triangle list(s) do not match the triangles&apos; groups; they will be rebuilt from the triangles when saved</source>
+        <translation>
+            <numerusform>%n lista de triángulos de grupo no coincide con los grupos de los triángulos; se reconstruirá a partir de los triángulos al guardar</numerusform>
+            <numerusform>%n listas de triángulos de grupo no coinciden con los grupos de los triángulos; se reconstruirán a partir de los triángulos al guardar</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>joint names were changed so that each is unique and MS3D can store it (children attach to the first joint of a repeated name): %1</source>
+        <translation>se han cambiado nombres de articulaciones para que cada uno sea único y MS3D pueda guardarlo (las hijas se unen a la primera articulación de un nombre repetido): %1</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; is saved as a root: the parent &apos;%2&apos; its file named was not found, and a joint of that name exists now</source>
+        <translation>la articulación &apos;%1&apos; se guarda como raíz: no se encontró el padre &apos;%2&apos; que nombraba su archivo, y ahora existe una articulación con ese nombre</translation>
+    </message>
+</context>
+<context>
+    <name>Ms3dNames</name>
+    <message>
+        <source>“%1” → “%2”</source>
+        <translation>«%1» → «%2»</translation>
     </message>
 </context>
 <context>
@@ -945,14 +2366,6 @@ Comandos:
     <message>
         <source>%1 bytes after the model extra block at byte %2 are kept but not interpreted</source>
         <translation>%1 bytes tras el bloque extra del modelo en el byte %2 se conservan pero no se interpretan</translation>
-    </message>
-    <message>
-        <source>cannot open the file: %1</source>
-        <translation>no se puede abrir el archivo: %1</translation>
-    </message>
-    <message>
-        <source>cannot read the file: %1</source>
-        <translation>no se puede leer el archivo: %1</translation>
     </message>
     <message>
         <source>the count of %1</source>
@@ -1266,14 +2679,6 @@ Comandos:
         <translation>no hay destino para el contenido</translation>
     </message>
     <message>
-        <source>the file does not exist</source>
-        <translation>el archivo no existe</translation>
-    </message>
-    <message>
-        <source>this is a folder, not a file</source>
-        <translation>es una carpeta, no un archivo</translation>
-    </message>
-    <message>
         <source>cannot open the file: %1</source>
         <translation>no se puede abrir el archivo: %1</translation>
     </message>
@@ -1288,14 +2693,6 @@ Comandos:
     <message>
         <source>%1 (the content looks like a %2 file; is the extension right?)</source>
         <translation>%1 (el contenido parece de un archivo %2; ¿es correcta la extensión?)</translation>
-    </message>
-    <message>
-        <source>line %1 (%2): OpenMesh cannot read this vertex, and skipping it would shift every later vertex index</source>
-        <translation>línea %1 (%2): OpenMesh no puede leer este vértice, y saltarlo desplazaría el índice de todos los vértices posteriores</translation>
-    </message>
-    <message>
-        <source>OpenMesh read %1 of the %2 vertices in the file</source>
-        <translation>OpenMesh leyó %1 de los %2 vértices del archivo</translation>
     </message>
     <message>
         <source>OpenMesh read %1 of the %2 vertices and %3 of the %4 faces the header declares</source>
@@ -1541,6 +2938,138 @@ Comandos:
         <source>unsupported format</source>
         <translation>formato no admitido</translation>
     </message>
+    <message>
+        <source>%1: %2 (ignored)</source>
+        <translation>%1: %2 (ignorado)</translation>
+    </message>
+    <message>
+        <source>line %1: %2 needs a value</source>
+        <translation>línea %1: %2 necesita un valor</translation>
+    </message>
+    <message>
+        <source>%1: %2 more statements could not be read (ignored)</source>
+        <translation>%1: no se han podido leer %2 instrucciones más (ignoradas)</translation>
+    </message>
+    <message>
+        <source>line %1: texture coordinate %2 does not exist (the file has %3; OBJ counts from 1)</source>
+        <translation>línea %1: la coordenada de textura %2 no existe (el archivo tiene %3; OBJ cuenta desde 1)</translation>
+    </message>
+    <message>
+        <source>line %1: normal %2 does not exist (the file has %3; OBJ counts from 1)</source>
+        <translation>línea %1: la normal %2 no existe (el archivo tiene %3; OBJ cuenta desde 1)</translation>
+    </message>
+    <message>
+        <source>line %1: vertex %2 does not exist (the file has %3 vertices; OBJ counts from 1)</source>
+        <translation>línea %1: el vértice %2 no existe (el archivo tiene %3 vértices; OBJ cuenta desde 1)</translation>
+    </message>
+    <message>
+        <source>line %1: %2 needs three coordinates</source>
+        <translation>línea %1: %2 necesita tres coordenadas</translation>
+    </message>
+    <message>
+        <source>line %1: too many vertices</source>
+        <translation>línea %1: demasiados vértices</translation>
+    </message>
+    <message>
+        <source>line %1: too many normals</source>
+        <translation>línea %1: demasiadas normales</translation>
+    </message>
+    <message>
+        <source>line %1: a texture coordinate needs a value</source>
+        <translation>línea %1: una coordenada de textura necesita un valor</translation>
+    </message>
+    <message>
+        <source>line %1: too many texture coordinates</source>
+        <translation>línea %1: demasiadas coordenadas de textura</translation>
+    </message>
+    <message>
+        <source>line %1: %2 is not a face corner</source>
+        <translation>línea %1: %2 no es una esquina de cara</translation>
+    </message>
+    <message>
+        <source>line %1: %2 is not a face corner (a vertex number, optionally /texture/normal numbers)</source>
+        <translation>línea %1: %2 no es una esquina de cara (un número de vértice, opcionalmente con números /textura/normal)</translation>
+    </message>
+    <message>
+        <source>line %1: too many faces</source>
+        <translation>línea %1: demasiadas caras</translation>
+    </message>
+    <message>
+        <source>bad format line %1</source>
+        <translation>línea de formato incorrecta %1</translation>
+    </message>
+    <message>
+        <source>the file ends inside the chunk at byte %1 (truncated?)</source>
+        <translation>el archivo termina dentro del fragmento del byte %1 (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>the chunk at byte %1 has %2-dimensional values where OpenMesh reads another size</source>
+        <translation>el fragmento del byte %1 tiene valores de %2 dimensiones donde OpenMesh lee otro tamaño</translation>
+    </message>
+    <message>
+        <source>the chunk at byte %1 gives data of elements the file has not read yet</source>
+        <translation>el fragmento del byte %1 da datos de elementos que el archivo aún no ha leído</translation>
+    </message>
+    <message>
+        <source>the chunk at byte %1 holds data without a name</source>
+        <translation>el fragmento del byte %1 contiene datos sin nombre</translation>
+    </message>
+    <message>
+        <source>damaged property %1 in the chunk at byte %2</source>
+        <translation>propiedad %1 dañada en el fragmento del byte %2</translation>
+    </message>
+    <message>
+        <source>the chunk at byte %1 holds a property (%2) Marionette does not read; OpenMesh would check it with an assertion</source>
+        <translation>el fragmento del byte %1 contiene una propiedad (%2) que Marionette no lee; OpenMesh la comprobaría con una aserción</translation>
+    </message>
+    <message>
+        <source>damaged group list in the chunk at byte %1</source>
+        <translation>lista de grupos dañada en el fragmento del byte %1</translation>
+    </message>
+    <message>
+        <source>material library “%1” not read (%2); its materials get default colours</source>
+        <translation>no se ha leído la biblioteca de materiales «%1» (%2); sus materiales reciben colores por defecto</translation>
+    </message>
+    <message>
+        <source>the file is too large</source>
+        <translation>el archivo es demasiado grande</translation>
+    </message>
+    <message>
+        <source>group names changed to what MS3D can store: %1</source>
+        <translation>nombres de grupo cambiados a lo que MS3D puede guardar: %1</translation>
+    </message>
+    <message>
+        <source>material names changed to what MS3D can store: %1</source>
+        <translation>nombres de material cambiados a lo que MS3D puede guardar: %1</translation>
+    </message>
+    <message>
+        <source>line %1: %2 is not what an ASCII STL file has here</source>
+        <translation>línea %1: %2 no es lo que tiene aquí un archivo STL ASCII</translation>
+    </message>
+    <message>
+        <source>line %1: three numbers are needed</source>
+        <translation>línea %1: se necesitan tres números</translation>
+    </message>
+    <message>
+        <source>line %1: a facet needs at least three vertices</source>
+        <translation>línea %1: una faceta necesita al menos tres vértices</translation>
+    </message>
+    <message>
+        <source>line %1: too many facets</source>
+        <translation>línea %1: demasiadas facetas</translation>
+    </message>
+    <message>
+        <source>the file ends inside facet %1 (truncated?)</source>
+        <translation>el archivo termina dentro de la faceta %1 (¿truncado?)</translation>
+    </message>
+    <message>
+        <source>line %1: %2 is out of range</source>
+        <translation>línea %1: %2 está fuera de rango</translation>
+    </message>
+    <message>
+        <source>line %1: %2 is not a number</source>
+        <translation>línea %1: %2 no es un número</translation>
+    </message>
 </context>
 <context>
     <name>PlaceAtOrigin</name>
@@ -1604,6 +3133,10 @@ Comandos:
         <source>Scaled by %1 to a height of %2 m.</source>
         <translation>Escalado por %1 hasta una altura de %2 m.</translation>
     </message>
+    <message>
+        <source>The mesh is mirror-symmetric across x = 0: the left side was fitted and mirrored onto the right.</source>
+        <translation>La malla es simétrica respecto a x = 0: se ha ajustado el lado izquierdo y se ha reflejado en el derecho.</translation>
+    </message>
 </context>
 <context>
     <name>PoseCommand</name>
@@ -1632,20 +3165,44 @@ Comandos:
         <translation>Restringe primero los ángulos a los límites de las articulaciones.</translation>
     </message>
     <message>
-        <source>marionette-cli pose IN OUT --pose POSE.json [--clamp]</source>
-        <translation>marionette-cli pose IN OUT --pose POSE.json [--clamp]</translation>
-    </message>
-    <message>
-        <source>--pose is required</source>
-        <translation>--pose es obligatorio</translation>
-    </message>
-    <message>
         <source>pose writes a mesh (%1), not a project file</source>
         <translation>pose escribe una malla (%1), no un archivo de proyecto</translation>
     </message>
     <message>
         <source>the file has no rig (no joints) to pose</source>
         <translation>el archivo no tiene esqueleto (no hay articulaciones) al que aplicar la pose</translation>
+    </message>
+    <message>
+        <source>A random pose within the joints&apos; limits instead of --pose (seeded).</source>
+        <translation>Una pose aleatoria dentro de los límites de las articulaciones en lugar de --pose (con semilla).</translation>
+    </message>
+    <message>
+        <source>Seed of --random (default 1).</source>
+        <translation>Semilla de --random (por defecto 1).</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Also write the pose used (POSE.json, degrees).</source>
+        <translation>Escribe también la pose usada (POSE.json, grados).</translation>
+    </message>
+    <message>
+        <source>marionette-cli pose IN OUT --pose POSE.json [--clamp] | --random [--seed N] [--save-pose POSE.json]</source>
+        <translation>marionette-cli pose IN OUT --pose POSE.json [--clamp] | --random [--seed N] [--save-pose POSE.json]</translation>
+    </message>
+    <message>
+        <source>give either --pose or --random</source>
+        <translation>indique --pose o --random</translation>
+    </message>
+    <message>
+        <source>--seed takes a whole number of 0 or more, with --random</source>
+        <translation>--seed admite un número entero de 0 o más, con --random</translation>
+    </message>
+    <message>
+        <source>its folder does not exist</source>
+        <translation>su carpeta no existe</translation>
     </message>
 </context>
 <context>
@@ -1665,6 +3222,152 @@ Comandos:
     <message>
         <source>joint &apos;%1&apos;: angles must be 1 to 3 numbers (degrees)</source>
         <translation>articulación &apos;%1&apos;: los ángulos deben ser de 1 a 3 números (grados)</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: an angle is not a finite number</source>
+        <translation>articulación &apos;%1&apos;: un ángulo no es un número finito</translation>
+    </message>
+</context>
+<context>
+    <name>ReachCommand</name>
+    <message>
+        <source>marionette-cli reach: the reach envelope of a joint: where random poses of the joints above it, within their limits, put it.</source>
+        <translation>marionette-cli reach: la envolvente de alcance de una articulación: dónde la colocan las poses aleatorias de las articulaciones que tiene por encima, dentro de sus límites.</translation>
+    </message>
+    <message>
+        <source>Skeleton (SKEL.json) or rigged model (.ms3d).</source>
+        <translation>Esqueleto (SKEL.json) o modelo con esqueleto (.ms3d).</translation>
+    </message>
+    <message>
+        <source>Point cloud to write (.ply).</source>
+        <translation>Nube de puntos de salida (.ply).</translation>
+    </message>
+    <message>
+        <source>Joint whose reach is sampled.</source>
+        <translation>Articulación cuyo alcance se muestrea.</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>articulación</translation>
+    </message>
+    <message>
+        <source>Number of random poses (1 to 10000000).</source>
+        <translation>Número de poses aleatorias (de 1 a 10000000).</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Number of joints above the effector that move (default: up to the first pinned joint or the root).</source>
+        <translation>Número de articulaciones por encima del efector que se mueven (por defecto: hasta la primera articulación fijada o la raíz).</translation>
+    </message>
+    <message>
+        <source>Joint that stays where it is (repeat, or commas).</source>
+        <translation>Articulación que se queda donde está (repítalo o use comas).</translation>
+    </message>
+    <message>
+        <source>Random seed (default 1).</source>
+        <translation>Semilla aleatoria (por defecto 1).</translation>
+    </message>
+    <message>
+        <source>Pose of the joints that do not move (POSE.json).</source>
+        <translation>Pose de las articulaciones que no se mueven (POSE.json).</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>archivo</translation>
+    </message>
+    <message>
+        <source>Also write the voxel hull&apos;s surface (a mesh file).</source>
+        <translation>Escribe también la superficie de la envolvente de vóxeles (un archivo de malla).</translation>
+    </message>
+    <message>
+        <source>Voxel size of the hull in model units (default: 1/40 of the cloud&apos;s extent).</source>
+        <translation>Tamaño de vóxel de la envolvente en unidades del modelo (por defecto: 1/40 de la extensión de la nube).</translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation>tamaño</translation>
+    </message>
+    <message>
+        <source>marionette-cli reach IN --effector J --samples N OUT.ply [--chain N] [--pin J…] [--seed S] [--hull HULL.obj [--voxel SIZE]]</source>
+        <translation>marionette-cli reach IN --effector J --samples N OUT.ply [--chain N] [--pin J…] [--seed S] [--hull HULL.obj [--voxel SIZE]]</translation>
+    </message>
+    <message>
+        <source>--effector and --samples are required</source>
+        <translation>--effector y --samples son obligatorios</translation>
+    </message>
+    <message>
+        <source>--samples must be a whole number from 1 to 10000000</source>
+        <translation>--samples debe ser un número entero de 1 a 10000000</translation>
+    </message>
+    <message>
+        <source>--chain must be a whole number of 1 or more</source>
+        <translation>--chain debe ser un número entero de 1 o más</translation>
+    </message>
+    <message>
+        <source>--seed must be a whole number of 0 or more</source>
+        <translation>--seed debe ser un número entero de 0 o más</translation>
+    </message>
+    <message>
+        <source>--voxel must be a positive size, with --hull</source>
+        <translation>--voxel debe ser un tamaño positivo, con --hull</translation>
+    </message>
+    <message>
+        <source>OUT must be a .ply file</source>
+        <translation>OUT debe ser un archivo .ply</translation>
+    </message>
+    <message>
+        <source>--hull must be a mesh file</source>
+        <translation>--hull debe ser un archivo de malla</translation>
+    </message>
+    <message>
+        <source>no joint &apos;%1&apos;</source>
+        <translation>no existe la articulación &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>no joint can move &apos;%1&apos; (it is a root, or the pins block every joint above it)</source>
+        <translation>ninguna articulación puede mover &apos;%1&apos; (es una raíz, o las fijaciones bloquean todas las articulaciones que tiene por encima)</translation>
+    </message>
+</context>
+<context>
+    <name>RegularFile</name>
+    <message>
+        <source>the file does not exist</source>
+        <translation>el archivo no existe</translation>
+    </message>
+    <message>
+        <source>this is a folder, not a file</source>
+        <translation>es una carpeta, no un archivo</translation>
+    </message>
+    <message>
+        <source>this is a device, not a file</source>
+        <translation>es un dispositivo, no un archivo</translation>
+    </message>
+    <message>
+        <source>this is a named pipe (FIFO), not a file</source>
+        <translation>es una tubería con nombre (FIFO), no un archivo</translation>
+    </message>
+    <message>
+        <source>this is a socket, not a file</source>
+        <translation>es un socket, no un archivo</translation>
+    </message>
+    <message>
+        <source>this is not a file that can be read</source>
+        <translation>no es un archivo que se pueda leer</translation>
+    </message>
+    <message>
+        <source>cannot open the file: %1</source>
+        <translation>no se puede abrir el archivo: %1</translation>
+    </message>
+    <message>
+        <source>the file is too large (%1 bytes; at most %2)</source>
+        <translation>el archivo es demasiado grande (%1 bytes; como mucho %2)</translation>
+    </message>
+    <message>
+        <source>cannot read the file: %1</source>
+        <translation>no se puede leer el archivo: %1</translation>
     </message>
 </context>
 <context>
@@ -1734,6 +3437,105 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>RomCommand</name>
+    <message>
+        <source>marionette-cli rom: a range-of-motion sweep of one joint (minimum to maximum and back) written as posed meshes.</source>
+        <translation>marionette-cli rom: barrido del rango de movimiento de una articulación (del mínimo al máximo y vuelta) escrito como mallas en pose.</translation>
+    </message>
+    <message>
+        <source>Rigged model (.ms3d).</source>
+        <translation>Modelo con esqueleto (.ms3d).</translation>
+    </message>
+    <message>
+        <source>Folder for the posed meshes (created if missing).</source>
+        <translation>Carpeta para las mallas en pose (se crea si no existe).</translation>
+    </message>
+    <message>
+        <source>Joint to sweep.</source>
+        <translation>Articulación que barrer.</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>articulación</translation>
+    </message>
+    <message>
+        <source>Motion: x, y or z (Euler box; a hinge&apos;s angle is x), or swing-u, swing-v or twist (swing-twist limits).</source>
+        <translation>Movimiento: x, y o z (caja de Euler; el ángulo de una bisagra es x), o swing-u, swing-v o twist (límites swing-twist).</translation>
+    </message>
+    <message>
+        <source>axis</source>
+        <translation>eje</translation>
+    </message>
+    <message>
+        <source>Samples from minimum to maximum (2 or more).</source>
+        <translation>Muestras del mínimo al máximo (2 o más).</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Pose of the other joints (POSE.json); default: rest.</source>
+        <translation>Pose de las demás articulaciones (POSE.json); por defecto: reposo.</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>archivo</translation>
+    </message>
+    <message>
+        <source>Mesh format of the files (default obj).</source>
+        <translation>Formato de malla de los archivos (por defecto obj).</translation>
+    </message>
+    <message>
+        <source>ext</source>
+        <translation>ext</translation>
+    </message>
+    <message>
+        <source>marionette-cli rom IN --joint J --axis x|y|z --steps N OUTDIR</source>
+        <translation>marionette-cli rom IN --joint J --axis x|y|z --steps N OUTDIR</translation>
+    </message>
+    <message>
+        <source>--joint, --axis and --steps are required</source>
+        <translation>--joint, --axis y --steps son obligatorios</translation>
+    </message>
+    <message>
+        <source>unknown axis &apos;%1&apos;</source>
+        <translation>eje desconocido &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--steps must be a whole number from 2 to 10000</source>
+        <translation>--steps debe ser un número entero de 2 a 10000</translation>
+    </message>
+    <message>
+        <source>--format must be a mesh format</source>
+        <translation>--format debe ser un formato de malla</translation>
+    </message>
+    <message>
+        <source>the file has no rig (no joints) to pose</source>
+        <translation>el archivo no tiene esqueleto (no hay articulaciones) al que aplicar la pose</translation>
+    </message>
+    <message>
+        <source>no joint &apos;%1&apos;</source>
+        <translation>no existe la articulación &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--steps must be 2 or more</source>
+        <translation>--steps debe ser 2 o más</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos; (%2, %3 limits) has no %4 motion</source>
+        <translation>la articulación &apos;%1&apos; (%2, límites %3) no tiene movimiento %4</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: the %2 motion is locked</source>
+        <translation>articulación &apos;%1&apos;: el movimiento %2 está bloqueado</translation>
+    </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>no se puede crear la carpeta</translation>
+    </message>
+</context>
+<context>
     <name>ScreenshotRenderer</name>
     <message>
         <source>the views did not render (no frame in time)</source>
@@ -1750,6 +3552,14 @@ Comandos:
     <message>
         <source>the views were never shown</source>
         <translation>las vistas no llegaron a mostrarse</translation>
+    </message>
+    <message>
+        <source>%1 has no joint called %2</source>
+        <translation>%1 no tiene ninguna articulación llamada %2</translation>
+    </message>
+    <message>
+        <source>the sample humanoid</source>
+        <translation>el humanoide de ejemplo</translation>
     </message>
 </context>
 <context>
@@ -1853,6 +3663,38 @@ Comandos:
     <message>
         <source>%1: invalid limits (%2)</source>
         <translation>%1: límites no válidos (%2)</translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; must be an array of names from: %3</source>
+        <translation>%1: &apos;%2&apos; debe ser un array de nombres de entre: %3</translation>
+    </message>
+    <message>
+        <source>%1: &apos;swing_twist&apos; must be an object</source>
+        <translation>%1: &apos;swing_twist&apos; debe ser un objeto</translation>
+    </message>
+    <message>
+        <source>%1: &apos;swing_twist.twist_axis&apos; must be 3 numbers, not all zero (the bone&apos;s direction)</source>
+        <translation>%1: &apos;swing_twist.twist_axis&apos; deben ser 3 números, no todos cero (la dirección del hueso)</translation>
+    </message>
+    <message>
+        <source>%1: &apos;swing_twist.swing_axis&apos; must be 3 numbers not along the twist axis</source>
+        <translation>%1: &apos;swing_twist.swing_axis&apos; deben ser 3 números que no vayan en la dirección del eje de torsión</translation>
+    </message>
+    <message>
+        <source>%1: &apos;swing_twist.twist_deg&apos; must be [min, max] with -180 &lt;= min &lt;= max &lt;= 180</source>
+        <translation>%1: &apos;swing_twist.twist_deg&apos; debe ser [min, max] con -180 &lt;= min &lt;= max &lt;= 180</translation>
+    </message>
+    <message>
+        <source>%1: &apos;swing_twist.swing_deg&apos; must be 4 half-angles (towards +u, +v, -u, -v) or one, each from 0 to 180 degrees</source>
+        <translation>%1: &apos;swing_twist.swing_deg&apos; deben ser 4 semiángulos (hacia +u, +v, -u, -v) o uno, cada uno de 0 a 180 grados</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limit_mode&apos; must be euler_box or swing_twist</source>
+        <translation>%1: &apos;limit_mode&apos; debe ser euler_box o swing_twist</translation>
+    </message>
+    <message>
+        <source>%1: &apos;limit_mode&apos; swing_twist needs a &apos;swing_twist&apos; object</source>
+        <translation>%1: &apos;limit_mode&apos; swing_twist necesita un objeto &apos;swing_twist&apos;</translation>
     </message>
 </context>
 <context>
@@ -2137,6 +3979,70 @@ Comandos:
         <source>The fitted rig does not belong to this document.</source>
         <translation>El rig ajustado no pertenece a este documento.</translation>
     </message>
+    <message>
+        <source>Finish the current drag or stroke first.</source>
+        <translation>Termine antes el arrastre o el trazo actual.</translation>
+    </message>
+    <message>
+        <source>Edit mesh</source>
+        <translation>Editar malla</translation>
+    </message>
+    <message>
+        <source>The edit was computed for another version of the mesh.</source>
+        <translation>La edición se calculó para otra versión de la malla.</translation>
+    </message>
+    <message>
+        <source>Make the project fit MS3D</source>
+        <translation>Adaptar el proyecto a MS3D</translation>
+    </message>
+    <message>
+        <source>The MS3D fix was planned for another version of the project.</source>
+        <translation>La corrección para MS3D se planificó para otra versión del proyecto.</translation>
+    </message>
+    <message>
+        <source>The frame rate must be at least 1 and the frames must be numbers.</source>
+        <translation>La frecuencia de fotogramas debe ser al menos 1 y los fotogramas deben ser números.</translation>
+    </message>
+    <message>
+        <source>An animation key is not a finite number.</source>
+        <translation>Una clave de animación no es un número finito.</translation>
+    </message>
+    <message>
+        <source>Pose &apos;%1&apos; needs a unique name and a frame of 1 or more.</source>
+        <translation>La pose &apos;%1&apos; necesita un nombre único y un fotograma de 1 o más.</translation>
+    </message>
+    <message>
+        <source>Swing-twist: the twist axis must be a unit vector.</source>
+        <translation>Swing-twist: el eje de torsión debe ser un vector unitario.</translation>
+    </message>
+    <message>
+        <source>Swing-twist: the swing axis must be a unit vector perpendicular to the twist axis.</source>
+        <translation>Swing-twist: el eje de balanceo debe ser un vector unitario perpendicular al eje de torsión.</translation>
+    </message>
+    <message>
+        <source>Swing-twist: the swing half-angles must lie between 0° and 180°.</source>
+        <translation>Swing-twist: los semiángulos de balanceo deben estar entre 0° y 180°.</translation>
+    </message>
+    <message>
+        <source>Swing-twist: the twist limits must be numbers.</source>
+        <translation>Swing-twist: los límites de torsión deben ser números.</translation>
+    </message>
+    <message>
+        <source>Swing-twist: the twist minimum (%1°) is greater than the maximum (%2°).</source>
+        <translation>Swing-twist: el mínimo de torsión (%1°) es mayor que el máximo (%2°).</translation>
+    </message>
+    <message>
+        <source>Swing-twist: the twist limits must lie between -180° and 180° (they are %1° and %2°).</source>
+        <translation>Swing-twist: los límites de torsión deben estar entre -180° y 180° (son %1° y %2°).</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Automatic weights</source>
+        <translation>Pesos automáticos</translation>
+    </message>
 </context>
 <context>
     <name>ViewportInput</name>
@@ -2177,6 +4083,180 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>WeightBrush</name>
+    <message>
+        <source>The brush radius must be a positive number.</source>
+        <translation>El radio del pincel debe ser un número positivo.</translation>
+    </message>
+    <message>
+        <source>The brush strength must be between 0 and 1.</source>
+        <translation>La intensidad del pincel debe estar entre 0 y 1.</translation>
+    </message>
+    <message>
+        <source>The brush weight must be between 0 and 1.</source>
+        <translation>El peso del pincel debe estar entre 0 y 1.</translation>
+    </message>
+    <message>
+        <source>The brush spacing must be between 0.01 and 10 times the radius.</source>
+        <translation>El espaciado del pincel debe estar entre 0,01 y 10 veces el radio.</translation>
+    </message>
+    <message>
+        <source>There is no mesh to paint.</source>
+        <translation>No hay ninguna malla que pintar.</translation>
+    </message>
+    <message>
+        <source>The joint to paint does not exist.</source>
+        <translation>La articulación que pintar no existe.</translation>
+    </message>
+    <message>
+        <source>Joint %1 is locked: unlock it to paint it.</source>
+        <translation>La articulación %1 está bloqueada: desbloquéela para pintarla.</translation>
+    </message>
+    <message>
+        <source>The brush needs one position per vertex (%1 for %2 vertices).</source>
+        <translation>El pincel necesita una posición por vértice (%1 para %2 vértices).</translation>
+    </message>
+    <message>
+        <source>Some vertex positions are not numbers.</source>
+        <translation>Algunas posiciones de vértices no son números.</translation>
+    </message>
+    <message>
+        <source>Painting front faces only needs the vertex normals.</source>
+        <translation>Para pintar solo las caras frontales se necesitan las normales de los vértices.</translation>
+    </message>
+    <message>
+        <source>The mirror joint %1 is locked: unlock it to paint with X-mirror.</source>
+        <translation>La articulación simétrica %1 está bloqueada: desbloquéela para pintar con espejo en X.</translation>
+    </message>
+</context>
+<context>
+    <name>WeightTools</name>
+    <message>
+        <source>The joint to assign does not exist.</source>
+        <translation>La articulación a la que asignar no existe.</translation>
+    </message>
+    <message>
+        <source>The weight to assign must be above 0 and at most 100 %.</source>
+        <translation>El peso que asignar debe ser mayor que 0 y como mucho del 100 %.</translation>
+    </message>
+    <message>
+        <source>The joint to remove does not exist.</source>
+        <translation>La articulación de la que quitar no existe.</translation>
+    </message>
+    <message>
+        <source>The number of influences must be 1 to %1.</source>
+        <translation>El número de influencias debe ser de 1 a %1.</translation>
+    </message>
+    <message>
+        <source>The clean threshold must be from 0 to below 1.</source>
+        <translation>El umbral de limpieza debe ser de 0 a menos de 1.</translation>
+    </message>
+    <message>
+        <source>The mirror map was made for another mesh.</source>
+        <translation>El mapa de simetría se hizo para otra malla.</translation>
+    </message>
+    <message>
+        <source>The number of smoothing passes must be 1 to 1000.</source>
+        <translation>El número de pasadas de suavizado debe ser de 1 a 1000.</translation>
+    </message>
+    <message>
+        <source>The smoothing factor must be above 0 and at most 1.</source>
+        <translation>El factor de suavizado debe ser mayor que 0 y como mucho 1.</translation>
+    </message>
+</context>
+<context>
+    <name>WeightsCommand</name>
+    <message>
+        <source>marionette-cli weights: automatic skin weights for the rig of a model. heat: bone heat (Baran &amp; Popović, as in Blender), diffused over the surface from the nearest bone each vertex sees; envelope: by distance to the bones. Every vertex gets 1 to 4 influences in whole percents summing to 100; a loose part that no bone reaches goes whole to its nearest bone and is listed. An .ms3d OUT keeps the weights.</source>
+        <translation>marionette-cli weights: pesos de piel automáticos para el esqueleto de un modelo. heat: calor de huesos (Baran y Popović, como en Blender), difundido por la superficie desde el hueso más cercano que ve cada vértice; envelope: según la distancia a los huesos. Cada vértice recibe de 1 a 4 influencias en porcentajes enteros que suman 100; una parte suelta a la que no llega ningún hueso pasa entera a su hueso más cercano y se enumera. Un OUT .ms3d conserva los pesos.</translation>
+    </message>
+    <message>
+        <source>Rigged model (%1).</source>
+        <translation>Modelo con esqueleto (%1).</translation>
+    </message>
+    <message>
+        <source>File to write (%1).</source>
+        <translation>Archivo de salida (%1).</translation>
+    </message>
+    <message>
+        <source>Method: heat or envelope.</source>
+        <translation>Método: heat o envelope.</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>método</translation>
+    </message>
+    <message>
+        <source>Weigh only these joints (names, comma-separated): what a vertex gives to the other joints stays, the rest is shared among these.</source>
+        <translation>Calcula solo los pesos de estas articulaciones (nombres separados por comas): lo que un vértice da a las demás articulaciones se mantiene y el resto se reparte entre estas.</translation>
+    </message>
+    <message>
+        <source>names</source>
+        <translation>nombres</translation>
+    </message>
+    <message>
+        <source>Weigh only the vertices the MS3D file marks selected; the others keep their weights.</source>
+        <translation>Calcula solo los pesos de los vértices que el archivo MS3D marca como seleccionados; los demás conservan sus pesos.</translation>
+    </message>
+    <message>
+        <source>marionette-cli weights IN OUT --auto heat|envelope [--joints A,B,…] [--selected]</source>
+        <translation>marionette-cli weights IN OUT --auto heat|envelope [--joints A,B,…] [--selected]</translation>
+    </message>
+    <message>
+        <source>--auto is required</source>
+        <translation>--auto es obligatorio</translation>
+    </message>
+    <message>
+        <source>unknown method &apos;%1&apos; (choose heat or envelope)</source>
+        <translation>método desconocido &apos;%1&apos; (elija heat o envelope)</translation>
+    </message>
+    <message>
+        <source>--joints needs joint names separated by commas</source>
+        <translation>--joints necesita nombres de articulación separados por comas</translation>
+    </message>
+    <message>
+        <source>the file has no rig (no joints) to weigh to</source>
+        <translation>el archivo no tiene esqueleto (no hay articulaciones) al que asignar los pesos</translation>
+    </message>
+    <message>
+        <source>unknown joint &apos;%1&apos;</source>
+        <translation>articulación desconocida &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>no vertex is selected (--selected uses the MS3D selected flag)</source>
+        <translation>no hay ningún vértice seleccionado (--selected usa el indicador de selección de MS3D)</translation>
+    </message>
+    <message numerus="yes">
+        <source>island %1 (%n vertices) is reached by no bone: it follows &apos;%2&apos; whole</source>
+        <translation>
+            <numerusform>ningún hueso alcanza la isla %1 (%n vértice): sigue entera a &apos;%2&apos;</numerusform>
+            <numerusform>ningún hueso alcanza la isla %1 (%n vértices): sigue entera a &apos;%2&apos;</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n more islands are reached by no bone (see fallback_islands)</source>
+        <translation>
+            <numerusform>ningún hueso alcanza %n isla más (véase fallback_islands)</numerusform>
+            <numerusform>ningún hueso alcanza %n islas más (véase fallback_islands)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>X3dFormat</name>
+    <message>
+        <source>X3D H-Anim humanoid</source>
+        <translation>Humanoide H-Anim X3D</translation>
+    </message>
+    <message>
+        <source>X3D files can be exported, not read</source>
+        <translation>Los archivos X3D se pueden exportar, pero no leer</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1</source>
+        <translation>no se puede escribir el archivo: %1</translation>
+    </message>
+</context>
+<context>
     <name>marionette::Autosave</name>
     <message>
         <source>Cannot create the recovery folder %1.</source>
@@ -2189,6 +4269,133 @@ Comandos:
     <message>
         <source>Cannot write %1: %2</source>
         <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::BrushPanel</name>
+    <message>
+        <source>Radius</source>
+        <translation>Radio</translation>
+    </message>
+    <message>
+        <source>Strength</source>
+        <translation>Intensidad</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Peso</translation>
+    </message>
+    <message>
+        <source>Spacing</source>
+        <translation>Espaciado</translation>
+    </message>
+    <message>
+        <source>Falloff</source>
+        <translation>Atenuación</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Brush radius on the screen (F in the views resizes it)</source>
+        <translation>Radio del pincel en la pantalla (F en las vistas lo cambia de tamaño)</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>How much of the weight one dab applies at the brush centre</source>
+        <translation>Cuánto del peso aplica un toque en el centro del pincel</translation>
+    </message>
+    <message>
+        <source>The weight the brush paints towards (or adds, or subtracts)</source>
+        <translation>El peso hacia el que pinta el pincel (o que suma o resta)</translation>
+    </message>
+    <message>
+        <source> % of the radius</source>
+        <translation> % del radio</translation>
+    </message>
+    <message>
+        <source>Distance between dabs along a stroke</source>
+        <translation>Distancia entre toques a lo largo de un trazo</translation>
+    </message>
+    <message>
+        <source>Smooth</source>
+        <translation>Suave</translation>
+    </message>
+    <message>
+        <source>Sphere</source>
+        <translation>Esférica</translation>
+    </message>
+    <message>
+        <source>Linear</source>
+        <translation>Lineal</translation>
+    </message>
+    <message>
+        <source>Sharp</source>
+        <translation>Aguda</translation>
+    </message>
+    <message>
+        <source>Constant</source>
+        <translation>Constante</translation>
+    </message>
+    <message>
+        <source>Mix</source>
+        <translation>Mezclar</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Sumar</translation>
+    </message>
+    <message>
+        <source>Subtract</source>
+        <translation>Restar</translation>
+    </message>
+    <message>
+        <source>Lighten</source>
+        <translation>Aclarar</translation>
+    </message>
+    <message>
+        <source>Darken</source>
+        <translation>Oscurecer</translation>
+    </message>
+    <message>
+        <source>Blur</source>
+        <translation>Difuminar</translation>
+    </message>
+    <message>
+        <source>Front faces only</source>
+        <translation>Solo caras frontales</translation>
+    </message>
+    <message>
+        <source>Accumulate</source>
+        <translation>Acumular</translation>
+    </message>
+    <message>
+        <source>Off: one coat per stroke, however often the brush passes. On: every dab adds up</source>
+        <translation>Desactivado: una sola capa por trazo, por muchas veces que pase el pincel. Activado: cada toque se suma</translation>
+    </message>
+    <message>
+        <source>Auto-normalise</source>
+        <translation>Normalizar automáticamente</translation>
+    </message>
+    <message>
+        <source>The other unlocked joints of a vertex share the rest of its weight in proportion</source>
+        <translation>Las demás articulaciones desbloqueadas de un vértice se reparten proporcionalmente el resto de su peso</translation>
+    </message>
+    <message>
+        <source>X-mirror</source>
+        <translation>Espejo en X</translation>
+    </message>
+    <message>
+        <source>Paint the l_/r_ partner joint on the mirrored vertices too</source>
+        <translation>Pintar también la articulación pareja l_/r_ en los vértices reflejados</translation>
     </message>
 </context>
 <context>
@@ -2369,10 +4576,6 @@ Comandos:
         <translation>No se puede guardar el proyecto</translation>
     </message>
     <message>
-        <source>Projects are saved as MilkShape 3D files (.ms3d); %1 is not one. Use File ▸ Export to write other formats.</source>
-        <translation>Los proyectos se guardan como archivos de MilkShape 3D (.ms3d); %1 no lo es. Use Archivo ▸ Exportar para escribir otros formatos.</translation>
-    </message>
-    <message>
         <source>The project was not saved to %1.
 
 %2</source>
@@ -2461,10 +4664,6 @@ Comandos:
         <translation>Recuperar el trabajo sin guardar</translation>
     </message>
     <message>
-        <source>Marionette did not close properly last time. Recover the changes to %1 autosaved on %2?</source>
-        <translation>Marionette no se cerró correctamente la última vez. ¿Recuperar los cambios de %1 autoguardados el %2?</translation>
-    </message>
-    <message>
         <source>Recover</source>
         <translation>Recuperar</translation>
     </message>
@@ -2479,6 +4678,88 @@ Comandos:
     <message>
         <source>Recovered %1</source>
         <translation>Recuperado %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Projects are saved as MilkShape 3D (.ms3d) or glTF (.glb, .gltf) files; %1 is neither. Use File ▸ Export to write other formats.</source>
+        <translation>Los proyectos se guardan como archivos MilkShape 3D (.ms3d) o glTF (.glb, .gltf); %1 no es ninguno de ellos. Use Archivo ▸ Exportar para escribir otros formatos.</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more.</source>
+        <translation>
+            <numerusform>… y %n más.</numerusform>
+            <numerusform>… y %n más.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 cannot hold everything this project has:
+%2
+
+</source>
+        <translation>%1 no puede contener todo lo que tiene este proyecto:
+%2
+
+</translation>
+    </message>
+    <message>
+        <source>Marionette can make it fit (shorten and transliterate the names, round the weights: one undo step) and save, or save everything as glTF (%1) instead. Cancel to rename things yourself.</source>
+        <translation>Marionette puede adaptarlo (acortando y transliterando los nombres y redondeando los pesos, en un solo paso de deshacer) y guardarlo, o bien guardarlo todo como glTF (%1). Cancele para cambiar los nombres usted mismo.</translation>
+    </message>
+    <message>
+        <source>Make It Fit and Save</source>
+        <translation>Adaptar y guardar</translation>
+    </message>
+    <message>
+        <source>Only another format can hold it: save it as glTF (%1), which keeps everything.</source>
+        <translation>Solo otro formato puede contenerlo: guárdelo como glTF (%1), que lo conserva todo.</translation>
+    </message>
+    <message>
+        <source>Save as glTF</source>
+        <translation>Guardar como glTF</translation>
+    </message>
+    <message>
+        <source>MS3D Cannot Hold This Project</source>
+        <translation>MS3D no puede contener este proyecto</translation>
+    </message>
+    <message>
+        <source>Project Changed to Fit MS3D</source>
+        <translation>Proyecto adaptado a MS3D</translation>
+    </message>
+    <message>
+        <source>These changes were made (Undo takes them back):
+%1</source>
+        <translation>Se han hecho estos cambios (Deshacer los revierte):
+%1</translation>
+    </message>
+    <message>
+        <source>Marionette did not close properly. Recover the changes to %1 autosaved on %2?</source>
+        <translation>Marionette no se cerró correctamente. ¿Recuperar los cambios en %1 guardados automáticamente el %2?</translation>
+    </message>
+    <message>
+        <source>(Autosaved session %1 of %2.)</source>
+        <translation>(Sesión autoguardada %1 de %2.)</translation>
+    </message>
+    <message>
+        <source>Keep for Later</source>
+        <translation>Conservar para más tarde</translation>
+    </message>
+    <message>
+        <source>Cannot Recover</source>
+        <translation>No se puede recuperar</translation>
+    </message>
+    <message>
+        <source>The autosaved copy %1 could not be read; it was kept.</source>
+        <translation>No se ha podido leer la copia autoguardada %1; se ha conservado.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recovered %1; %n other autosaved sessions are kept for the next start.</source>
+        <translation>
+            <numerusform>Recuperado %1; se conserva %n sesión autoguardada más para el próximo inicio.</numerusform>
+            <numerusform>Recuperado %1; se conservan %n sesiones autoguardadas más para el próximo inicio.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2814,6 +5095,138 @@ Comandos:
         <source>Draw the skeleton over the mesh in every shading mode</source>
         <translation>Dibujar el esqueleto sobre la malla en todos los modos de sombreado</translation>
     </message>
+    <message>
+        <source>glTF &amp;Binary (.glb)…</source>
+        <translation>glTF &amp;binario (.glb)…</translation>
+    </message>
+    <message>
+        <source>The whole rig for game engines, three.js and Blender: mesh, skeleton, weights, materials, keys</source>
+        <translation>El rig completo para motores de juego, three.js y Blender: malla, esqueleto, pesos, materiales, claves</translation>
+    </message>
+    <message>
+        <source>glTF (.gltf + .&amp;bin)…</source>
+        <translation>glTF (.gltf + .b&amp;in)…</translation>
+    </message>
+    <message>
+        <source>X3D H-Anim &amp;Humanoid…</source>
+        <translation>&amp;Humanoide X3D H-Anim…</translation>
+    </message>
+    <message>
+        <source>An X3D 4.0 H-Anim humanoid with its joint limits and skin</source>
+        <translation>Un humanoide H-Anim X3D 4.0 con los límites de sus articulaciones y su piel</translation>
+    </message>
+    <message>
+        <source>&amp;BVH Motion…</source>
+        <translation>Movimiento B&amp;VH…</translation>
+    </message>
+    <message>
+        <source>The skeleton and its keyframes as BVH motion</source>
+        <translation>El esqueleto y sus fotogramas clave como movimiento BVH</translation>
+    </message>
+    <message>
+        <source>Select &amp;Joints</source>
+        <translation>Seleccionar &amp;articulaciones</translation>
+    </message>
+    <message>
+        <source>Clicks and boxes select joints</source>
+        <translation>Los clics y los recuadros seleccionan articulaciones</translation>
+    </message>
+    <message>
+        <source>Select &amp;Vertices</source>
+        <translation>Seleccionar &amp;vértices</translation>
+    </message>
+    <message>
+        <source>Clicks and boxes select mesh vertices</source>
+        <translation>Los clics y los recuadros seleccionan vértices de la malla</translation>
+    </message>
+    <message>
+        <source>Select &amp;Faces</source>
+        <translation>Seleccionar &amp;caras</translation>
+    </message>
+    <message>
+        <source>Clicks and boxes select mesh faces</source>
+        <translation>Los clics y los recuadros seleccionan caras de la malla</translation>
+    </message>
+    <message>
+        <source>Select &amp;All</source>
+        <translation>Seleccionar &amp;todo</translation>
+    </message>
+    <message>
+        <source>Select &amp;None</source>
+        <translation>&amp;Deseleccionar todo</translation>
+    </message>
+    <message>
+        <source>&amp;Invert Selection</source>
+        <translation>&amp;Invertir la selección</translation>
+    </message>
+    <message>
+        <source>&amp;Grow Selection</source>
+        <translation>A&amp;mpliar la selección</translation>
+    </message>
+    <message>
+        <source>&amp;Shrink Selection</source>
+        <translation>&amp;Reducir la selección</translation>
+    </message>
+    <message>
+        <source>Select &amp;Linked</source>
+        <translation>Seleccionar c&amp;onectados</translation>
+    </message>
+    <message>
+        <source>Extend the selection to the whole connected parts</source>
+        <translation>Extender la selección a las partes conectadas completas</translation>
+    </message>
+    <message>
+        <source>Select Vertices of &amp;Active Joint</source>
+        <translation>Seleccionar vértices de la artic&amp;ulación activa</translation>
+    </message>
+    <message>
+        <source>Select the vertices the active joint influences above the threshold of the Weights panel</source>
+        <translation>Seleccionar los vértices en los que la articulación activa influye por encima del umbral del panel Pesos</translation>
+    </message>
+    <message>
+        <source>&amp;No Weights</source>
+        <translation>&amp;Sin pesos</translation>
+    </message>
+    <message>
+        <source>Weights of the &amp;Current Joint</source>
+        <translation>Pesos de la articulación &amp;actual</translation>
+    </message>
+    <message>
+        <source>Colour the mesh by the current joint&apos;s weights: blue 0 %, red 100 %, magenta unweighted</source>
+        <translation>Colorear la malla según los pesos de la articulación actual: azul 0 %, rojo 100 %, magenta sin pesos</translation>
+    </message>
+    <message>
+        <source>&amp;Influence Count</source>
+        <translation>Número de &amp;influencias</translation>
+    </message>
+    <message>
+        <source>Colour each vertex by how many joints move it: blue 1, green 2, yellow 3, red 4, magenta none</source>
+        <translation>Colorear cada vértice según cuántas articulaciones lo mueven: azul 1, verde 2, amarillo 3, rojo 4, magenta ninguna</translation>
+    </message>
+    <message>
+        <source>&amp;Lasso</source>
+        <translation>&amp;Lazo</translation>
+    </message>
+    <message>
+        <source>Drag a free-hand outline instead of a box to select</source>
+        <translation>Arrastrar un contorno a mano alzada en lugar de un recuadro para seleccionar</translation>
+    </message>
+    <message>
+        <source>Ignore &amp;Back Faces</source>
+        <translation>I&amp;gnorar caras traseras</translation>
+    </message>
+    <message>
+        <source>Boxes and clicks skip vertices and faces that face away from the camera</source>
+        <translation>Los recuadros y los clics omiten los vértices y las caras que no miran hacia la cámara</translation>
+    </message>
+    <message>
+        <source>Se&amp;lect</source>
+        <translation>Se&amp;lección</translation>
+    </message>
+    <message>
+        <source>&amp;Weights</source>
+        <translation>P&amp;esos</translation>
+    </message>
 </context>
 <context>
     <name>marionette::MainWindow</name>
@@ -2949,6 +5362,25 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
         <source>Esc</source>
         <translation>Esc</translation>
     </message>
+    <message>
+        <source>Autosave failed</source>
+        <translation>Falló el autoguardado</translation>
+    </message>
+    <message numerus="yes">
+        <source>The %n oldest steps were dropped to keep the history under %1 MB.</source>
+        <translation>
+            <numerusform>Se ha descartado %n paso, el más antiguo, para mantener el historial por debajo de %1 MB.</numerusform>
+            <numerusform>Se han descartado los %n pasos más antiguos para mantener el historial por debajo de %1 MB.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Weights</source>
+        <translation>Pesos</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Pincel</translation>
+    </message>
 </context>
 <context>
     <name>marionette::MoveJointTool</name>
@@ -3001,6 +5433,29 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
             <numerusform>Cambiar el padre de %n articulación</numerusform>
             <numerusform>Cambiar el padre de %n articulaciones</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n vertices influenced by %1</source>
+        <translation>
+            <numerusform>%n vértice influido por %1</numerusform>
+            <numerusform>%n vértices influidos por %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Lock the weights of %1: the brush and the weight tools leave them alone</source>
+        <translation>Bloquear los pesos de %1: el pincel y las herramientas de pesos no los modifican</translation>
+    </message>
+    <message>
+        <source>Locked weights</source>
+        <translation>Pesos bloqueados</translation>
+    </message>
+    <message>
+        <source>Vertices</source>
+        <translation>Vértices</translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Bloquear</translation>
     </message>
 </context>
 <context>
@@ -3142,6 +5597,29 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
         <source>Click a joint to select it; Ctrl+click adds or removes it; click empty space to clear the selection</source>
         <translation>Haga clic en una articulación para seleccionarla; Ctrl+clic la añade o la quita; clic en un espacio vacío vacía la selección</translation>
     </message>
+    <message>
+        <source>Click or drag to select vertices; Ctrl adds, Ctrl+Shift removes</source>
+        <translation>Haga clic o arrastre para seleccionar vértices; Ctrl añade, Ctrl+Mayús quita</translation>
+    </message>
+    <message>
+        <source>Click or drag to select faces; Ctrl adds, Ctrl+Shift removes</source>
+        <translation>Haga clic o arrastre para seleccionar caras; Ctrl añade, Ctrl+Mayús quita</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::SelectionController</name>
+    <message>
+        <source>%1 of %2 joints selected</source>
+        <translation>%1 de %2 articulaciones seleccionadas</translation>
+    </message>
+    <message>
+        <source>%1 of %2 vertices selected</source>
+        <translation>%1 de %2 vértices seleccionados</translation>
+    </message>
+    <message>
+        <source>%1 of %2 faces selected</source>
+        <translation>%1 de %2 caras seleccionadas</translation>
+    </message>
 </context>
 <context>
     <name>marionette::ShortcutsDialog</name>
@@ -3213,6 +5691,281 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     <message>
         <source>Inserted %1: %2</source>
         <translation>Insertada %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::WeightPaintTool</name>
+    <message>
+        <source>Paint weights</source>
+        <translation>Pintar pesos</translation>
+    </message>
+    <message>
+        <source>Drag over the mesh to paint the current joint&apos;s weights; Ctrl inverts, F resizes the brush, Escape cancels a stroke</source>
+        <translation>Arrastre sobre la malla para pintar los pesos de la articulación actual; Ctrl invierte, F cambia el tamaño del pincel, Esc cancela un trazo</translation>
+    </message>
+    <message>
+        <source>Select the joint to paint first (in the Skeleton panel or a view).</source>
+        <translation>Seleccione antes la articulación que pintar (en el panel Esqueleto o en una vista).</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::WeightsController</name>
+    <message>
+        <source>%1: nothing to change.</source>
+        <translation>%1: nada que cambiar.</translation>
+    </message>
+    <message>
+        <source>%1: the locked joints leave nothing to change.</source>
+        <translation>%1: las articulaciones bloqueadas no dejan nada que cambiar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n vertices changed.</source>
+        <translation>
+            <numerusform>%1: %n vértice cambiado.</numerusform>
+            <numerusform>%1: %n vértices cambiados.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the joint to assign the vertices to first.</source>
+        <translation>Seleccione antes la articulación a la que asignar los vértices.</translation>
+    </message>
+    <message>
+        <source>Select the vertices to assign first (Select ▸ Select Vertices).</source>
+        <translation>Seleccione antes los vértices que asignar (Selección ▸ Seleccionar vértices).</translation>
+    </message>
+    <message>
+        <source>Assign to %1</source>
+        <translation>Asignar a %1</translation>
+    </message>
+    <message>
+        <source>Select the joint to remove the vertices from first.</source>
+        <translation>Seleccione antes la articulación de la que quitar los vértices.</translation>
+    </message>
+    <message>
+        <source>Remove from %1</source>
+        <translation>Quitar de %1</translation>
+    </message>
+    <message>
+        <source>Normalize weights</source>
+        <translation>Normalizar pesos</translation>
+    </message>
+    <message numerus="yes">
+        <source>Limit to %n influences</source>
+        <translation>
+            <numerusform>Limitar a %n influencia</numerusform>
+            <numerusform>Limitar a %n influencias</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Clean weights below %1 %</source>
+        <translation>Limpiar pesos por debajo del %1 %</translation>
+    </message>
+    <message>
+        <source>Quantize weights</source>
+        <translation>Cuantizar pesos</translation>
+    </message>
+    <message>
+        <source>Mirror weights left to right</source>
+        <translation>Reflejar pesos de izquierda a derecha</translation>
+    </message>
+    <message>
+        <source>Mirror weights right to left</source>
+        <translation>Reflejar pesos de derecha a izquierda</translation>
+    </message>
+    <message>
+        <source>Automatic weights need a skeleton: insert an H-Anim template first.</source>
+        <translation>Los pesos automáticos necesitan un esqueleto: inserte antes una plantilla H-Anim.</translation>
+    </message>
+    <message>
+        <source>No vertices are selected (turn off &quot;Only the selected vertices&quot; to weight all of them).</source>
+        <translation>No hay vértices seleccionados (desactive &quot;Solo los vértices seleccionados&quot; para asignar pesos a todos).</translation>
+    </message>
+    <message>
+        <source>No joints are selected.</source>
+        <translation>No hay articulaciones seleccionadas.</translation>
+    </message>
+    <message>
+        <source>Computing bone-heat weights…</source>
+        <translation>Calculando pesos por calor de huesos…</translation>
+    </message>
+    <message>
+        <source>Computing envelope weights…</source>
+        <translation>Calculando pesos por envolvente…</translation>
+    </message>
+    <message>
+        <source>Automatic weights cancelled; nothing changed.</source>
+        <translation>Pesos automáticos cancelados; no ha cambiado nada.</translation>
+    </message>
+    <message>
+        <source>Automatic weights: nothing to change.</source>
+        <translation>Pesos automáticos: nada que cambiar.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Automatic weights: %n vertices in %1 s.</source>
+        <translation>
+            <numerusform>Pesos automáticos: %n vértice en %1 s.</numerusform>
+            <numerusform>Pesos automáticos: %n vértices en %1 s.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n loose parts no bone reaches went whole to their nearest joint.</source>
+        <translation>
+            <numerusform>%n parte suelta a la que no llega ningún hueso ha pasado entera a su articulación más cercana.</numerusform>
+            <numerusform>%n partes sueltas a las que no llega ningún hueso han pasado enteras a su articulación más cercana.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Smooth weights (%n passes)</source>
+        <translation>
+            <numerusform>Suavizar pesos (%n pasada)</numerusform>
+            <numerusform>Suavizar pesos (%n pasadas)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>marionette::WeightsPanel</name>
+    <message>
+        <source>Vertex group of the current joint</source>
+        <translation>Grupo de vértices de la articulación actual</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Peso</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Assign</source>
+        <translation>Asignar</translation>
+    </message>
+    <message>
+        <source>Give the selected vertices to the current joint with this weight</source>
+        <translation>Dar los vértices seleccionados a la articulación actual con este peso</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <source>Take the selected vertices away from the current joint</source>
+        <translation>Quitar los vértices seleccionados de la articulación actual</translation>
+    </message>
+    <message>
+        <source>Above</source>
+        <translation>Por encima de</translation>
+    </message>
+    <message>
+        <source>Select Assigned</source>
+        <translation>Seleccionar asignados</translation>
+    </message>
+    <message>
+        <source>Select the vertices the current joint moves with more than this weight</source>
+        <translation>Seleccionar los vértices que la articulación actual mueve con más de este peso</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>Vertices</source>
+        <translation>Vértices</translation>
+    </message>
+    <message>
+        <source>Weight tools</source>
+        <translation>Herramientas de pesos</translation>
+    </message>
+    <message>
+        <source>Only the selected vertices</source>
+        <translation>Solo los vértices seleccionados</translation>
+    </message>
+    <message>
+        <source>Normalize</source>
+        <translation>Normalizar</translation>
+    </message>
+    <message>
+        <source>Quantize to %</source>
+        <translation>Cuantizar a %</translation>
+    </message>
+    <message>
+        <source>Limit total to</source>
+        <translation>Limitar el total a</translation>
+    </message>
+    <message>
+        <source>Clean below</source>
+        <translation>Limpiar por debajo de</translation>
+    </message>
+    <message>
+        <source>Smooth</source>
+        <translation>Suavizar</translation>
+    </message>
+    <message>
+        <source> passes</source>
+        <translation> pasadas</translation>
+    </message>
+    <message>
+        <source>Mirror l_ → r_</source>
+        <translation>Reflejar l_ → r_</translation>
+    </message>
+    <message>
+        <source>Mirror r_ → l_</source>
+        <translation>Reflejar r_ → l_</translation>
+    </message>
+    <message>
+        <source>Automatic weights</source>
+        <translation>Pesos automáticos</translation>
+    </message>
+    <message>
+        <source>Bone heat</source>
+        <translation>Calor de huesos</translation>
+    </message>
+    <message>
+        <source>Envelope</source>
+        <translation>Envolvente</translation>
+    </message>
+    <message>
+        <source>Bone heat follows the surface (Pinocchio, Blender); envelope goes by the distance to each bone</source>
+        <translation>El calor de huesos sigue la superficie (Pinocchio, Blender); la envolvente se guía por la distancia a cada hueso</translation>
+    </message>
+    <message>
+        <source>Only for the selected joints</source>
+        <translation>Solo para las articulaciones seleccionadas</translation>
+    </message>
+    <message>
+        <source>Compute</source>
+        <translation>Calcular</translation>
+    </message>
+    <message>
+        <source>Weight the vertices (all, or the selected ones when the tools work on the selection) from the skeleton; one undo step</source>
+        <translation>Asignar pesos a los vértices (todos, o los seleccionados cuando las herramientas trabajan sobre la selección) a partir del esqueleto; un solo paso de deshacer</translation>
+    </message>
+    <message>
+        <source>No current joint: select one in the Skeleton panel or a view.</source>
+        <translation>No hay articulación actual: seleccione una en el panel Esqueleto o en una vista.</translation>
+    </message>
+    <message>
+        <source>Current joint: %1</source>
+        <translation>Articulación actual: %1</translation>
+    </message>
+    <message>
+        <source>Selected vertices: %1 (%2 unweighted)</source>
+        <translation>Vértices seleccionados: %1 (%2 sin pesos)</translation>
+    </message>
+    <message>
+        <source>(missing joint)</source>
+        <translation>(articulación que falta)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Mean weight over the %n vertices this joint moves; typing a weight gives it to every selected vertex</source>
+        <translation>
+            <numerusform>Peso medio en el %n vértice que mueve esta articulación; al escribir un peso se da a todos los vértices seleccionados</numerusform>
+            <numerusform>Peso medio en los %n vértices que mueve esta articulación; al escribir un peso se da a todos los vértices seleccionados</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Typing a weight gives it to every selected vertex</source>
+        <translation>Al escribir un peso se da a todos los vértices seleccionados</translation>
     </message>
 </context>
 </TS>

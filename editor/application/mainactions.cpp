@@ -28,6 +28,10 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     exportPly = make("actionExportPly", nullptr, {});
     exportObjPosed = make("actionExportObjPosed", nullptr, {});
     exportPlyPosed = make("actionExportPlyPosed", nullptr, {});
+    exportGlb = make("actionExportGlb", nullptr, {});
+    exportGltf = make("actionExportGltf", nullptr, {});
+    exportX3d = make("actionExportX3d", nullptr, {});
+    exportBvh = make("actionExportBvh", nullptr, {});
     clearRecent = make("actionClearRecent", nullptr, {});
     quit = make("actionQuit", "application-exit", QKeySequence(QStringLiteral("Ctrl+Q")));
     quit->setMenuRole(QAction::QuitRole);
@@ -176,9 +180,9 @@ void MainActions::buildMenus()
     fileMenu->addActions({importMesh, importReference});
     exportMenu = fileMenu->addMenu(QIcon(QStringLiteral(":/icons/document-export.svg")), QString());
     exportMenu->setObjectName(QStringLiteral("menuExport"));
-    exportMenu->addActions({exportMs3d, exportObj, exportPly});
+    exportMenu->addActions({exportMs3d, exportGlb, exportGltf, exportX3d, exportBvh});
     exportMenu->addSeparator();
-    exportMenu->addActions({exportObjPosed, exportPlyPosed});
+    exportMenu->addActions({exportObj, exportPly, exportObjPosed, exportPlyPosed});
     fileMenu->addSeparator();
     fileMenu->addAction(quit);
 
@@ -283,6 +287,14 @@ void MainActions::retranslate()
     exportPly->setText(tr("Stanford &PLY…"));
     exportObjPosed->setText(tr("OBJ in the Current &Pose…"));
     exportPlyPosed->setText(tr("PLY in the Current P&ose…"));
+    exportGlb->setText(tr("glTF &Binary (.glb)…"));
+    exportGlb->setStatusTip(tr("The whole rig for game engines, three.js and Blender: mesh, "
+                               "skeleton, weights, materials, keys"));
+    exportGltf->setText(tr("glTF (.gltf + .&bin)…"));
+    exportX3d->setText(tr("X3D H-Anim &Humanoid…"));
+    exportX3d->setStatusTip(tr("An X3D 4.0 H-Anim humanoid with its joint limits and skin"));
+    exportBvh->setText(tr("&BVH Motion…"));
+    exportBvh->setStatusTip(tr("The skeleton and its keyframes as BVH motion"));
     clearRecent->setText(tr("&Clear List"));
     quit->setText(tr("&Quit"));
 

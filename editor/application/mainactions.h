@@ -31,6 +31,7 @@ public:
     // File
     QAction *newDocument, *open, *save, *saveAs, *importMesh, *importReference;
     QAction *exportMs3d, *exportObj, *exportPly, *exportObjPosed, *exportPlyPosed, *quit;
+    QAction *exportGlb, *exportGltf, *exportX3d, *exportBvh;
     QAction *clearRecent;
     // Edit
     QAction *undo, *redo, *deleteJoint, *renameJoint, *preferences;

@@ -80,6 +80,11 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_selectionLabel = new QLabel(this);
     m_selectionLabel->setObjectName(QStringLiteral("selectionLabel"));
     statusBar()->addWidget(m_hoverLabel, 1);
+    m_autosaveLabel = new QLabel(this);
+    m_autosaveLabel->setObjectName(QStringLiteral("autosaveLabel"));
+    m_autosaveLabel->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+    m_autosaveLabel->setVisible(false);
+    statusBar()->addPermanentWidget(m_autosaveLabel);
     statusBar()->addPermanentWidget(m_selectionLabel);
     statusBar()->addPermanentWidget(m_toolLabel);
 
@@ -182,6 +187,10 @@ void MainWindow::connectActions()
     exportAction(a->exportPly, QStringLiteral("ply"), WriteOptions{});
     exportAction(a->exportObjPosed, QStringLiteral("obj"), WriteOptions{false, true});
     exportAction(a->exportPlyPosed, QStringLiteral("ply"), WriteOptions{false, true});
+    exportAction(a->exportGlb, QStringLiteral("glb"), WriteOptions{});
+    exportAction(a->exportGltf, QStringLiteral("gltf"), WriteOptions{});
+    exportAction(a->exportX3d, QStringLiteral("x3d"), WriteOptions{});
+    exportAction(a->exportBvh, QStringLiteral("bvh"), WriteOptions{});
     connect(a->clearRecent, &QAction::triggered, m_recent, &RecentFiles::clear);
     connect(a->quit, &QAction::triggered, this, &QWidget::close);
 
@@ -323,9 +332,11 @@ void MainWindow::connectState()
     connect(m_referencePanel, &ReferenceImagesPanel::importRequested, m_files,
             &FileController::importReferenceWithDialog);
     connect(m_recent, &RecentFiles::changed, this, &MainWindow::updateRecentMenu);
+    // A failed autosave stays in sight until one succeeds: unsaved work is at risk meanwhile.
     connect(m_autosave, &Autosave::autosaved, this, [this](bool ok, const QString &error) {
-        if (!ok)
-            statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
+        m_autosaveLabel->setVisible(!ok);
+        m_autosaveLabel->setText(ok ? QString() : tr("Autosave failed"));
+        m_autosaveLabel->setToolTip(ok ? QString() : tr("Autosave failed: %1").arg(error));
     });
 }
 
@@ -365,9 +376,9 @@ bool MainWindow::exportAs(const QString &path, const WriteOptions &options)
     return m_files->exportAs(path, options);
 }
 
-void MainWindow::offerRecovery()
+bool MainWindow::offerRecovery()
 {
-    m_files->offerRecovery();
+    return m_files->offerRecovery();
 }
 
 void MainWindow::startAutosave()
@@ -433,7 +444,8 @@ void MainWindow::updateInteractionLock()
     for (QAction *action :
          {a->newDocument, a->open, a->save, a->saveAs, a->importMesh, a->importReference,
           a->exportMs3d, a->exportObj, a->exportPly, a->exportObjPosed, a->exportPlyPosed,
-          a->preferences, a->placeAtOrigin, a->addChildJoint, a->quit})
+          a->exportGlb, a->exportGltf, a->exportX3d, a->exportBvh, a->preferences, a->placeAtOrigin,
+          a->addChildJoint, a->quit})
         action->setEnabled(idle);
     for (QAction *action : a->insertTemplate)
         action->setEnabled(idle);
@@ -458,6 +470,11 @@ void MainWindow::updateHistoryNote()
             tr("The %n oldest steps were dropped to keep the history under %1 MB.", nullptr,
                dropped)
                 .arg(QLocale().toString(double(history->budget()) / (1 << 20), 'f', 0)));
+}
+
+QString MainWindow::autosaveWarning() const
+{
+    return m_autosaveLabel->isVisible() ? m_autosaveLabel->toolTip() : QString();
 }
 
 QString MainWindow::selectionText() const

@@ -73,8 +73,9 @@ public:
     bool saveAs(const QString &path);
     bool exportAs(const QString &path, const WriteOptions &options);
 
-    /// Offers to recover what a crashed session autosaved (called once the window is shown).
-    void offerRecovery();
+    /// Offers to recover what crashed sessions autosaved (called once the window is shown); true
+    /// when one was recovered.
+    bool offerRecovery();
     /// Starts autosaving with the interval from the preferences (once the window is shown).
     void startAutosave();
 
@@ -87,6 +88,8 @@ public:
     QString toolText() const;
     /// The status bar's selection summary ("3 of 18 joints selected").
     QString selectionText() const;
+    /// The status bar's autosave warning: empty while autosave works.
+    QString autosaveWarning() const;
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -147,6 +150,7 @@ private:
     QLabel *m_hoverLabel;
     QLabel *m_toolLabel;
     QLabel *m_selectionLabel;
+    QLabel *m_autosaveLabel;
     QLabel *m_historyNote;
     AbstractTool *m_selectTool;
     AbstractTool *m_moveTool;

@@ -1,6 +1,7 @@
 #include "editor/application/weightscontroller.h"
 
 #include "editor/application/editorstate.h"
+#include "editor/application/progressrunner.h"
 #include "model/commands/setweightscommand.h"
 #include "model/document.h"
 #include "model/selection/documentselection.h"
@@ -140,7 +141,8 @@ bool WeightsController::clean(double threshold)
     const WeightEdit edit =
         cleanWeights(document->mesh(), document->rig(), targetVertices(),
                      static_cast<float>(threshold), m_state->lockedJoints(), &error);
-    return push(edit, tr("Clean weights below %1 %").arg(QLocale().toString(threshold * 100, 'g', 3)),
+    return push(edit,
+                tr("Clean weights below %1 %").arg(QLocale().toString(threshold * 100, 'g', 3)),
                 error);
 }
 
@@ -160,7 +162,8 @@ bool WeightsController::mirror(MirrorDirection direction)
     if (!document)
         return false;
     if (!m_mirror)
-        m_mirror = std::make_shared<const MirrorVertexMap>(MirrorVertexMap::build(document->mesh()));
+        m_mirror =
+            std::make_shared<const MirrorVertexMap>(MirrorVertexMap::build(document->mesh()));
     QString error;
     const WeightEdit edit = mirrorWeights(document->mesh(), document->rig(), *m_mirror,
                                           targetVertices(), direction, &error);
@@ -170,15 +173,77 @@ bool WeightsController::mirror(MirrorDirection direction)
                 error);
 }
 
+bool WeightsController::autoWeights(AutoWeightsMethod method, bool selectedJoints,
+                                    QWidget *progressParent)
+{
+    Document *document = m_state->document();
+    if (!document)
+        return false;
+    if (document->rig().isEmpty()) {
+        Q_EMIT message(tr("Automatic weights need a skeleton: insert an H-Anim template first."));
+        return false;
+    }
+    AutoWeightsOptions options;
+    options.method = method;
+    if (m_selectedOnly) {
+        options.vertices = DocumentSelection::selectedVertices(document->mesh());
+        if (options.vertices.empty()) {
+            Q_EMIT message(tr("No vertices are selected (turn off \"Only the selected "
+                              "vertices\" to weight all of them)."));
+            return false;
+        }
+    }
+    if (selectedJoints) {
+        options.joints = m_state->selectedJoints();
+        if (options.joints.empty()) {
+            Q_EMIT message(tr("No joints are selected."));
+            return false;
+        }
+    }
+    // The worker reads copies: the document stays the GUI thread's.
+    const Mesh mesh = document->mesh();
+    const Rig rig = document->rig();
+    AutoWeightsResult result;
+    const bool finished = ProgressRunner::run(
+        [&](ProgressRunner::Progress &progress) {
+            options.cancel = &progress.cancel;
+            options.progress = [&progress](double done) {
+                progress.percent.store(int(done * 100.0));
+            };
+            result = computeAutoWeights(mesh, rig, options);
+        },
+        progressParent,
+        method == AutoWeightsMethod::Heat ? tr("Computing bone-heat weights…")
+                                          : tr("Computing envelope weights…"));
+    if (!finished || result.cancelled) {
+        Q_EMIT message(tr("Automatic weights cancelled; nothing changed."));
+        return false;
+    }
+    QString error;
+    if (!applyAutoWeights(document, result, &error)) {
+        Q_EMIT message(error.isEmpty() ? tr("Automatic weights: nothing to change.") : error);
+        return false;
+    }
+    const AutoWeightsReport &report = result.report;
+    QString text =
+        tr("Automatic weights: %n vertices in %1 s.", nullptr, int(result.vertices.size()))
+            .arg(QLocale().toString(report.seconds, 'f', 2));
+    if (!report.fallbackIslands.empty())
+        text += QLatin1Char(' ') +
+                tr("%n loose parts no bone reaches went whole to their nearest joint.", nullptr,
+                   int(report.fallbackIslands.size()));
+    Q_EMIT message(text);
+    return true;
+}
+
 bool WeightsController::smooth(int passes)
 {
     const Document *document = m_state->document();
     if (!document)
         return false;
     QString error;
-    const WeightEdit edit =
-        smoothWeights(document->mesh(), document->rig(), targetVertices(), passes, 0.5f,
-                      m_state->lockedJoints(), nullptr, &error);
+    const WeightEdit edit = smoothWeights(document->mesh(), document->rig(), targetVertices(),
+                                          passes, 0.5f, m_state->lockedJoints(), nullptr, &error);
     return push(edit, tr("Smooth weights (%n passes)", nullptr, passes), error);
 }
 

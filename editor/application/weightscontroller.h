@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/jointid.h"
+#include "model/weights/autoweights.h"
 #include "model/weights/weighttools.h"
 
 #include <QObject>
@@ -8,6 +9,8 @@
 
 #include <memory>
 #include <vector>
+
+class QWidget;
 
 namespace marionette {
 
@@ -42,6 +45,11 @@ public:
     bool quantize();
     bool mirror(MirrorDirection direction);
     bool smooth(int passes);
+    /// Automatic weights (bone heat or envelope) on a worker thread with a progress dialog that
+    /// can cancel, as one undo step: on the selected vertices only when selectedOnly(), for the
+    /// selected joints only when `selectedJoints`. The report (time, islands that fell back to
+    /// their nearest bone) goes out as a message. `progressParent` owns the dialog.
+    bool autoWeights(AutoWeightsMethod method, bool selectedJoints, QWidget *progressParent);
 
 Q_SIGNALS:
     /// A refusal or a short result ("Smoothed 1,204 vertices") for the status bar.

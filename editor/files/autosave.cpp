@@ -17,7 +17,11 @@ namespace marionette {
 
 namespace {
 const QLatin1String kLockSuffix(".lock");
-const QLatin1String kRecoverySuffix(".ms3d");
+// glTF holds whatever a project has (MS3D stops at 65,534 vertices and 31 Latin-1 characters a
+// name), so every document can be kept. Sessions of older versions left .ms3d files: still
+// offered.
+const QLatin1String kRecoverySuffix(".glb");
+const QLatin1String kOldRecoverySuffix(".ms3d");
 const QLatin1String kInfoSuffix(".json");
 } // namespace
 
@@ -164,20 +168,24 @@ QList<Autosave::Orphan> Autosave::findOrphans(const QString &directory)
 {
     QList<Orphan> orphans;
     const QDir dir(directory);
-    const QStringList files =
-        dir.entryList({QStringLiteral("*") + kRecoverySuffix}, QDir::Files, QDir::Time);
+    // A lock we can take is stale: its owner is gone. One we cannot take is alive.
+    auto staleLock = [](const QString &lockPath) {
+        QLockFile lock(lockPath);
+        lock.setStaleLockTime(0);
+        if (!lock.tryLock(0))
+            return false;
+        lock.unlock(); // removes the file: a stale lock is cleaned up here
+        return true;
+    };
+    const QStringList files = dir.entryList(
+        {QStringLiteral("*") + kRecoverySuffix, QStringLiteral("*") + kOldRecoverySuffix},
+        QDir::Files, QDir::Time);
     for (const QString &file : files) {
         const QString base = dir.filePath(QFileInfo(file).completeBaseName());
-        if (QFileInfo::exists(base + kLockSuffix)) {
-            // A lock we can take is stale: its owner is gone. One we cannot take is alive.
-            QLockFile lock(base + kLockSuffix);
-            lock.setStaleLockTime(0);
-            if (!lock.tryLock(0))
-                continue;
-            lock.unlock();
-        }
+        if (QFileInfo::exists(base + kLockSuffix) && !staleLock(base + kLockSuffix))
+            continue;
         Orphan orphan;
-        orphan.recoveryFile = base + kRecoverySuffix;
+        orphan.recoveryFile = dir.filePath(file);
         orphan.savedAt = QFileInfo(orphan.recoveryFile).lastModified();
         QFile infoFile(base + kInfoSuffix);
         if (infoFile.open(QIODevice::ReadOnly)) {
@@ -189,6 +197,13 @@ QList<Autosave::Orphan> Autosave::findOrphans(const QString &directory)
                 orphan.savedAt = savedAt.toLocalTime();
         }
         orphans << orphan;
+    }
+    // Locks a crashed session left without anything to recover: clean them up too.
+    for (const QString &lock : dir.entryList({QStringLiteral("*") + kLockSuffix}, QDir::Files)) {
+        const QString base = dir.filePath(QFileInfo(lock).completeBaseName());
+        if (!QFileInfo::exists(base + kRecoverySuffix) &&
+            !QFileInfo::exists(base + kOldRecoverySuffix))
+            staleLock(dir.filePath(lock));
     }
     return orphans;
 }
@@ -203,7 +218,7 @@ void Autosave::discardOrphan(const Orphan &orphan)
 {
     const QFileInfo info(orphan.recoveryFile);
     const QString base = info.absolutePath() + QLatin1Char('/') + info.completeBaseName();
-    QFile::remove(base + kRecoverySuffix);
+    QFile::remove(orphan.recoveryFile);
     QFile::remove(base + kInfoSuffix);
     QFile::remove(base + kLockSuffix);
 }

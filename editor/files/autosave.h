@@ -20,7 +20,8 @@ struct IoError;
 ///
 /// Each running editor owns a session in the recovery folder (by default
 /// QStandardPaths::AppDataLocation/recovery): `<session>.lock` (a QLockFile held while the
-/// process lives), `<session>.ms3d` (the document as an MS3D project, written every interval
+/// process lives), `<session>.glb` (the document as a glTF project, which holds whatever a project
+/// has, written every interval
 /// while there are unsaved changes) and `<session>.json` (the document's own file path and the
 /// time of the save). A clean exit removes all three. At the next start, a session whose lock
 /// is stale (its process is gone) and that has a recovery file is an orphan the user may recover.

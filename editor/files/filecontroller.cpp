@@ -8,9 +8,11 @@
 #include "editor/files/referenceplacement.h"
 
 #include "model/commands/addreferenceimagecommand.h"
+#include "model/commands/fittoms3dcommand.h"
 #include "model/commands/importmeshcommand.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"
+#include "model/io/ms3dfit.h"
 
 #include <QDir>
 #include <QFile>
@@ -106,8 +108,18 @@ bool FileController::readInto(const QString &path, const QString &label,
         return false;
     }
     showWarnings(path, result.warnings);
+    // Normal import steps (quads split, names made MS3D-safe) are not worth a dialog: they go
+    // with the "Opened"/"Imported" line in the status bar.
+    m_lastNotes = result.notes;
     *out = std::move(result.content);
     return true;
+}
+
+QString FileController::withNotes(const QString &message) const
+{
+    if (m_lastNotes.isEmpty())
+        return message;
+    return tr("%1 (%2)").arg(message, m_lastNotes.join(QStringLiteral("; ")));
 }
 
 void FileController::showWarnings(const QString &path, const QStringList &warnings)
@@ -136,7 +148,7 @@ bool FileController::openAfterAsking(const QString &path)
     m_suggestedName = project ? QString() : QFileInfo(path).completeBaseName();
     m_recent->add(absolute);
     rememberDirectory(absolute);
-    Q_EMIT statusMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+    Q_EMIT statusMessage(withNotes(tr("Opened %1").arg(QFileInfo(path).fileName())));
     return true;
 }
 
@@ -167,7 +179,7 @@ bool FileController::importMesh(const QString &path)
         return false;
     }
     rememberDirectory(path);
-    Q_EMIT statusMessage(tr("Imported %1").arg(fileName));
+    Q_EMIT statusMessage(withNotes(tr("Imported %1").arg(fileName)));
     return true;
 }
 
@@ -246,16 +258,75 @@ bool FileController::saveAs(const QString &path)
         target += QStringLiteral(".ms3d");
     if (!isProjectFile(target)) {
         m_prompts->message(UserPrompts::Severity::Error, tr("Cannot Save Project"),
-                           tr("Projects are saved as MilkShape 3D files (.ms3d); %1 is not one. "
-                              "Use File ▸ Export to write other formats.")
+                           tr("Projects are saved as MilkShape 3D (.ms3d) or glTF (.glb, .gltf) "
+                              "files; %1 is neither. Use File ▸ Export to write other formats.")
                                .arg(QFileInfo(target).fileName()));
         return false;
     }
     return writeProject(target);
 }
 
-bool FileController::writeProject(const QString &path)
+bool FileController::fitsMs3dOrAsks(QString *path)
 {
+    if (QFileInfo(*path).suffix().compare(QLatin1String("ms3d"), Qt::CaseInsensitive) != 0)
+        return true;
+    const std::vector<Ms3dFitProblem> problems = ms3dFitProblems(m_document->content());
+    if (problems.empty())
+        return true;
+    QStringList lines;
+    bool fixable = true;
+    for (const Ms3dFitProblem &problem : problems) {
+        lines << QStringLiteral("• ") + problem.description;
+        fixable = fixable && problem.fixable;
+    }
+    const int shown = 12;
+    if (lines.size() > shown) {
+        const int more = int(lines.size()) - shown;
+        lines = lines.mid(0, shown);
+        lines << tr("… and %n more.", nullptr, more);
+    }
+    const QString glbName = QFileInfo(*path).completeBaseName() + QStringLiteral(".glb");
+    QString text = tr("%1 cannot hold everything this project has:\n%2\n\n")
+                       .arg(QFileInfo(*path).fileName(), lines.join(QLatin1Char('\n')));
+    QStringList choices;
+    if (fixable) {
+        text += tr("Marionette can make it fit (shorten and transliterate the names, round the "
+                   "weights: one undo step) and save, or save everything as glTF (%1) instead. "
+                   "Cancel to rename things yourself.")
+                    .arg(glbName);
+        choices << tr("Make It Fit and Save");
+    } else {
+        text += tr("Only another format can hold it: save it as glTF (%1), which keeps "
+                   "everything.")
+                    .arg(glbName);
+    }
+    choices << tr("Save as glTF");
+    const int answer = m_prompts->ask(tr("MS3D Cannot Hold This Project"), text, choices);
+    if (answer < 0)
+        return false;
+    const bool saveAsGltf = !fixable || answer == 1;
+    if (saveAsGltf) {
+        *path = QFileInfo(*path).absolutePath() + QLatin1Char('/') + glbName;
+        return true;
+    }
+    const Ms3dFit fit = planMs3dFit(m_document->content());
+    QString error;
+    if (!pushCommand(std::make_unique<FitToMs3dCommand>(m_document, fit), &error) &&
+        !error.isEmpty()) {
+        m_prompts->message(UserPrompts::Severity::Error, tr("Cannot Save Project"), error);
+        return false;
+    }
+    m_prompts->message(UserPrompts::Severity::Information, tr("Project Changed to Fit MS3D"),
+                       tr("These changes were made (Undo takes them back):\n%1")
+                           .arg(fit.report.join(QLatin1Char('\n'))));
+    return true;
+}
+
+bool FileController::writeProject(const QString &requested)
+{
+    QString path = requested;
+    if (!fitsMs3dOrAsks(&path))
+        return false;
     IoError error;
     QStringList warnings;
     if (!FormatRegistry::writeFile(path, m_document->content(), WriteOptions{}, &error,
@@ -280,10 +351,14 @@ bool FileController::writeProject(const QString &path)
     return true;
 }
 
-bool FileController::exportAs(const QString &path, const WriteOptions &options)
+bool FileController::exportAs(const QString &path, const WriteOptions &writeOptions)
 {
     IoError error;
     QStringList warnings;
+    // Relative texture paths are the project's: look them up beside it.
+    WriteOptions options = writeOptions;
+    if (options.sourceDirectory.isEmpty() && !m_document->filePath().isEmpty())
+        options.sourceDirectory = QFileInfo(m_document->filePath()).absolutePath();
     if (!FormatRegistry::writeFile(path, m_document->content(), options, &error, &warnings)) {
         m_prompts->message(UserPrompts::Severity::Error, tr("Cannot Export"),
                            tr("Nothing was written to %1.\n\n%2")
@@ -345,8 +420,11 @@ bool FileController::saveAsWithDialog()
                    .filePath((m_suggestedName.isEmpty() ? tr("untitled") : m_suggestedName) +
                              QStringLiteral(".ms3d"));
     request.directory = name;
-    if (const FileFormat *ms3d = FormatRegistry::instance().formatById(QStringLiteral("ms3d")))
-        request.nameFilters = {ms3d->nameFilter()};
+    // MS3D first (MilkShape opens it); glTF holds projects of any size and any names.
+    for (const char *id : {"ms3d", "glb", "gltf"}) {
+        if (const FileFormat *format = FormatRegistry::instance().formatById(QLatin1String(id)))
+            request.nameFilters << format->nameFilter();
+    }
     const QString path = m_prompts->chooseFile(request);
     return !path.isEmpty() && saveAs(path);
 }
@@ -384,34 +462,54 @@ bool FileController::offerRecovery()
 {
     const QList<Autosave::Orphan> orphans =
         Autosave::findOrphans(m_autosave ? m_autosave->directory() : Autosave::defaultDirectory());
-    if (orphans.isEmpty())
-        return false;
-    const Autosave::Orphan &orphan = orphans.first();
-    const QString name = orphan.originalPath.isEmpty() ? tr("an untitled project")
-                                                       : QFileInfo(orphan.originalPath).fileName();
-    const int answer = m_prompts->ask(
-        tr("Recover Unsaved Work"),
-        tr("Marionette did not close properly last time. Recover the changes to %1 autosaved on "
-           "%2?")
-            .arg(name, QLocale().toString(orphan.savedAt, QLocale::ShortFormat)),
-        {tr("Recover"), tr("Discard")});
-    if (answer == 1)
-        Autosave::discardOrphan(orphan);
-    if (answer != 0)
-        return false; // cancel: keep the file for the next start
-    std::unique_ptr<DocumentContent> content;
-    if (!readInto(orphan.recoveryFile, tr("Recovering…"), &content))
-        return false;
-    const bool hasOriginal = !orphan.originalPath.isEmpty() && isProjectFile(orphan.originalPath);
-    m_state->clearSelection();
-    m_document->resetContent(std::move(content), hasOriginal ? orphan.originalPath : QString());
-    // The recovered work is not saved anywhere yet: mark the document modified.
-    m_document->undoStack()->resetClean();
-    Autosave::discardOrphan(orphan);
-    if (m_autosave)
-        m_autosave->saveNow(); // this session now holds the recovered work
-    Q_EMIT statusMessage(tr("Recovered %1").arg(name));
-    return true;
+    // Every orphan is offered, newest first. The window holds one project: once one is
+    // recovered, the others stay on disk and are offered at the next start.
+    for (int i = 0; i < orphans.size(); ++i) {
+        const Autosave::Orphan &orphan = orphans.at(i);
+        const QString name = orphan.originalPath.isEmpty()
+                                 ? tr("an untitled project")
+                                 : QFileInfo(orphan.originalPath).fileName();
+        QString text = tr("Marionette did not close properly. Recover the changes to %1 "
+                          "autosaved on %2?")
+                           .arg(name, QLocale().toString(orphan.savedAt, QLocale::ShortFormat));
+        if (orphans.size() > 1)
+            text += QStringLiteral("\n\n") +
+                    tr("(Autosaved session %1 of %2.)").arg(i + 1).arg(orphans.size());
+        const int answer = m_prompts->ask(tr("Recover Unsaved Work"), text,
+                                          {tr("Recover"), tr("Discard"), tr("Keep for Later")});
+        if (answer == 1) {
+            Autosave::discardOrphan(orphan);
+            continue;
+        }
+        if (answer != 0)
+            continue; // keep the file for the next start
+        std::unique_ptr<DocumentContent> content;
+        if (!readInto(orphan.recoveryFile, tr("Recovering…"), &content)) {
+            // A damaged recovery file is kept where it is: it may still be worth something.
+            m_prompts->message(UserPrompts::Severity::Warning, tr("Cannot Recover"),
+                               tr("The autosaved copy %1 could not be read; it was kept.")
+                                   .arg(QDir::toNativeSeparators(orphan.recoveryFile)));
+            continue;
+        }
+        const bool hasOriginal =
+            !orphan.originalPath.isEmpty() && isProjectFile(orphan.originalPath);
+        m_state->clearSelection();
+        m_document->resetContent(std::move(content), hasOriginal ? orphan.originalPath : QString());
+        // The recovered work is not saved anywhere yet: mark the document modified.
+        m_document->undoStack()->resetClean();
+        // The old copy goes only once this session's own copy of the work is on disk.
+        QString error;
+        if (!m_autosave || m_autosave->saveNow(&error))
+            Autosave::discardOrphan(orphan);
+        const int kept = int(orphans.size()) - i - 1;
+        Q_EMIT statusMessage(
+            kept > 0 ? tr("Recovered %1; %n other autosaved sessions are kept for the next start.",
+                          nullptr, kept)
+                           .arg(name)
+                     : tr("Recovered %1").arg(name));
+        return true;
+    }
+    return false;
 }
 
 } // namespace marionette

@@ -59,7 +59,7 @@ public:
     /// Opens a recent file; one that no longer exists is reported and dropped from the list.
     bool openRecent(const QString &path);
 
-    /// Offers the newest recovery file a crashed session left; true when one was recovered.
+    /// Offers every recovery file crashed sessions left, newest first; true when one was recovered.
     bool offerRecovery();
 
     /// Folder the file dialogs start in (the last one used).
@@ -74,6 +74,11 @@ private:
     bool openAfterAsking(const QString &path);
     bool readInto(const QString &path, const QString &label, std::unique_ptr<DocumentContent> *out);
     bool writeProject(const QString &path);
+    /// Before an MS3D save: when the project has what MS3D cannot hold, asks whether to make it
+    /// fit (one undo step) or to save as glTF (`*path` then becomes the .glb). False: cancelled.
+    bool fitsMs3dOrAsks(QString *path);
+    /// `message` followed by the last read's notes.
+    QString withNotes(const QString &message) const;
     /// Lets the user pick the view a sketch goes to; false when cancelled.
     bool askReferenceView(const QString &fileName, ReferenceView *view);
     void rememberDirectory(const QString &path);
@@ -88,6 +93,8 @@ private:
     QWidget *m_window;
     /// Base name for Save As of an untitled document that came from a mesh file.
     QString m_suggestedName;
+    /// Notes of the last read (normal import steps), shown with its status message.
+    QStringList m_lastNotes;
 };
 
 } // namespace marionette

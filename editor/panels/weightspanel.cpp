@@ -8,6 +8,7 @@
 #include "model/weights/vertexgroups.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QGridLayout>
@@ -95,6 +96,15 @@ WeightsPanel::WeightsPanel(EditorState *state, WeightsController *weights, QWidg
     m_smoothPasses->setValue(1);
     m_mirrorLeftToRight = new QPushButton(this);
     m_mirrorRightToLeft = new QPushButton(this);
+    m_autoTitle = title(this);
+    m_autoMethod = new QComboBox(this);
+    m_autoMethod->setObjectName(QStringLiteral("autoWeightsMethod"));
+    m_autoMethod->addItem(QString(), int(AutoWeightsMethod::Heat));
+    m_autoMethod->addItem(QString(), int(AutoWeightsMethod::Envelope));
+    m_autoSelectedJoints = new QCheckBox(this);
+    m_autoSelectedJoints->setObjectName(QStringLiteral("autoWeightsSelectedJoints"));
+    m_autoCompute = new QPushButton(this);
+    m_autoCompute->setObjectName(QStringLiteral("autoWeightsButton"));
     m_normalize->setObjectName(QStringLiteral("normalizeButton"));
     m_quantize->setObjectName(QStringLiteral("quantizeButton"));
     m_limit->setObjectName(QStringLiteral("limitButton"));
@@ -131,12 +141,17 @@ WeightsPanel::WeightsPanel(EditorState *state, WeightsController *weights, QWidg
     tools->addWidget(m_mirrorLeftToRight, 4, 0);
     tools->addWidget(m_mirrorRightToLeft, 4, 1, 1, 2);
     layout->addLayout(tools);
+    layout->addWidget(m_autoTitle);
+    auto *automatic = new QGridLayout;
+    automatic->addWidget(m_autoMethod, 0, 0);
+    automatic->addWidget(m_autoCompute, 0, 1);
+    automatic->addWidget(m_autoSelectedJoints, 1, 0, 1, 2);
+    layout->addLayout(automatic);
 
     connect(m_assign, &QPushButton::clicked, this,
             [this] { m_weights->assignSelected(m_assignWeight->value() / 100.0); });
     connect(m_remove, &QPushButton::clicked, this, [this] { m_weights->removeSelected(); });
-    connect(m_selectAssigned, &QPushButton::clicked, m_weights,
-            &WeightsController::selectAssigned);
+    connect(m_selectAssigned, &QPushButton::clicked, m_weights, &WeightsController::selectAssigned);
     connect(m_threshold, &QDoubleSpinBox::valueChanged, this,
             [this](double percent) { m_state->setWeightThreshold(percent / 100.0); });
     connect(m_selectedOnly, &QCheckBox::toggled, m_weights, &WeightsController::setSelectedOnly);
@@ -153,6 +168,10 @@ WeightsPanel::WeightsPanel(EditorState *state, WeightsController *weights, QWidg
     connect(m_mirrorRightToLeft, &QPushButton::clicked, this,
             [this] { m_weights->mirror(MirrorDirection::RightToLeft); });
     connect(m_table, &QTableWidget::cellChanged, this, &WeightsPanel::onCellChanged);
+    connect(m_autoCompute, &QPushButton::clicked, this, [this] {
+        m_weights->autoWeights(AutoWeightsMethod(m_autoMethod->currentData().toInt()),
+                               m_autoSelectedJoints->isChecked(), window());
+    });
 
     // Brush strokes change weights many times a second: the table follows when they pause.
     m_refresh->setSingleShot(true);
@@ -197,14 +216,22 @@ void WeightsPanel::retranslateUi()
     m_smoothPasses->setSuffix(tr(" passes"));
     m_mirrorLeftToRight->setText(tr("Mirror l_ → r_"));
     m_mirrorRightToLeft->setText(tr("Mirror r_ → l_"));
+    m_autoTitle->setText(tr("Automatic weights"));
+    m_autoMethod->setItemText(0, tr("Bone heat"));
+    m_autoMethod->setItemText(1, tr("Envelope"));
+    m_autoMethod->setToolTip(tr("Bone heat follows the surface (Pinocchio, Blender); envelope "
+                                "goes by the distance to each bone"));
+    m_autoSelectedJoints->setText(tr("Only for the selected joints"));
+    m_autoCompute->setText(tr("Compute"));
+    m_autoCompute->setToolTip(tr("Weight the vertices (all, or the selected ones when the tools "
+                                 "work on the selection) from the skeleton; one undo step"));
     refreshJoint();
 }
 
 void WeightsPanel::onDocumentChanged(const ChangeEvent &event)
 {
-    if (event.touchesAny(ChangeEvent::Weights | ChangeEvent::Selection |
-                         ChangeEvent::MeshTopology | ChangeEvent::Hierarchy |
-                         ChangeEvent::JointNames))
+    if (event.touchesAny(ChangeEvent::Weights | ChangeEvent::Selection | ChangeEvent::MeshTopology |
+                         ChangeEvent::Hierarchy | ChangeEvent::JointNames))
         m_refresh->start();
 }
 

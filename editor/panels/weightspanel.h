@@ -3,6 +3,7 @@
 #include <QWidget>
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -68,6 +69,10 @@ private:
     QPushButton *m_mirrorRightToLeft;
     QLabel *m_groupsTitle;
     QLabel *m_toolsTitle;
+    QLabel *m_autoTitle;
+    QComboBox *m_autoMethod;
+    QCheckBox *m_autoSelectedJoints;
+    QPushButton *m_autoCompute;
 };
 
 } // namespace marionette

@@ -225,7 +225,8 @@ QJsonObject encodeGltfProjectData(const DocumentContent &content, const GltfMesh
                     {QStringLiteral("alpha_ref"), exact(info.alphaRef)},
                     {QStringLiteral("model_comment"), info.modelComment},
                     {QStringLiteral("has_model_comment"), info.hasModelComment},
-                    {QStringLiteral("vertex_extra_sub_version"), info.vertexExtraSubVersion}};
+                    {QStringLiteral("vertex_extra_sub_version"), info.vertexExtraSubVersion},
+                    {QStringLiteral("optional_blocks"), info.optionalBlocks}};
 
     QJsonArray primitiveGroups;
     for (const GltfMeshLayout::Primitive &p : layout.primitives)
@@ -238,6 +239,7 @@ QJsonObject encodeGltfProjectData(const DocumentContent &content, const GltfMesh
     mesh[QStringLiteral("vertex_source")] = arrays.vertexSource;
     mesh[QStringLiteral("face_of_triangle")] = arrays.faceOfTriangle;
     mesh[QStringLiteral("vertex_flags")] = arrays.vertexFlags;
+    mesh[QStringLiteral("stored_ms3d_weights")] = arrays.storedMs3dWeights;
     mesh[QStringLiteral("face_flags")] = arrays.faceFlags;
     mesh[QStringLiteral("smoothing")] = arrays.smoothing;
     mesh[QStringLiteral("loose_vertices")] = arrays.looseVertices;
@@ -327,6 +329,7 @@ bool decodeGltfProjectData(const QJsonObject &root, GltfProjectData *out, QStrin
     d.ms3d.hasModelComment = ms3d.value(QStringLiteral("has_model_comment")).toBool();
     d.ms3d.vertexExtraSubVersion =
         static_cast<int>(intOr(ms3d, "vertex_extra_sub_version", 0, 1e9, 0));
+    d.ms3d.optionalBlocks = static_cast<int>(intOr(ms3d, "optional_blocks", 0, 4, 4));
 
     d.arrays.exactDoubles = static_cast<int>(intOr(root, "exact_doubles", -1, 2147483647.0, -1));
     const QJsonObject mesh = root.value(QStringLiteral("mesh")).toObject();
@@ -350,6 +353,7 @@ bool decodeGltfProjectData(const QJsonObject &root, GltfProjectData *out, QStrin
     d.arrays.vertexSource = view("vertex_source");
     d.arrays.faceOfTriangle = view("face_of_triangle");
     d.arrays.vertexFlags = view("vertex_flags");
+    d.arrays.storedMs3dWeights = view("stored_ms3d_weights");
     d.arrays.faceFlags = view("face_flags");
     d.arrays.smoothing = view("smoothing");
     d.arrays.looseVertices = view("loose_vertices");

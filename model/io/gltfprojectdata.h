@@ -23,7 +23,8 @@ struct GltfMeshLayout;
 
 /// Where the project data's binary arrays sit in the glTF buffer (bufferView indices; -1 when
 /// the array is not written because it holds only defaults). Little-endian, tightly packed:
-/// u32 per glTF vertex / triangle, u8 / u16 / u8 per file vertex / face, loose vertices as
+/// u32 per glTF vertex / triangle, u8 / u16 / u8 per file vertex / face, 8 bytes of stored MS3D
+/// weights per file vertex, loose vertices as
 /// (u32 index, 3 f32), normal fixes as (u32 corner, 3 f32), weights as 4 u32 ids + 4 f32 per
 /// file vertex, group triangle orders as u32 lists.
 struct GltfProjectArrays
@@ -36,6 +37,9 @@ struct GltfProjectArrays
     int looseVertices = -1;
     int normalFixes = -1;
     int weights = -1;
+    /// MS3D's weight bytes per file vertex as its source file stored them (8 bytes each, see
+    /// meshprops::StoredMs3dWeights), so that an MS3D saved from a glTF project is the same file.
+    int storedMs3dWeights = -1;
     /// The block's doubles bit for bit (JSON numbers lose -0.0): units per metre, then per
     /// joint offset, rest rotation, axis, pose (3 each) and limits (6), then per reference image
     /// centre x, y, width and opacity.

@@ -251,7 +251,10 @@ bool importGltfProject(const tinygltf::Model &model, const GltfProjectData &data
     }
     std::vector<std::uint8_t> vflags, smoothing;
     std::vector<std::uint16_t> fflags;
-    if ((data.arrays.vertexFlags >= 0 &&
+    std::vector<meshprops::StoredMs3dWeights> storedWeights;
+    if ((data.arrays.storedMs3dWeights >= 0 &&
+         !viewArray(model, data.arrays.storedMs3dWeights, vertexCount, &storedWeights, problem)) ||
+        (data.arrays.vertexFlags >= 0 &&
          !viewArray(model, data.arrays.vertexFlags, vertexCount, &vflags, problem)) ||
         (data.arrays.faceFlags >= 0 &&
          !viewArray(model, data.arrays.faceFlags, faceCount, &fflags, problem)) ||
@@ -317,6 +320,9 @@ bool importGltfProject(const tinygltf::Model &model, const GltfProjectData &data
         meshWeights[v] = weights[s];
         meshVFlags[v] = vflags.empty() ? 0 : vflags[s];
     }
+    if (!storedWeights.empty())
+        std::copy(storedWeights.begin(), storedWeights.end(),
+                  meshprops::storedMs3dWeights(mesh).begin());
     auto meshGroup = meshprops::faceGroup(mesh);
     auto meshFFlags = meshprops::faceFlags(mesh);
     auto meshSmoothing = meshprops::smoothingGroup(mesh);

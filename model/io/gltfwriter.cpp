@@ -434,6 +434,12 @@ bool writeGltf(const DocumentContent &content, const GltfWriteOptions &options, 
     if (!smoothing.empty() &&
         std::any_of(smoothing.begin(), smoothing.end(), [](std::uint8_t s) { return s != 1; }))
         arrays.smoothing = buffer.view(smoothing.data(), size_t(faceCount));
+    const auto stored = meshprops::storedMs3dWeights(mesh);
+    static_assert(sizeof(meshprops::StoredMs3dWeights) == 8);
+    if (int(stored.size()) >= vertexCount &&
+        std::any_of(stored.begin(), stored.begin() + vertexCount,
+                    [](const meshprops::StoredMs3dWeights &w) { return w.present != 0; }))
+        arrays.storedMs3dWeights = buffer.view(stored.data(), 8 * size_t(vertexCount));
     if (!layout.looseVertices.empty())
         arrays.looseVertices = buffer.view(layout.looseVertices);
     if (!layout.normalFixes.empty())

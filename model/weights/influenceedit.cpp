@@ -177,23 +177,39 @@ template <typename W> bool fill(W &work, bool keepPinned)
 
 // The items as SkinInfluences: zero weights dropped, canonical order (weight, then joint id).
 // Locked weights come back exactly as they were loaded (float -> double -> float).
-template <typename W> SkinInfluences store(const W &work)
+/// The work as stored influences, in the slot order the vertex had (`previous`): MilkShape's
+/// influence order is part of a file, so a vertex whose weights an edit leaves as they were is
+/// left exactly as it was, and a changed one keeps its remaining joints where they were. Joints
+/// new to the vertex follow, strongest first (then by joint id). Without `previous`, the work's
+/// own order is kept.
+template <typename W> SkinInfluences store(const W &work, const SkinInfluences *previous)
 {
     std::pair<JointId, float> items[SkinInfluences::kMaxInfluences];
+    int rank[SkinInfluences::kMaxInfluences];
     int n = 0;
     for (int i = 0; i < work.n && n < SkinInfluences::kMaxInfluences; ++i) {
         const float w = float(work.items[i].weight);
-        if (w > 0.0f)
-            items[n++] = {work.items[i].joint, w};
+        if (!(w > 0.0f))
+            continue;
+        int r = previous ? SkinInfluences::kMaxInfluences : n;
+        for (int k = 0; previous && k < previous->count(); ++k)
+            if (previous->joints[k] == work.items[i].joint)
+                r = k;
+        rank[n] = r;
+        items[n++] = {work.items[i].joint, w};
     }
+    const auto before = [&](int a, int b) {
+        if (rank[a] != rank[b])
+            return rank[a] < rank[b];
+        if (items[a].second != items[b].second)
+            return items[a].second > items[b].second;
+        return items[a].first < items[b].first;
+    };
+    // Insertion sort: at most four items (std::sort trips GCC's array-bounds analysis here).
     for (int i = 1; i < n; ++i)
-        for (int k = i; k > 0; --k) {
-            const bool swap =
-                items[k].second > items[k - 1].second ||
-                (items[k].second == items[k - 1].second && items[k].first < items[k - 1].first);
-            if (!swap)
-                break;
+        for (int k = i; k > 0 && before(k, k - 1); --k) {
             std::swap(items[k], items[k - 1]);
+            std::swap(rank[k], rank[k - 1]);
         }
     SkinInfluences out;
     for (int i = 0; i < n; ++i) {
@@ -227,7 +243,7 @@ bool setJointWeights(SkinInfluences &influences, std::span<const PinnedWeight> p
         return false;
     if (!fill(work, autoNormalize))
         return false;
-    influences = store(work);
+    influences = store(work, &influences);
     return true;
 }
 
@@ -240,7 +256,7 @@ bool normalizeInfluences(SkinInfluences &influences, const JointTable &joints)
     });
     if (!fill(work, false))
         return false;
-    influences = store(work);
+    influences = store(work, &influences);
     return true;
 }
 
@@ -253,7 +269,7 @@ bool limitInfluences(SkinInfluences &influences, int maxInfluences, const JointT
     load(work, influences, joints);
     if (!enforceBudget(work, maxInfluences, joints, role) || !fill(work, false))
         return false;
-    influences = store(work);
+    influences = store(work, &influences);
     return true;
 }
 
@@ -287,7 +303,7 @@ bool cleanInfluences(SkinInfluences &influences, float threshold, const JointTab
     });
     if (!fill(work, false))
         return false;
-    influences = store(work);
+    influences = store(work, &influences);
     return true;
 }
 
@@ -315,7 +331,7 @@ bool composeWithLocks(SkinInfluences &influences,
     }
     if (!enforceBudget(work, SkinInfluences::kMaxInfluences, joints, role) || !fill(work, false))
         return false;
-    influences = store(work);
+    influences = store(work, &influences);
     return true;
 }
 
@@ -421,7 +437,7 @@ SkinInfluences quantisedKeepingLocks(const SkinInfluences &influences, const Joi
         if (second > 0)
             out.append(Slot{u.partner, double(float(second) / 100.0f)});
     }
-    return store(out);
+    return store(out, &influences);
 }
 
 SkinInfluences mirroredInfluences(const SkinInfluences &influences, const JointTable &joints)
@@ -436,7 +452,7 @@ SkinInfluences mirroredInfluences(const SkinInfluences &influences, const JointT
         else
             work.append(Slot{joint, double(influences.weights[i])});
     }
-    return store(work);
+    return store(work, nullptr); // the partners in the slots of their sides' joints
 }
 
 } // namespace marionette

@@ -11,7 +11,9 @@
 #include "model/document.h"
 #include "model/io/formatregistry.h"
 
+#include <QDateTime>
 #include <QProcess>
+#include <QSysInfo>
 #include <QUndoStack>
 
 using namespace marionette;
@@ -107,7 +109,7 @@ private Q_SLOTS:
         QVERIFY2(editor.waitForStarted(10000), qPrintable(editor.errorString()));
 
         auto recoveryFiles = [&recoveryDir] {
-            return QDir(recoveryDir).entryList({QStringLiteral("*.ms3d")}, QDir::Files);
+            return QDir(recoveryDir).entryList({QStringLiteral("*.glb")}, QDir::Files);
         };
         auto infoFiles = [&recoveryDir] {
             return QDir(recoveryDir).entryList({QStringLiteral("*.json")}, QDir::Files);
@@ -121,16 +123,13 @@ private Q_SLOTS:
         QCOMPARE(editor.exitStatus(), QProcess::CrashExit);
         QCOMPARE(Autosave::findOrphans(recoveryDir).size(), 1);
 
-        // What the killed editor held, reproduced here: sample humanoid + the imported mesh,
-        // through the same project format the recovery file uses.
+        // What the killed editor held, reproduced here: sample humanoid + the imported mesh.
+        // The recovery format holds everything, so it comes back exactly.
         QByteArray expected;
         {
             MainWindow reference;
             PromptRecorder prompts(reference.prompts());
             QVERIFY(reference.importFile(mesh));
-            const QString saved = dir.filePath("expected.ms3d");
-            QVERIFY(reference.saveAs(saved));
-            QVERIFY(reference.openFile(saved));
             expected = reference.document()->fingerprint();
             QVERIFY(prompts.unexpected.isEmpty());
         }
@@ -154,11 +153,98 @@ private Q_SLOTS:
         QVERIFY(Autosave::findOrphans(recoveryDir).isEmpty());
     }
 
+    void everyDocumentCanBeKept()
+    {
+        // A project MS3D cannot hold (a 40-character Cyrillic group name) autosaves all the same
+        // and reads back exactly.
+        QTemporaryDir dir;
+        MainWindow window;
+        PromptRecorder prompts(window.prompts());
+        Document *document = window.document();
+        DocumentContent content = document->content();
+        MeshGroup group;
+        group.name = QString::fromUtf8("очень_длинное_имя_группы_для_проверки_сохр");
+        content.groups.push_back(group);
+        document->resetContent(std::move(content));
+        QVERIFY(renameFirstJoint(document, QStringLiteral("unsaved")));
+        Autosave autosave(document);
+        autosave.setDirectory(dir.path());
+        QVERIFY(autosave.start());
+        QString error;
+        QVERIFY2(autosave.saveNow(&error), qPrintable(error));
+        DocumentContent read;
+        IoError ioError;
+        QStringList warnings;
+        QVERIFY2(FormatRegistry::readFile(autosave.recoveryFile(), &read, &ioError, &warnings),
+                 qPrintable(ioError.message()));
+        QCOMPARE(Document::fingerprint(read), document->fingerprint());
+    }
+
+    void everyOrphanIsOfferedAndDamagedOnesAreKept()
+    {
+        QTemporaryDir dir;
+        // Three orphans made by hand (recovery files whose sessions have no living lock): two
+        // good ones and a damaged one, plus a stale lock with nothing to recover.
+        auto writeOrphan = [&](const char *name, const QString &jointName) {
+            MainWindow source;
+            PromptRecorder sourcePrompts(source.prompts());
+            renameFirstJoint(source.document(), jointName);
+            IoError error;
+            QStringList warnings;
+            return FormatRegistry::writeFile(dir.filePath(QLatin1String(name)),
+                                             source.document()->content(), WriteOptions{}, &error,
+                                             &warnings);
+        };
+        QVERIFY(writeOrphan("session-1-1.glb", QStringLiteral("first")));
+        QVERIFY(writeOrphan("session-2-2.glb", QStringLiteral("second")));
+        {
+            QFile damaged(dir.filePath("session-3-3.glb"));
+            QVERIFY(damaged.open(QIODevice::WriteOnly));
+            damaged.write("glTF not really");
+        }
+        {
+            // QLockFile's format: pid, application name, host. No process has this pid.
+            QFile lock(dir.filePath("session-4-4.lock"));
+            QVERIFY(lock.open(QIODevice::WriteOnly));
+            lock.write(QByteArray("999999\nmarionette\n") + QSysInfo::machineHostName().toUtf8() +
+                       "\n");
+        }
+        QCOMPARE(Autosave::findOrphans(dir.path()).size(), 3);
+        QVERIFY(!QFile::exists(dir.filePath("session-4-4.lock"))); // the stale lock went
+
+        // Newest first: the damaged one (3), then 2, then 1.
+        const QDateTime now = QDateTime::currentDateTime();
+        for (int i = 1; i <= 3; ++i) {
+            QFile file(dir.filePath(QStringLiteral("session-%1-%1.glb").arg(i)));
+            QVERIFY(file.open(QIODevice::ReadWrite));
+            QVERIFY(
+                file.setFileTime(now.addSecs(-100 + 10 * i), QFileDevice::FileModificationTime));
+        }
+
+        MainWindow window;
+        window.autosave()->setDirectory(dir.path());
+        PromptRecorder prompts(window.prompts());
+        prompts.answers.enqueue(QStringLiteral("Recover")); // 3: damaged
+        prompts.answers.enqueue(QStringLiteral("Recover")); // 2
+        QVERIFY(window.offerRecovery());
+        QVERIFY2(prompts.unexpected.isEmpty(), qPrintable(prompts.unexpected.join('\n')));
+        QCOMPARE(prompts.questions.size(), 2); // 1 is kept for the next start, unasked
+        QVERIFY(prompts.questions.at(0).contains(QStringLiteral("1 of 3")));
+        QCOMPARE(window.document()->rig().joints().front().name, QStringLiteral("second"));
+        QVERIFY(QFile::exists(dir.filePath("session-3-3.glb")));  // damaged: reported, kept
+        QVERIFY(QFile::exists(dir.filePath("session-1-1.glb")));  // kept for later
+        QVERIFY(!QFile::exists(dir.filePath("session-2-2.glb"))); // recovered: gone
+        bool reported = false;
+        for (const QString &text : prompts.texts(UserPrompts::Severity::Warning))
+            reported = reported || text.contains(QStringLiteral("session-3-3.glb"));
+        QVERIFY(reported);
+    }
+
     void declinedRecoveryIsDiscarded()
     {
         QTemporaryDir dir;
         // Make an orphan by hand: a recovery file whose session has no living lock.
-        const QString orphanFile = dir.filePath("session-1-1.ms3d");
+        const QString orphanFile = dir.filePath("session-1-1.glb");
         {
             MainWindow source;
             PromptRecorder sourcePrompts(source.prompts());

@@ -7,8 +7,8 @@
 #include "editor/application/editorstate.h"
 #include "editor/application/mainactions.h"
 #include "editor/application/mainwindow.h"
-#include "editor/files/recentfiles.h"
 #include "editor/files/fileloader.h"
+#include "editor/files/recentfiles.h"
 #include "editor/panels/referenceimagespanel.h"
 #include "editor/tools/abstracttool.h"
 #include "editor/viewport/viewportwidget.h"
@@ -487,11 +487,15 @@ private Q_SLOTS:
         QVERIFY(window.document()->mesh().n_vertices() > 65535);
         const QByteArray before = window.document()->fingerprint();
         const QString target = m_dir.filePath("too-big.ms3d");
+        // Save says what does not fit and offers the way out; the user cancels.
+        prompts.answers.enqueue(PromptRecorder::kCancel);
         QVERIFY(!window.saveAs(target));
-        QCOMPARE(prompts.texts(UserPrompts::Severity::Error).size(), 1);
-        const QString message = prompts.texts().last();
+        QVERIFY2(prompts.unexpected.isEmpty(), qPrintable(prompts.unexpected.join('\n')));
+        QCOMPARE(prompts.questions.size(), 1);
+        const QString message = prompts.questions.last();
         QVERIFY2(message.contains(QStringLiteral("too-big.ms3d")) &&
-                     message.contains(QStringLiteral("MS3D")),
+                     message.contains(QStringLiteral("MS3D")) &&
+                     message.contains(QStringLiteral("65534")),
                  qPrintable(message));
         QVERIFY(!QFile::exists(target));
         QCOMPARE(window.document()->fingerprint(), before);

@@ -4,6 +4,10 @@
 //                               65,534 triangles, rigged (32 joints with keys, 1.8 weights):
 //                               .ms3d file → Document → viewport shown → first complete frame.
 //                               Issue 4 asks for ≤ 2 s after launch.
+//   BM_PaintStrokeFrame/65534   one dab of a weight-paint stroke on the largest rig, through the
+//                               real main window (mouse move → brush dab → heat-map colours →
+//                               the frame that shows them), front view maximised. Issue 7 asks
+//                               for ≤ 33 ms.
 //   BM_OrbitFrame/1000000/Q     one orbit step of the perspective view (mouse move → the frame
 //                               that shows it) on a 1M-triangle mesh; Q = 1: quad layout (four
 //                               views drawn), Q = 0: the perspective view maximised.
@@ -18,14 +22,20 @@
 
 #include "editor/application/application.h"
 #include "editor/application/editorstate.h"
+#include "editor/application/mainwindow.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"
 #include "model/io/ioerror.h"
+#include "model/selection/documentselection.h"
+#include "model/weights/weightbrushsettings.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 #include <QWindow>
 
 #include <benchmark/benchmark.h>
@@ -36,36 +46,46 @@ using namespace marionette;
 
 namespace {
 
+/// Writes the largest rigged MS3D the format holds into `dir` and returns its path (empty, with
+/// `error` set, when it cannot). A rigged torus of 151 × 217 = 32,767 vertices and 65,534
+/// triangles, every vertex then doubled and every other triangle moved to the copies (a seam at
+/// each edge, as MilkShape writes flat-shaded or UV-split parts): 65,534 vertices.
+QString writeLargestRig(const QTemporaryDir &dir, QString *error)
+{
+    const QString path = dir.filePath(QStringLiteral("largest.ms3d"));
+    Ms3dSampleOptions options;
+    options.rings = 151;
+    options.segments = 217;
+    Ms3dFile file = generateMs3dSample(options);
+    const int shared = int(file.vertices.size());
+    file.vertices.append(QList<Ms3dVertex>(file.vertices));
+    if (!file.vertexExtra.records.isEmpty())
+        file.vertexExtra.records.append(QList<Ms3dVertexExtraRecord>(file.vertexExtra.records));
+    for (int t = 1; t < file.triangles.size(); t += 2) {
+        for (quint16 &index : file.triangles[t].vertexIndices)
+            index = quint16(index + shared);
+    }
+    if (file.vertices.size() != 65534 || file.triangles.size() != 65534) {
+        *error = QStringLiteral("generated model has the wrong size");
+        return {};
+    }
+    IoError ioError;
+    QStringList warnings;
+    if (!writeMs3dFile(path, file, Ms3dWriteOptions{}, &ioError, &warnings)) {
+        *error = ioError.message();
+        return {};
+    }
+    return path;
+}
+
 void BM_OpenToFirstFrame(benchmark::State &state)
 {
-    // A rigged torus of 151 × 217 = 32,767 vertices and 65,534 triangles, every vertex then
-    // doubled and every other triangle moved to the copies (a seam at each edge, as MilkShape
-    // writes flat-shaded or UV-split parts): 65,534 vertices, the most the format holds.
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("largest.ms3d"));
-    {
-        Ms3dSampleOptions options;
-        options.rings = 151;
-        options.segments = 217;
-        Ms3dFile file = generateMs3dSample(options);
-        const int shared = int(file.vertices.size());
-        file.vertices.append(QList<Ms3dVertex>(file.vertices));
-        if (!file.vertexExtra.records.isEmpty())
-            file.vertexExtra.records.append(QList<Ms3dVertexExtraRecord>(file.vertexExtra.records));
-        for (int t = 1; t < file.triangles.size(); t += 2) {
-            for (quint16 &index : file.triangles[t].vertexIndices)
-                index = quint16(index + shared);
-        }
-        if (file.vertices.size() != state.range(0) || file.triangles.size() != 65534) {
-            state.SkipWithError("generated model has the wrong size");
-            return;
-        }
-        IoError error;
-        QStringList warnings;
-        if (!writeMs3dFile(path, file, Ms3dWriteOptions{}, &error, &warnings)) {
-            state.SkipWithError(error.message().toStdString().c_str());
-            return;
-        }
+    QString problem;
+    const QString path = writeLargestRig(dir, &problem);
+    if (path.isEmpty()) {
+        state.SkipWithError(problem.toStdString().c_str());
+        return;
     }
     for (auto _ : state) {
         DocumentContent content;
@@ -94,6 +114,75 @@ BENCHMARK(BM_OpenToFirstFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
+
+void BM_PaintStrokeFrame(benchmark::State &state)
+{
+    QTemporaryDir dir;
+    QString problem;
+    const QString path = writeLargestRig(dir, &problem);
+    DocumentContent content;
+    IoError error;
+    QStringList warnings;
+    if (path.isEmpty() || !FormatRegistry::readFile(path, &content, &error, &warnings)) {
+        state.SkipWithError(path.isEmpty() ? problem.toStdString().c_str()
+                                           : error.message().toStdString().c_str());
+        return;
+    }
+    if (int(content.mesh.n_vertices()) != state.range(0)) {
+        state.SkipWithError("the rig has the wrong size");
+        return;
+    }
+    MainWindow window;
+    window.document()->resetContent(std::move(content), path);
+    window.resize(1500, 950);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) {
+        state.SkipWithError("the window was not shown");
+        return;
+    }
+    ViewportWidget *viewport = window.viewport();
+    viewport->maximiseView(ViewKind::Front);
+    viewport->frameAll();
+    // Paint the first joint (the torus's root bone moves every ring) at 100 % with a 40-pixel
+    // brush: every dab changes weights, so every frame has new colours to upload.
+    const Rig &rig = window.document()->rig();
+    window.editorState()->selectJoint(rig.joints().front().id);
+    window.findChild<QAction *>(QStringLiteral("actionToolPaintWeights"))->trigger();
+    WeightBrushSettings settings = window.editorState()->brushSettings();
+    settings.weight = 1.0;
+    settings.strength = 0.5;
+    settings.accumulate = true; // each dab paints again, as long strokes over one spot do
+    window.editorState()->setBrushSettings(settings);
+    window.editorState()->setBrushPixelRadius(40);
+    if (viewport->captureFrame(60000).isNull()) {
+        state.SkipWithError("no frame rendered");
+        return;
+    }
+    QWindow *render = viewport->renderWindow();
+    const QPoint centre = viewport->viewRect(ViewKind::Front).center();
+    QTest::mousePress(render, Qt::LeftButton, Qt::NoModifier, centre);
+    int step = 0;
+    for (auto _ : state) {
+        ++step;
+        // Back and forth over the mesh, 12 px a move: more than the spacing, one dab per move.
+        const int offset = 12 * ((step % 40) < 20 ? step % 20 : 20 - step % 20) - 120;
+        QTest::mouseMove(render, centre + QPoint(offset, 0));
+        if (viewport->captureNextFrame(60000).isNull()) {
+            state.SkipWithError("no frame rendered");
+            break;
+        }
+    }
+    QTest::mouseRelease(render, Qt::LeftButton, Qt::NoModifier, centre);
+    if (window.document()->undoStack()->count() != 1)
+        state.SkipWithError("the stroke did not end as one undo step");
+    state.counters["fps"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaintStrokeFrame)
+    ->Arg(65534)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(40);
 
 void BM_OrbitFrame(benchmark::State &state)
 {
@@ -150,8 +239,11 @@ int main(int argc, char **argv)
 {
     qputenv("QT3D_RENDERER",
             qgetenv("QT3D_RENDERER").isEmpty() ? "opengl" : qgetenv("QT3D_RENDERER"));
+    // The main window reads and writes settings and autosaves: keep the user's own out of it.
+    QStandardPaths::setTestModeEnabled(true);
     QApplication app(argc, argv);
     Application::initResources();
+    Application::setIdentity();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return 1;

@@ -23,8 +23,10 @@ file(GLOB fuzz_model_sources CONFIGURE_DEPENDS
 # Document (a QObject with its undo stack) and what needs it are not readers.
 list(FILTER fuzz_model_sources EXCLUDE REGEX ".*/model/document(edit|preview)?\\.cpp$")
 list(FILTER fuzz_model_sources EXCLUDE REGEX ".*/model/undohistory\\.cpp$")
-# H-Anim names (glTF import maps joint aliases) with the resources they read.
-list(APPEND fuzz_model_sources ${src}/model/hanim/hanimnames.cpp ${src}/resources/hanim/hanim.qrc)
+# The H-Anim layer (glTF import maps joint aliases, X3D export reads templates) with the
+# resources it reads. Globbed like the rest so a new file there cannot break only this build.
+file(GLOB fuzz_hanim_sources CONFIGURE_DEPENDS ${src}/model/hanim/*.cpp)
+list(APPEND fuzz_model_sources ${fuzz_hanim_sources} ${src}/resources/hanim/hanim.qrc)
 list(APPEND fuzz_model_sources ${src}/cli/jsonutil.cpp ${src}/cli/skeletonjson.cpp
      ${src}/cli/posejson.cpp ${src}/cli/dhjson.cpp)
 add_library(fuzz_model STATIC ${fuzz_model_sources})
