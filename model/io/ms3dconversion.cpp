@@ -14,6 +14,7 @@
 #include <QHash>
 
 #include <algorithm>
+#include <cstring>
 
 namespace marionette {
 namespace {
@@ -300,8 +301,11 @@ bool ms3dToContent(const Ms3dFile &file, const QString &fileName, DocumentConten
         j.offset = toVector(fj.position);
         j.restRotation = toVector(fj.rotation);
         j.ms3dFlags = fj.flags;
+        // Bit for bit: a colour of -0.0 or a NaN is not the default and is written back as read
+        // (found by fuzz_ms3ddocument).
         if (file.jointExtra.present && i < file.jointExtra.colors.size() &&
-            file.jointExtra.colors[i] != RigJoint::kDefaultColor) {
+            std::memcmp(file.jointExtra.colors[i].data(), RigJoint::kDefaultColor.data(),
+                        sizeof(RigJoint::kDefaultColor)) != 0) {
             j.color = file.jointExtra.colors[i];
             j.hasColor = true;
         }

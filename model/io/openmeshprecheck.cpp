@@ -246,9 +246,11 @@ bool checkOmChunks(const char *data, qint64 size, const quint32 counts[3], const
                                 .arg(chunk)
                                 .arg(QString::fromLatin1(name.left(40))),
                             chunk);
-            // Marionette's string property: OpenMesh asserts that the string fills its block.
-            if (entity == 1 && name == kOmGroupsProperty &&
-                (block < 2 || size - at < 2 || qint64(u16(at)) + 2 != qint64(block)))
+            // Marionette's string property, a mesh property: OpenMesh asserts that the string
+            // fills its block (and, from format 2.2 on, would make a property of any other entity
+            // from the type name and assert on that; found by fuzz_om).
+            if (name == kOmGroupsProperty &&
+                (entity != 1 || block < 2 || size - at < 2 || qint64(u16(at)) + 2 != qint64(block)))
                 return fail(QCoreApplication::translate("OpenMeshFormat",
                                                         "damaged group list in the chunk at "
                                                         "byte %1")

@@ -329,6 +329,28 @@ private Q_SLOTS:
         QCOMPARE(firstByteDifference(readAllBytes(again), readAllBytes(path)), qsizetype(-1));
     }
 
+    void negativeZeroJointColourIsWrittenBack()
+    {
+        // Found by fuzz_ms3ddocument: a joint colour of (1, 1, -0.0) compared equal to the
+        // default (1, 1, 0), read as "no colour" and came back as +0.0.
+        Ms3dSampleOptions options;
+        options.rings = 3;
+        options.segments = 3;
+        options.joints = 3;
+        Ms3dFile raw = generateMs3dSample(options);
+        QVERIFY(raw.jointExtra.present && raw.jointExtra.colors.size() == 3);
+        raw.jointExtra.colors[1] = {1.0f, 1.0f, -0.0f};
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("zero.ms3d"));
+        IoError error;
+        QVERIFY(writeMs3dFile(path, raw, {}, &error, nullptr));
+        DocumentContent content;
+        QVERIFY2(Ms3dFormat().read(path, &content, &error, nullptr), qPrintable(error.message()));
+        const QString again = dir.filePath(QStringLiteral("again.ms3d"));
+        QVERIFY(Ms3dFormat().write(again, content, {}, &error, nullptr));
+        QCOMPARE(firstByteDifference(readAllBytes(again), readAllBytes(path)), qsizetype(-1));
+    }
+
     void fileWithoutExtraBlocksKeepsItsLayout()
     {
         // A pre-1.8 file (no comments, vertex extra, joint extra or model extra block) is

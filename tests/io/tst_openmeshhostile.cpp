@@ -141,6 +141,31 @@ private slots:
         QTest::newRow("ply binary format version garbage")
             << "version2.ply" << QByteArray("ply\nformat binary_big_endian \x89\xb0\n") + plyBody
             << "format line";
+        // Found by fuzz_om: Marionette's group list ("marionette:groups", a mesh property) given
+        // as a vertex property; format 2.2 made a string property of it for the vertices and
+        // OpenMesh asserted on its size (OMReader.cc:812).
+        const QByteArray groupsOnVertices =
+            QByteArray::fromHex("4f4d54420500000003000000070000000016000000400000000000000000000080"
+                                "4000000000000000000000"
+                                "80400000004000000000000040400000003f000000000000004000000040000000"
+                                "0020160000000000000000"
+                                "0000803f00000000000000000000803f00000000000000000000803f0000000000"
+                                "0000000000803f00000000"
+                                "000000000000803ff8160204000d03ff0400010004ff0003000600010801010300"
+                                "ff0503010a03020c020207"
+                                "01ff0903020b02ffe00603070b0d01e80604080cc200186d6172696f6e65747465"
+                                "3a736f757263655f766572"
+                                "74657807696e7433325f7414000000000000000100000002000000030000000400"
+                                "0000ca00106d6172696f6e"
+                                "657474653a67726f757007696e7433325f740c0000000000000000000000000000"
+                                "00c6001e6d6172696f6e65"
+                                "7474653a736f757263655f7665727465785f636f756e7407696e7433325f740400"
+                                "000005000000c3c0116d61"
+                                "72696f6e657474653a67726f7570730b7374643a3a737472696e67120000001000"
+                                "636f6e6361766509646566"
+                                "61756c740a1c00");
+        QTest::newRow("om group list on vertices")
+            << "groups.om" << groupsOnVertices << "group list";
         QTest::newRow("folder") << "folder.obj" << QByteArray() << "folder";
 
         // Issue 10 §1: face lines OpenMesh's OBJ reader asserted on (OBJReader.cc:633,
