@@ -4,6 +4,10 @@
 //                               65,534 triangles, rigged (32 joints with keys, 1.8 weights):
 //                               .ms3d file → Document → viewport shown → first complete frame.
 //                               Issue 4 asks for ≤ 2 s after launch.
+//   BM_OpenObjToFirstFrame/1000000  a 1M-vertex, 2M-triangle OBJ (about 80 MB): file →
+//                               Document → the first complete quad frame. Issue 10 asks for
+//                               ≤ 5 s and ≤ 1.2 GB; peak_rss_mb is the process's high-water mark
+//                               (run this case alone for it to mean this case).
 //   BM_PaintStrokeFrame/65534   one dab of a weight-paint stroke on the largest rig, through the
 //                               real main window (mouse move → brush dab → heat-map colours →
 //                               the frame that shows them), front view maximised. Issue 7 asks
@@ -114,6 +118,65 @@ BENCHMARK(BM_OpenToFirstFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
+
+/// The process's peak resident memory (VmHWM) in MiB, or 0 when /proc is not there.
+double peakResidentMiB()
+{
+    QFile status(QStringLiteral("/proc/self/status"));
+    if (!status.open(QIODevice::ReadOnly))
+        return 0;
+    for (const QByteArray &line : status.readAll().split('\n')) {
+        if (line.startsWith("VmHWM:"))
+            return line.mid(6).trimmed().split(' ').value(0).toDouble() / 1024.0;
+    }
+    return 0;
+}
+
+void BM_OpenObjToFirstFrame(benchmark::State &state)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("large.obj"));
+    {
+        DocumentContent content;
+        content.mesh = testmeshes::bodyTube(1000, 1000); // 1,000,000 vertices, ~2M triangles
+        if (int(content.mesh.n_vertices()) != state.range(0)) {
+            state.SkipWithError("generated mesh has the wrong size");
+            return;
+        }
+        IoError error;
+        QStringList warnings;
+        if (!FormatRegistry::writeFile(path, content, {}, &error, &warnings)) {
+            state.SkipWithError(error.message().toStdString().c_str());
+            return;
+        }
+    }
+    for (auto _ : state) {
+        DocumentContent content;
+        IoError error;
+        QStringList warnings;
+        if (!FormatRegistry::readFile(path, &content, &error, &warnings)) {
+            state.SkipWithError(error.message().toStdString().c_str());
+            return;
+        }
+        Document document;
+        document.resetContent(std::move(content), path);
+        EditorState editorState;
+        editorState.setDocument(&document);
+        ViewportWidget viewport(&editorState);
+        viewport.resize(1200, 900);
+        viewport.show();
+        if (viewport.captureFrame(120000).isNull()) {
+            state.SkipWithError("no frame rendered");
+            return;
+        }
+    }
+    state.counters["peak_rss_mb"] = peakResidentMiB();
+}
+BENCHMARK(BM_OpenObjToFirstFrame)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 void BM_PaintStrokeFrame(benchmark::State &state)
 {
