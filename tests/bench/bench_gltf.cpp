@@ -42,12 +42,17 @@ DocumentContent makeRig(int vertices)
             const double angle = 2 * std::numbers::pi * (col + 0.5) / columns;
             std::array<OpenMesh::Vec3f, 3> n;
             n.fill(OpenMesh::Vec3f(float(std::cos(angle)), 0, float(std::sin(angle))));
-            std::array<OpenMesh::Vec2f, 3> uv{
-                OpenMesh::Vec2f(float(col) / columns, float(r) / rows),
-                OpenMesh::Vec2f(float(col) / columns, float(r + 1) / rows),
-                OpenMesh::Vec2f(float(col + 1) / columns, float(r) / rows)};
-            builder.addTriangle(a, d, b, &n, &uv);
-            builder.addTriangle(b, d, e, &n, &uv);
+            // Each corner gets its own vertex's UV (a cylindrical unwrap), as a textured rig has;
+            // the flat normals per column make two glTF vertices of most file vertices.
+            auto uvOf = [&](int row, int column) {
+                return OpenMesh::Vec2f(float(column) / columns, float(row) / rows);
+            };
+            const std::array<OpenMesh::Vec2f, 3> first{uvOf(r, col), uvOf(r + 1, col),
+                                                       uvOf(r, col + 1)};
+            const std::array<OpenMesh::Vec2f, 3> second{uvOf(r, col + 1), uvOf(r + 1, col),
+                                                        uvOf(r + 1, col + 1)};
+            builder.addTriangle(a, d, b, &n, &first);
+            builder.addTriangle(b, d, e, &n, &second);
         }
     builder.finish(&c.mesh);
     const int joints = 32;
@@ -97,13 +102,16 @@ void BM_GltfWrite(benchmark::State &state)
     for (auto _ : state) {
         GltfOutput out;
         QString problem;
-        const bool ok = writeGltf(c, {}, &out, &problem, nullptr);
-        benchmark::DoNotOptimize(ok);
+        if (!writeGltf(c, {}, &out, &problem, nullptr)) {
+            state.SkipWithError(problem.toStdString().c_str());
+            break;
+        }
         bytes = out.main.size();
     }
     state.SetBytesProcessed(state.iterations() * bytes);
     benchsupport::setTimePerItem(state, "per_vertex", double(state.range(0)));
     state.counters["triangles"] = double(c.mesh.n_faces());
+    state.counters["mb"] = double(bytes) / (1024.0 * 1024.0);
 }
 BENCHMARK(BM_GltfWrite)->Arg(65534)->Unit(benchmark::kMillisecond);
 
@@ -112,13 +120,21 @@ void BM_GltfRead(benchmark::State &state)
     const DocumentContent &c = rig(int(state.range(0)));
     GltfOutput out;
     QString problem;
-    writeGltf(c, {}, &out, &problem, nullptr);
+    if (!writeGltf(c, {}, &out, &problem, nullptr)) {
+        state.SkipWithError(problem.toStdString().c_str());
+        return;
+    }
     for (auto _ : state) {
         DocumentContent content;
         IoError error;
-        const bool ok =
-            readGltf(out.main, QStringLiteral("bench.glb"), {}, &content, &error, nullptr);
-        benchmark::DoNotOptimize(ok);
+        if (!readGltf(out.main, QStringLiteral("bench.glb"), {}, &content, &error, nullptr)) {
+            state.SkipWithError(error.message().toStdString().c_str());
+            break;
+        }
+        if (content.mesh.n_faces() != c.mesh.n_faces()) {
+            state.SkipWithError("the read gave another mesh");
+            break;
+        }
     }
     state.SetBytesProcessed(state.iterations() * out.main.size());
     benchsupport::setTimePerItem(state, "per_vertex", double(state.range(0)));
