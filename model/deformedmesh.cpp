@@ -199,6 +199,63 @@ void DeformedMesh::updateWeights(const DocumentContent &content, std::span<const
         copyCornerInfluences();
 }
 
+bool DeformedMesh::updateBindGeometry(const DocumentContent &content, std::span<const int> vertices)
+{
+    const Mesh &mesh = content.mesh;
+    if (mesh.n_vertices() != static_cast<size_t>(m_vertexCount) ||
+        3 * mesh.n_faces() != m_triangles.size())
+        return false;
+    const bool hasVertexNormals = mesh.has_vertex_normals();
+    auto readVertex = [&](int v) {
+        const OpenMesh::VertexHandle vh(v);
+        const OpenMesh::Vec3f p = mesh.point(vh);
+        const OpenMesh::Vec3f n = hasVertexNormals ? mesh.normal(vh) : OpenMesh::Vec3f(0, 0, 0);
+        for (int k = 0; k < 3; ++k) {
+            m_bindPositions[3 * static_cast<size_t>(v) + k] = p[k];
+            m_bindNormals[3 * static_cast<size_t>(v) + k] = n[k];
+        }
+    };
+    // Corner normals first: when they no longer follow the vertices the corner pass needs
+    // influences of its own, which only rebuild() sets up.
+    const bool hasCornerNormals = mesh.has_halfedge_normals();
+    if (hasCornerNormals) {
+        size_t c = 0;
+        for (auto face : mesh.faces()) {
+            for (auto heh : mesh.fh_range(face)) {
+                const OpenMesh::Vec3f n = mesh.normal(heh);
+                if (m_cornersFollowVertices) {
+                    const OpenMesh::Vec3f vn = hasVertexNormals
+                                                   ? mesh.normal(mesh.to_vertex_handle(heh))
+                                                   : OpenMesh::Vec3f(0, 0, 0);
+                    if (n != vn && m_skeleton.jointCount() > 0)
+                        return false;
+                }
+                for (int k = 0; k < 3; ++k)
+                    m_bindCornerNormals[3 * c + k] = n[k];
+                ++c;
+            }
+        }
+    }
+    if (vertices.empty()) {
+        for (int v = 0; v < m_vertexCount; ++v)
+            readVertex(v);
+    } else {
+        for (int v : vertices) {
+            if (v >= 0 && v < m_vertexCount)
+                readVertex(v);
+        }
+    }
+    if (m_skeleton.jointCount() > 0) {
+        update(content.rig);
+        return true;
+    }
+    // No rig: the rest mesh is what is drawn.
+    m_positions = m_bindPositions;
+    m_normals = m_bindNormals;
+    m_cornerNormals = m_bindCornerNormals;
+    return true;
+}
+
 void DeformedMesh::update(const Rig &rig)
 {
     const int jointCount = m_skeleton.jointCount();

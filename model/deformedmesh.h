@@ -32,6 +32,13 @@ public:
     /// rest pose weights move nothing).
     void updateWeights(const DocumentContent &content, std::span<const int> vertices);
 
+    /// Re-reads the rest positions and vertex normals of `vertices` (all when empty) and every
+    /// corner normal, then re-poses: what a drag of some vertices costs instead of a rebuild()
+    /// (no allocation). Same topology, weights and rig structure as at rebuild(). Returns false,
+    /// changing nothing, when the mesh no longer has that structure or its corner normals
+    /// stopped following the vertex normals (then rebuild()).
+    bool updateBindGeometry(const DocumentContent &content, std::span<const int> vertices);
+
     bool isEmpty() const { return m_vertexCount == 0; }
     /// Number of mesh vertices (source + duplicates) and triangles.
     int vertexCount() const { return m_vertexCount; }

@@ -35,6 +35,8 @@ bool CommandLine::parseShading(const QString &name, ShadingMode *mode)
         *mode = ShadingMode::SolidWireframe;
     else if (n == QLatin1String("xray"))
         *mode = ShadingMode::XRay;
+    else if (n == QLatin1String("textured"))
+        *mode = ShadingMode::Textured;
     else
         return false;
     return true;
@@ -78,8 +80,8 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
         QStringLiteral("WxH"), QStringLiteral("1280x800"));
     const QCommandLineOption shadingOption(
         QStringLiteral("shading"),
-        QCoreApplication::translate("CommandLine",
-                                    "Shading: solid, wireframe, solid-wireframe or xray."),
+        QCoreApplication::translate(
+            "CommandLine", "Shading: solid, wireframe, solid-wireframe, xray or textured."),
         QStringLiteral("mode"), QStringLiteral("solid"));
     const QCommandLineOption windowOption(
         QStringLiteral("window"),
@@ -150,7 +152,8 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
     if (!parseShading(parser.value(shadingOption), &options.shading)) {
         *message = QCoreApplication::translate(
                        "CommandLine",
-                       "Unknown shading '%1' (expected solid, wireframe, solid-wireframe or xray).")
+                       "Unknown shading '%1' (expected solid, wireframe, solid-wireframe, xray or "
+                       "textured).")
                        .arg(parser.value(shadingOption));
         return Outcome::UsageError;
     }

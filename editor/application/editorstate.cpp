@@ -162,6 +162,31 @@ void EditorState::clearToolOverlay()
     Q_EMIT toolOverlayChanged();
 }
 
+void EditorState::setCursor3d(const Eigen::Vector3d &position)
+{
+    if (!position.allFinite() || position == m_cursor)
+        return;
+    m_cursor = position;
+    Q_EMIT cursor3dChanged();
+}
+
+void EditorState::setTransformSettings(const TransformSettings &settings)
+{
+    if (settings == m_transform)
+        return;
+    m_transform = settings;
+    Q_EMIT transformSettingsChanged();
+}
+
+TransformOptions EditorState::transformOptions() const
+{
+    TransformOptions options;
+    options.pivot = m_transform.pivot;
+    options.point = m_cursor;
+    options.gridStep = m_transform.gridStep;
+    return options;
+}
+
 void EditorState::setStatusMessage(const QString &message)
 {
     if (m_status == message)

@@ -1,6 +1,8 @@
 #pragma once
 
 #include "model/jointid.h"
+#include "model/modelling/meshedits.h"
+#include "model/modelling/vertextransforms.h"
 #include "model/weights/weightbrushsettings.h"
 
 #include <QColor>
@@ -8,6 +10,8 @@
 #include <QPolygonF>
 #include <QSet>
 #include <QString>
+
+#include <Eigen/Core>
 
 #include <vector>
 
@@ -18,7 +22,7 @@ class AbstractTool;
 class PosedMesh;
 
 /// How the viewport draws the mesh.
-enum class ShadingMode { Solid, Wireframe, SolidWireframe, XRay };
+enum class ShadingMode { Solid, Wireframe, SolidWireframe, XRay, Textured };
 
 /// The four views of the quad layout.
 enum class ViewKind { Front, Side, Top, Perspective };
@@ -38,6 +42,19 @@ struct ToolOverlay
     QPolygonF path;
     bool closed = true;
     QColor color = QColor(255, 255, 255);
+};
+
+/// How the Move, Rotate and Scale tools, the Transform panel and the Mesh menu transform the
+/// selection: the pivot, grid snapping, and how far and which way Extrude goes.
+struct TransformSettings
+{
+    /// Selection centre, origin, or the 3D cursor (TransformPivot::Point).
+    TransformPivot pivot = TransformPivot::SelectionCentre;
+    /// Grid snapping: the step in model units, 0 = off.
+    double gridStep = 0.0;
+    double extrudeDistance = 0.1;
+    ExtrudeDirection extrudeDirection = ExtrudeDirection::FaceNormals;
+    friend bool operator==(const TransformSettings &, const TransformSettings &) = default;
 };
 
 /// Editor-wide state shared by the main window, the panels, the tools and the viewport: the
@@ -104,6 +121,18 @@ public:
     double weightThreshold() const { return m_weightThreshold; }
     void setWeightThreshold(double threshold);
 
+    /// The 3D cursor: where the Vertex tool puts vertices in depth, where primitives go, and a
+    /// pivot. Starts at the origin; each new vertex moves it there (Mesh > Cursor to Selection
+    /// and the Transform panel set it too). Drawn as a small cross in every view.
+    Eigen::Vector3d cursor3d() const { return m_cursor; }
+    void setCursor3d(const Eigen::Vector3d &position);
+
+    const TransformSettings &transformSettings() const { return m_transform; }
+    void setTransformSettings(const TransformSettings &settings);
+    /// The model's transform options for the current settings (the cursor as the pivot point;
+    /// `snapAxes` all three).
+    TransformOptions transformOptions() const;
+
     const ToolOverlay &toolOverlay() const { return m_overlay; }
     /// What the active tool draws over a view (an empty path clears it).
     void setToolOverlay(const ToolOverlay &overlay);
@@ -127,6 +156,8 @@ Q_SIGNALS:
     void weightDisplayChanged(marionette::WeightDisplay display);
     void brushSettingsChanged();
     void statusMessageChanged(const QString &message);
+    void cursor3dChanged();
+    void transformSettingsChanged();
 
 private:
     Document *m_document = nullptr;
@@ -146,6 +177,8 @@ private:
     WeightBrushSettings m_brush;
     double m_brushPixels = 40.0;
     ToolOverlay m_overlay;
+    Eigen::Vector3d m_cursor = Eigen::Vector3d::Zero();
+    TransformSettings m_transform;
 };
 
 } // namespace marionette

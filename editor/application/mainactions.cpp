@@ -70,8 +70,10 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     shadingSolidWireframe =
         make("actionShadingSolidWireframe", "shading-solid-wireframe", QKeySequence(Qt::Key_8));
     shadingXRay = make("actionShadingXRay", "shading-xray", QKeySequence(Qt::Key_9));
+    shadingTextured = make("actionShadingTextured", "shading-solid", QKeySequence(Qt::Key_0));
     shadingGroup = new QActionGroup(this);
-    for (QAction *a : {shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay}) {
+    for (QAction *a :
+         {shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay, shadingTextured}) {
         a->setCheckable(true);
         shadingGroup->addAction(a);
     }
@@ -118,8 +120,14 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     toolSelect = make("actionToolSelect", "tool-select", QKeySequence(Qt::Key_Q));
     toolMove = make("actionToolMove", "tool-move", QKeySequence(Qt::Key_W));
     toolPaint = make("actionToolPaintWeights", "tool-paint-weights", QKeySequence(Qt::Key_B));
+    toolRotate = make("actionToolRotate", "tool-move", QKeySequence(Qt::Key_E));
+    toolScale = make("actionToolScale", "tool-move", QKeySequence(Qt::Key_R));
+    toolVertex = make("actionToolVertex", "select-vertices", QKeySequence(Qt::Key_V));
+    toolFace = make("actionToolFace", "select-faces", QKeySequence(Qt::Key_T));
+    toolPrimitive = make("actionToolPrimitive", nullptr, QKeySequence(Qt::Key_P));
     toolGroup = new QActionGroup(this);
-    for (QAction *a : {toolSelect, toolMove, toolPaint}) {
+    for (QAction *a : {toolSelect, toolMove, toolPaint, toolRotate, toolScale, toolVertex, toolFace,
+                       toolPrimitive}) {
         a->setCheckable(true);
         toolGroup->addAction(a);
     }
@@ -136,6 +144,38 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
         weightDisplayGroup->addAction(a);
     }
     weightsOff->setChecked(true);
+
+    mirrorX = make("actionMirrorX", nullptr, {});
+    mirrorY = make("actionMirrorY", nullptr, {});
+    mirrorZ = make("actionMirrorZ", nullptr, {});
+    flattenX = make("actionFlattenX", nullptr, {});
+    flattenY = make("actionFlattenY", nullptr, {});
+    flattenZ = make("actionFlattenZ", nullptr, {});
+    alignToSketch = make("actionAlignToSketch", nullptr, {});
+    addPrimitive =
+        make("actionAddPrimitive", nullptr, QKeySequence(QStringLiteral("Ctrl+Shift+P")));
+    cursorToSelection =
+        make("actionCursorToSelection", nullptr, QKeySequence(QStringLiteral("Shift+C")));
+    extrude = make("actionExtrude", nullptr, QKeySequence(QStringLiteral("Shift+E")));
+    duplicate = make("actionDuplicate", nullptr, QKeySequence(QStringLiteral("Ctrl+D")));
+    deleteMesh = make("actionDeleteMesh", "edit-delete", {});
+    weld = make("actionWeld", nullptr, QKeySequence(QStringLiteral("Ctrl+W")));
+    snapTogether =
+        make("actionSnapTogether", nullptr, QKeySequence(QStringLiteral("Ctrl+Shift+W")));
+    unweld = make("actionUnweld", nullptr, QKeySequence(QStringLiteral("Ctrl+U")));
+    reverseWinding = make("actionReverseWinding", nullptr, QKeySequence(QStringLiteral("Ctrl+R")));
+    turnEdge = make("actionTurnEdge", nullptr, QKeySequence(QStringLiteral("Ctrl+T")));
+    subdivide4 = make("actionSubdivide4", nullptr, QKeySequence(QStringLiteral("Ctrl+Shift+D")));
+    subdivide3 = make("actionSubdivide3", nullptr, {});
+    smoothAll = make("actionSmoothAll", nullptr, {});
+    for (int g = 0; g <= 8; ++g) {
+        QAction *a = make(qPrintable(QStringLiteral("actionSmoothingGroup%1").arg(g)), nullptr, {});
+        a->setData(g);
+        smoothingGroups << a;
+    }
+    projectFront = make("actionProjectFront", nullptr, {});
+    projectSide = make("actionProjectSide", nullptr, {});
+    projectTop = make("actionProjectTop", nullptr, {});
 
     about = make("actionAbout", "help-about", {});
     about->setMenuRole(QAction::AboutRole);
@@ -198,7 +238,8 @@ void MainActions::buildMenus()
     viewMenu->addSeparator();
     shadingMenu = viewMenu->addMenu(QIcon(QStringLiteral(":/icons/shading-solid.svg")), QString());
     shadingMenu->setObjectName(QStringLiteral("menuShading"));
-    shadingMenu->addActions({shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay});
+    shadingMenu->addActions(
+        {shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay, shadingTextured});
     viewMenu->addActions({showGrid, showBones, bonesInFront});
     weightDisplayMenu = viewMenu->addMenu(QString());
     weightDisplayMenu->setObjectName(QStringLiteral("menuWeightDisplay"));
@@ -231,7 +272,36 @@ void MainActions::buildMenus()
 
     toolsMenu = bar->addMenu(QString());
     toolsMenu->setObjectName(QStringLiteral("menuTools"));
-    toolsMenu->addActions({toolSelect, toolMove, toolPaint});
+    toolsMenu->addActions({toolSelect, toolMove, toolRotate, toolScale, toolPaint});
+    toolsMenu->addSeparator();
+    toolsMenu->addActions({toolVertex, toolFace, toolPrimitive});
+
+    meshMenu = bar->addMenu(QString());
+    meshMenu->setObjectName(QStringLiteral("menuMesh"));
+    meshMenu->addActions({addPrimitive, cursorToSelection});
+    meshMenu->addSeparator();
+    mirrorMenu = meshMenu->addMenu(QString());
+    mirrorMenu->setObjectName(QStringLiteral("menuMirror"));
+    mirrorMenu->addActions({mirrorX, mirrorY, mirrorZ});
+    flattenMenu = meshMenu->addMenu(QString());
+    flattenMenu->setObjectName(QStringLiteral("menuFlatten"));
+    flattenMenu->addActions({flattenX, flattenY, flattenZ});
+    meshMenu->addAction(alignToSketch);
+    meshMenu->addSeparator();
+    meshMenu->addActions({extrude, duplicate, deleteMesh});
+    meshMenu->addSeparator();
+    meshMenu->addActions({weld, snapTogether, unweld});
+    meshMenu->addSeparator();
+    meshMenu->addActions({reverseWinding, turnEdge, subdivide4, subdivide3});
+    meshMenu->addSeparator();
+    smoothingMenu = meshMenu->addMenu(QString());
+    smoothingMenu->setObjectName(QStringLiteral("menuSmoothingGroup"));
+    smoothingMenu->addActions(smoothingGroups);
+    meshMenu->addAction(smoothAll);
+    meshMenu->addSeparator();
+    projectMenu = meshMenu->addMenu(QString());
+    projectMenu->setObjectName(QStringLiteral("menuProjectUvs"));
+    projectMenu->addActions({projectFront, projectSide, projectTop});
 
     helpMenu = bar->addMenu(QString());
     helpMenu->setObjectName(QStringLiteral("menuHelp"));
@@ -246,7 +316,7 @@ void MainActions::buildMenus()
     mainToolBar->addSeparator();
     mainToolBar->addActions({importMesh, importReference});
     mainToolBar->addSeparator();
-    mainToolBar->addActions({toolSelect, toolMove, toolPaint});
+    mainToolBar->addActions({toolSelect, toolMove, toolRotate, toolScale, toolPaint});
     mainToolBar->addSeparator();
     mainToolBar->addActions({modeJoints, modeVertices, modeFaces, lassoSelect});
     mainToolBar->addSeparator();
@@ -309,6 +379,8 @@ void MainActions::retranslate()
     shadingWireframe->setText(tr("&Wireframe"));
     shadingSolidWireframe->setText(tr("Solid + W&ireframe"));
     shadingXRay->setText(tr("&X-Ray"));
+    shadingTextured->setText(tr("&Textured"));
+    shadingTextured->setStatusTip(tr("Draw the mesh with its materials' colours and textures"));
 
     for (QAction *a : insertTemplate) {
         const QString id = a->data().toString();
@@ -364,6 +436,41 @@ void MainActions::retranslate()
     ignoreBackFaces->setStatusTip(
         tr("Boxes and clicks skip vertices and faces that face away from the camera"));
 
+    mirrorX->setText(tr("Across &X"));
+    mirrorY->setText(tr("Across &Y"));
+    mirrorZ->setText(tr("Across &Z"));
+    flattenX->setText(tr("Along &X"));
+    flattenY->setText(tr("Along &Y"));
+    flattenZ->setText(tr("Along &Z"));
+    alignToSketch->setText(tr("&Align to Sketch Plane"));
+    alignToSketch->setStatusTip(tr("Put the selection into the plane of the front, side or top "
+                                   "view under the cursor, through the 3D cursor"));
+    addPrimitive->setText(tr("Add &Primitive…"));
+    addPrimitive->setStatusTip(tr("Add a sphere, geosphere, box, cylinder or plane"));
+    cursorToSelection->setText(tr("&Cursor to Selection"));
+    extrude->setText(tr("&Extrude"));
+    extrude->setStatusTip(tr("Pull the selected faces out by the distance of the Transform "
+                             "panel, with walls along their border"));
+    duplicate->setText(tr("&Duplicate"));
+    deleteMesh->setText(tr("De&lete Selection"));
+    deleteMesh->setStatusTip(tr("Delete the selected vertices or faces"));
+    weld->setText(tr("&Weld Together"));
+    snapTogether->setText(tr("S&nap Together"));
+    unweld->setText(tr("&Unweld"));
+    reverseWinding->setText(tr("&Reverse Winding"));
+    turnEdge->setText(tr("&Turn Edge"));
+    turnEdge->setStatusTip(tr("Turn the edge shared by the two selected faces"));
+    subdivide4->setText(tr("Subdivide in &4"));
+    subdivide3->setText(tr("Subdivide in &3"));
+    smoothAll->setText(tr("Smooth &All Normals"));
+    for (QAction *a : std::as_const(smoothingGroups)) {
+        const int g = a->data().toInt();
+        a->setText(g == 0 ? tr("&Flat (0)") : tr("Group &%1").arg(g));
+    }
+    projectFront->setText(tr("From &Front"));
+    projectSide->setText(tr("From &Side"));
+    projectTop->setText(tr("From &Top"));
+
     about->setText(tr("&About Marionette"));
     shortcuts->setText(tr("&Keyboard Shortcuts"));
 
@@ -389,6 +496,11 @@ void MainActions::retranslate()
     selectMenu->setTitle(tr("Se&lect"));
     weightDisplayMenu->setTitle(tr("&Weights"));
     toolsMenu->setTitle(tr("&Tools"));
+    meshMenu->setTitle(tr("&Mesh"));
+    mirrorMenu->setTitle(tr("&Mirror"));
+    flattenMenu->setTitle(tr("&Flatten"));
+    smoothingMenu->setTitle(tr("Smoothing &Group"));
+    projectMenu->setTitle(tr("&Project UVs from View"));
     helpMenu->setTitle(tr("&Help"));
     mainToolBar->setWindowTitle(tr("Main Toolbar"));
     m_templateButton->setToolTip(tr("Insert H-Anim Template"));

@@ -38,6 +38,7 @@ public:
     QAction *viewQuad, *viewFront, *viewSide, *viewTop, *viewPerspective, *maximiseView;
     QAction *frameAll, *frameSelected, *showGrid, *showBones, *bonesInFront;
     QAction *shadingSolid, *shadingWireframe, *shadingSolidWireframe, *shadingXRay;
+    QAction *shadingTextured;
     QActionGroup *viewGroup, *shadingGroup;
     // Skeleton: one insert action per template (data() = template id).
     QList<QAction *> insertTemplate;
@@ -49,6 +50,15 @@ public:
     QAction *selectByJoint, *lassoSelect, *ignoreBackFaces;
     // Tools (texts come from the tools; the window sets them).
     QAction *toolSelect, *toolMove, *toolPaint;
+    QAction *toolRotate, *toolScale, *toolVertex, *toolFace, *toolPrimitive;
+    // Mesh (modelling on the vertex or face selection).
+    QAction *mirrorX, *mirrorY, *mirrorZ, *flattenX, *flattenY, *flattenZ, *alignToSketch;
+    QAction *addPrimitive, *cursorToSelection;
+    QAction *extrude, *duplicate, *deleteMesh, *weld, *snapTogether, *unweld;
+    QAction *reverseWinding, *turnEdge, *subdivide4, *subdivide3, *smoothAll;
+    /// Smoothing groups 0 (flat) to 8 (data() = the group).
+    QList<QAction *> smoothingGroups;
+    QAction *projectFront, *projectSide, *projectTop;
     // View ▸ Weights
     QAction *weightsOff, *weightsActiveJoint, *weightsInfluenceCount;
     QActionGroup *weightDisplayGroup;
@@ -60,6 +70,8 @@ public:
     QMenu *viewMenu = nullptr, *shadingMenu = nullptr, *panelsMenu = nullptr;
     QMenu *skeletonMenu = nullptr, *templateMenu = nullptr, *toolsMenu = nullptr;
     QMenu *selectMenu = nullptr, *weightDisplayMenu = nullptr;
+    QMenu *meshMenu = nullptr, *mirrorMenu = nullptr, *flattenMenu = nullptr;
+    QMenu *smoothingMenu = nullptr, *projectMenu = nullptr;
     QMenu *helpMenu = nullptr;
     QToolBar *mainToolBar = nullptr;
 

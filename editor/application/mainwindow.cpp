@@ -3,6 +3,7 @@
 #include "editor/application/editorstate.h"
 #include "editor/application/languagemanager.h"
 #include "editor/application/mainactions.h"
+#include "editor/application/modellingcontroller.h"
 #include "editor/application/preferences.h"
 #include "editor/application/preferencesdialog.h"
 #include "editor/application/samplecontent.h"
@@ -12,11 +13,20 @@
 #include "editor/files/autosave.h"
 #include "editor/files/filecontroller.h"
 #include "editor/files/recentfiles.h"
+#include "editor/panels/groupspanel.h"
 #include "editor/panels/jointinspector.h"
+#include "editor/panels/materialspanel.h"
 #include "editor/panels/outlinerpanel.h"
+#include "editor/panels/primitivedialog.h"
 #include "editor/panels/referenceimagespanel.h"
+#include "editor/panels/transformpanel.h"
+#include "editor/panels/uveditorpanel.h"
+#include "editor/tools/facetool.h"
 #include "editor/tools/movejointtool.h"
+#include "editor/tools/primitivetool.h"
 #include "editor/tools/selecttool.h"
+#include "editor/tools/transformtool.h"
+#include "editor/tools/vertextool.h"
 #include "editor/tools/weightpainttool.h"
 #include "editor/viewport/viewportwidget.h"
 
@@ -59,6 +69,7 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_skeleton = new SkeletonController(m_state, m_prompts, this);
     m_selection = new SelectionController(m_state, this);
     m_weights = new WeightsController(m_state, this);
+    m_modelling = new ModellingController(m_state, this);
     // No file given: the editor opens on the built-in sample humanoid.
     m_document->resetContent(SampleContent::make());
 
@@ -68,6 +79,12 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_selectTool = new SelectTool(m_state, this);
     m_moveTool = new MoveJointTool(m_state, this);
     m_paintTool = new WeightPaintTool(m_state, this);
+    m_moveMeshTool = new TransformTool(TransformTool::Mode::Move, m_state, m_modelling, this);
+    m_rotateTool = new TransformTool(TransformTool::Mode::Rotate, m_state, m_modelling, this);
+    m_scaleTool = new TransformTool(TransformTool::Mode::Scale, m_state, m_modelling, this);
+    m_vertexTool = new VertexTool(m_state, m_modelling, this);
+    m_faceTool = new FaceTool(m_state, m_modelling, this);
+    m_primitiveTool = new PrimitiveTool(m_state, m_modelling, this);
 
     m_actions = new MainActions(this);
     m_actions->buildMenus();
@@ -110,6 +127,10 @@ void MainWindow::createDocks()
     m_referencePanel = new ReferenceImagesPanel(m_document, this);
     m_weightsPanel = new WeightsPanel(m_state, m_weights, this);
     m_brushPanel = new BrushPanel(m_state, this);
+    m_transformPanel = new TransformPanel(m_state, m_modelling, this);
+    m_groupsPanel = new GroupsPanel(m_state, m_modelling, this);
+    m_materialsPanel = new MaterialsPanel(m_state, m_modelling, m_prompts, this);
+    m_uvEditor = new UvEditorPanel(m_state, m_modelling, this);
     m_undoView = new QUndoView(m_document->undoStack(), this);
     m_undoView->setObjectName(QStringLiteral("undoView"));
     m_undoView->setCleanIcon(QIcon(QStringLiteral(":/icons/document-save.svg")));
@@ -149,6 +170,10 @@ void MainWindow::createDocks()
     m_referenceDock = dock(m_referencePanel, "referenceDock");
     m_weightsDock = dock(m_weightsPanel, "weightsDock", true);
     m_brushDock = dock(m_brushPanel, "brushDock", true);
+    m_transformDock = dock(m_transformPanel, "transformDock", true);
+    m_groupsDock = dock(m_groupsPanel, "groupsDock");
+    m_materialsDock = dock(m_materialsPanel, "materialsDock", true);
+    m_uvDock = dock(m_uvEditor, "uvEditorDock");
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
@@ -157,6 +182,15 @@ void MainWindow::createDocks()
     // Rigging: the weights and the brush sit with the joint inspector.
     tabifyDockWidget(m_inspectorDock, m_weightsDock);
     tabifyDockWidget(m_weightsDock, m_brushDock);
+    // Modelling: the transform fields sit there too.
+    tabifyDockWidget(m_brushDock, m_transformDock);
+    // The groups and materials sit with the skeleton outliner (parts of the model).
+    addDockWidget(Qt::LeftDockWidgetArea, m_groupsDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_materialsDock);
+    tabifyDockWidget(m_outlinerDock, m_groupsDock);
+    tabifyDockWidget(m_groupsDock, m_materialsDock);
+    tabifyDockWidget(m_materialsDock, m_uvDock);
+    m_outlinerDock->raise();
     m_inspectorDock->raise();
     m_historyDock->raise();
     resizeDocks({m_outlinerDock, m_inspectorDock}, {370, 330}, Qt::Horizontal);
@@ -192,8 +226,13 @@ void MainWindow::connectActions()
     connect(stack, &QUndoStack::canRedoChanged, a->redo, &QAction::setEnabled);
     connect(stack, &QUndoStack::undoTextChanged, this, &MainWindow::updateUndoTexts);
     connect(stack, &QUndoStack::redoTextChanged, this, &MainWindow::updateUndoTexts);
-    connect(a->deleteJoint, &QAction::triggered, m_skeleton,
-            &SkeletonController::deleteSelectedJoints);
+    // Delete removes what the selection mode selects.
+    connect(a->deleteJoint, &QAction::triggered, this, [this] {
+        if (m_state->selectionMode() == SelectionMode::Joints)
+            m_skeleton->deleteSelectedJoints();
+        else
+            m_modelling->deleteSelection();
+    });
     connect(a->renameJoint, &QAction::triggered, this, [this] {
         m_outlinerDock->show();
         m_outlinerDock->raise();
@@ -224,7 +263,8 @@ void MainWindow::connectActions()
         {a->shadingSolid, ShadingMode::Solid},
         {a->shadingWireframe, ShadingMode::Wireframe},
         {a->shadingSolidWireframe, ShadingMode::SolidWireframe},
-        {a->shadingXRay, ShadingMode::XRay}};
+        {a->shadingXRay, ShadingMode::XRay},
+        {a->shadingTextured, ShadingMode::Textured}};
     for (const auto &[action, kind] : shadings) {
         const ShadingMode mode = kind;
         connect(action, &QAction::triggered, this, [this, mode] { m_state->setShadingMode(mode); });
@@ -254,7 +294,56 @@ void MainWindow::connectActions()
     connect(a->lassoSelect, &QAction::toggled, m_state, &EditorState::setLassoSelect);
     connect(a->ignoreBackFaces, &QAction::toggled, m_state, &EditorState::setIgnoreBackFaces);
     connect(a->toolSelect, &QAction::triggered, this, [this] { activateTool(m_selectTool); });
-    connect(a->toolMove, &QAction::triggered, this, [this] { activateTool(m_moveTool); });
+    connect(a->toolMove, &QAction::triggered, this, [this] { activateTool(moveToolForMode()); });
+    connect(a->toolRotate, &QAction::triggered, this, [this] { activateTool(m_rotateTool); });
+    connect(a->toolScale, &QAction::triggered, this, [this] { activateTool(m_scaleTool); });
+    connect(a->toolVertex, &QAction::triggered, this, [this] { activateTool(m_vertexTool); });
+    connect(a->toolFace, &QAction::triggered, this, [this] { activateTool(m_faceTool); });
+    connect(a->toolPrimitive, &QAction::triggered, this, [this] { activateTool(m_primitiveTool); });
+    for (QAction *tool : {a->toolRotate, a->toolScale})
+        connect(tool, &QAction::triggered, this, [this] {
+            m_transformDock->show();
+            m_transformDock->raise();
+        });
+
+    // Mesh
+    ModellingController *mc = m_modelling;
+    connect(a->mirrorX, &QAction::triggered, this, [mc] { mc->mirror(Axis::X); });
+    connect(a->mirrorY, &QAction::triggered, this, [mc] { mc->mirror(Axis::Y); });
+    connect(a->mirrorZ, &QAction::triggered, this, [mc] { mc->mirror(Axis::Z); });
+    connect(a->flattenX, &QAction::triggered, this, [mc] { mc->flatten(Axis::X); });
+    connect(a->flattenY, &QAction::triggered, this, [mc] { mc->flatten(Axis::Y); });
+    connect(a->flattenZ, &QAction::triggered, this, [mc] { mc->flatten(Axis::Z); });
+    connect(a->alignToSketch, &QAction::triggered, this,
+            [this] { m_modelling->alignToSketchPlane(sketchViewUnderCursor()); });
+    connect(a->addPrimitive, &QAction::triggered, this, &MainWindow::showPrimitiveDialog);
+    connect(a->cursorToSelection, &QAction::triggered, mc, &ModellingController::cursorToSelection);
+    connect(a->extrude, &QAction::triggered, this, [this] {
+        m_modelling->extrude(m_viewport->viewDirection(m_viewport->viewUnderCursor()));
+    });
+    connect(a->duplicate, &QAction::triggered, mc, &ModellingController::duplicate);
+    connect(a->deleteMesh, &QAction::triggered, mc, &ModellingController::deleteSelection);
+    connect(a->weld, &QAction::triggered, mc, &ModellingController::weld);
+    connect(a->snapTogether, &QAction::triggered, mc, &ModellingController::snapTogether);
+    connect(a->unweld, &QAction::triggered, mc, &ModellingController::unweld);
+    connect(a->reverseWinding, &QAction::triggered, mc, &ModellingController::reverseWinding);
+    connect(a->turnEdge, &QAction::triggered, mc, &ModellingController::turnEdge);
+    connect(a->subdivide4, &QAction::triggered, this,
+            [mc] { mc->subdivide(SubdivideMode::Midpoints); });
+    connect(a->subdivide3, &QAction::triggered, this,
+            [mc] { mc->subdivide(SubdivideMode::Centre); });
+    connect(a->smoothAll, &QAction::triggered, mc, &ModellingController::smoothAll);
+    for (QAction *action : std::as_const(a->smoothingGroups)) {
+        connect(action, &QAction::triggered, this,
+                [mc, action] { mc->setSmoothingGroup(action->data().toInt()); });
+    }
+    connect(a->projectFront, &QAction::triggered, this,
+            [mc] { mc->projectUvs(ReferenceView::Front); });
+    connect(a->projectSide, &QAction::triggered, this,
+            [mc] { mc->projectUvs(ReferenceView::Side); });
+    connect(a->projectTop, &QAction::triggered, this, [mc] { mc->projectUvs(ReferenceView::Top); });
+    connect(mc, &ModellingController::message, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 8000); });
     connect(a->toolPaint, &QAction::triggered, this, [this] { activateTool(m_paintTool); });
     connect(a->weightsOff, &QAction::triggered, this,
             [this] { m_state->setWeightDisplay(WeightDisplay::Off); });
@@ -281,6 +370,9 @@ void MainWindow::connectState()
     connect(m_state, &EditorState::selectionModeChanged, this, [this](SelectionMode mode) {
         QAction *actions[] = {m_actions->modeJoints, m_actions->modeVertices, m_actions->modeFaces};
         actions[int(mode)]->setChecked(true);
+        // The Move tool moves joints in joint mode and the mesh selection otherwise.
+        if (m_actions->toolMove->isChecked())
+            activateTool(moveToolForMode());
         if (AbstractTool *tool = m_state->activeTool())
             m_state->setStatusMessage(tool->statusText());
         updateActionStates();
@@ -297,18 +389,29 @@ void MainWindow::connectState()
             &MainWindow::updateHistoryNote);
     connect(m_state, &EditorState::shadingModeChanged, this, [this](ShadingMode mode) {
         QAction *actions[] = {m_actions->shadingSolid, m_actions->shadingWireframe,
-                              m_actions->shadingSolidWireframe, m_actions->shadingXRay};
+                              m_actions->shadingSolidWireframe, m_actions->shadingXRay,
+                              m_actions->shadingTextured};
         actions[int(mode)]->setChecked(true);
     });
     connect(m_state, &EditorState::activeToolChanged, this, [this](AbstractTool *tool) {
         m_actions->toolSelect->setChecked(tool == m_selectTool);
-        m_actions->toolMove->setChecked(tool == m_moveTool);
+        m_actions->toolMove->setChecked(tool == m_moveTool || tool == m_moveMeshTool);
         m_actions->toolPaint->setChecked(tool == m_paintTool);
+        m_actions->toolRotate->setChecked(tool == m_rotateTool);
+        m_actions->toolScale->setChecked(tool == m_scaleTool);
+        m_actions->toolVertex->setChecked(tool == m_vertexTool);
+        m_actions->toolFace->setChecked(tool == m_faceTool);
+        m_actions->toolPrimitive->setChecked(tool == m_primitiveTool);
         updateToolText();
     });
     // Tools put what they are doing (a drag in progress, ...) in the state's status message.
     connect(m_state, &EditorState::statusMessageChanged, this, &MainWindow::updateToolText);
     connect(m_viewport, &ViewportWidget::hoverTextChanged, m_hoverLabel, &QLabel::setText);
+    // Each texture that cannot be found or read is reported once; its faces draw in colour.
+    connect(m_viewport, &ViewportWidget::textureProblems, this,
+            [this](const QStringList &problems) {
+                statusBar()->showMessage(problems.join(QLatin1Char(' ')), 15000);
+            });
     // Most drops land on the 3D views (their own native window), not on the main window.
     connect(m_viewport, &ViewportWidget::filesDropped, this, &MainWindow::importDroppedFiles);
     connect(m_files, &FileController::statusMessage, this,
@@ -338,6 +441,36 @@ void MainWindow::activateTool(AbstractTool *tool)
     m_state->setActiveTool(tool);
     if (tool)
         tool->activate();
+}
+
+AbstractTool *MainWindow::moveToolForMode() const
+{
+    return m_state->selectionMode() == SelectionMode::Joints ? m_moveTool : m_moveMeshTool;
+}
+
+ReferenceView MainWindow::sketchViewUnderCursor() const
+{
+    switch (m_viewport->viewUnderCursor()) {
+    case ViewKind::Side:
+        return ReferenceView::Side;
+    case ViewKind::Top:
+        return ReferenceView::Top;
+    case ViewKind::Front:
+    case ViewKind::Perspective:
+        break;
+    }
+    return ReferenceView::Front;
+}
+
+void MainWindow::showPrimitiveDialog()
+{
+    PrimitiveRequest request = m_modelling->primitive();
+    request.placement.centre = m_state->cursor3d();
+    PrimitiveDialog dialog(request, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    m_modelling->setPrimitive(dialog.request());
+    m_modelling->addPrimitive(dialog.request());
 }
 
 bool MainWindow::openFile(const QString &path)
@@ -490,7 +623,9 @@ void MainWindow::updateRecentMenu()
 void MainWindow::updateActionStates()
 {
     const bool hasSelection = !m_state->selectedJoints().empty();
-    m_actions->deleteJoint->setEnabled(hasSelection);
+    // In vertex and face mode Delete deletes the mesh selection (it says so if there is none).
+    m_actions->deleteJoint->setEnabled(hasSelection ||
+                                       m_state->selectionMode() != SelectionMode::Joints);
     m_actions->renameJoint->setEnabled(m_state->currentJoint().isValid());
     m_actions->frameSelected->setEnabled(hasSelection);
     m_actions->placeAtOrigin->setEnabled(!m_document->rig().isEmpty());
@@ -519,6 +654,20 @@ void MainWindow::retranslateUi()
     m_actions->retranslate();
     m_actions->toolSelect->setText(m_selectTool->name());
     m_actions->toolMove->setText(m_moveTool->name());
+    m_actions->toolRotate->setText(m_rotateTool->name());
+    m_actions->toolScale->setText(m_scaleTool->name());
+    m_actions->toolVertex->setText(m_vertexTool->name());
+    m_actions->toolFace->setText(m_faceTool->name());
+    m_actions->toolPrimitive->setText(m_primitiveTool->name());
+    m_actions->toolRotate->setStatusTip(m_rotateTool->statusText());
+    m_actions->toolScale->setStatusTip(m_scaleTool->statusText());
+    m_actions->toolVertex->setStatusTip(m_vertexTool->statusText());
+    m_actions->toolFace->setStatusTip(m_faceTool->statusText());
+    m_actions->toolPrimitive->setStatusTip(m_primitiveTool->statusText());
+    m_transformDock->setWindowTitle(tr("Transform"));
+    m_groupsDock->setWindowTitle(tr("Groups"));
+    m_materialsDock->setWindowTitle(tr("Materials"));
+    m_uvDock->setWindowTitle(tr("Texture Coordinates"));
     m_actions->toolPaint->setText(m_paintTool->name());
     m_actions->toolPaint->setStatusTip(m_paintTool->statusText());
     m_actions->toolSelect->setStatusTip(m_selectTool->statusText());

@@ -19,6 +19,12 @@ class EditorState;
 class FileController;
 class JointInspector;
 class LanguageManager;
+class GroupsPanel;
+class MaterialsPanel;
+class ModellingController;
+class TransformPanel;
+class UvEditorPanel;
+class TransformTool;
 class MainActions;
 class OutlinerPanel;
 class RecentFiles;
@@ -59,6 +65,11 @@ public:
     SkeletonController *skeleton() const { return m_skeleton; }
     SelectionController *selection() const { return m_selection; }
     WeightsController *weights() const { return m_weights; }
+    ModellingController *modelling() const { return m_modelling; }
+    TransformPanel *transformPanel() const { return m_transformPanel; }
+    GroupsPanel *groupsPanel() const { return m_groupsPanel; }
+    MaterialsPanel *materialsPanel() const { return m_materialsPanel; }
+    UvEditorPanel *uvEditor() const { return m_uvEditor; }
     WeightsPanel *weightsPanel() const { return m_weightsPanel; }
     BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
@@ -112,6 +123,11 @@ private:
     void updateInteractionLock();
     void updateHistoryNote();
     void activateTool(AbstractTool *tool);
+    /// The Move action's tool: joints in joint mode, the mesh selection otherwise.
+    AbstractTool *moveToolForMode() const;
+    void showPrimitiveDialog();
+    /// The view the mouse is over, as a sketch view (the front view for the perspective one).
+    ReferenceView sketchViewUnderCursor() const;
     void showPreferences();
     void showShortcuts();
     void showAbout();
@@ -151,6 +167,21 @@ private:
     AbstractTool *m_selectTool;
     AbstractTool *m_moveTool;
     WeightPaintTool *m_paintTool;
+    ModellingController *m_modelling;
+    TransformPanel *m_transformPanel;
+    QDockWidget *m_transformDock;
+    GroupsPanel *m_groupsPanel;
+    MaterialsPanel *m_materialsPanel;
+    QDockWidget *m_groupsDock;
+    QDockWidget *m_materialsDock;
+    UvEditorPanel *m_uvEditor;
+    QDockWidget *m_uvDock;
+    TransformTool *m_moveMeshTool;
+    TransformTool *m_rotateTool;
+    TransformTool *m_scaleTool;
+    AbstractTool *m_vertexTool;
+    AbstractTool *m_faceTool;
+    AbstractTool *m_primitiveTool;
 };
 
 } // namespace marionette

@@ -32,7 +32,15 @@ void PosedMesh::documentChanged(const ChangeEvent &event)
     // Rest transforms are the bind pose of the skin: a moved pivot re-binds (the mesh does not
     // follow the pivot); only pose changes re-skin with the bind data kept.
     const bool rebind = event.isEverything() || event.touchesAny(ChangeEvent::kRebindParts);
-    if (rebind) {
+    // Positions and normals of the rest mesh alone (a vertex drag, a transform, its undo): the
+    // bind data of those vertices is re-read and the mesh re-skinned, nothing is rebuilt.
+    const bool geometryOnly =
+        !event.isEverything() &&
+        (unsigned(event.parts) & ChangeEvent::kRebindParts) == ChangeEvent::MeshGeometry;
+    if (geometryOnly && updateGeometry(event.vertices)) {
+        out.parts |= ChangeEvent::MeshGeometry;
+        m_bvhStale = true;
+    } else if (rebind) {
         rebuild();
         out.parts |= ChangeEvent::MeshTopology | ChangeEvent::MeshGeometry;
     } else {
@@ -41,8 +49,8 @@ void PosedMesh::documentChanged(const ChangeEvent &event)
             m_deformed.updateWeights(m_document->content(), event.vertices);
         // Posed vertices move with their weights; in the rest pose nothing moves (and a brush
         // stroke on a mesh in its rest pose costs no re-skinning).
-        const bool reskin = event.touches(ChangeEvent::Pose) ||
-                            (event.touches(ChangeEvent::Weights) && isPosed());
+        const bool reskin =
+            event.touches(ChangeEvent::Pose) || (event.touches(ChangeEvent::Weights) && isPosed());
         if (reskin && m_skinned && m_document) {
             m_deformed.update(m_document->rig());
             moved = true;
@@ -53,6 +61,19 @@ void PosedMesh::documentChanged(const ChangeEvent &event)
         }
     }
     Q_EMIT changed(out);
+}
+
+bool PosedMesh::updateGeometry(std::span<const int> vertices)
+{
+    if (!m_document)
+        return false;
+    if (m_skinned)
+        return m_deformed.updateBindGeometry(m_document->content(), vertices);
+    const Mesh &mesh = m_document->mesh();
+    if (m_positions.size() != 3 * mesh.n_vertices() || m_triangles.size() != 3 * mesh.n_faces())
+        return false;
+    readRestMesh();
+    return true;
 }
 
 void PosedMesh::rebuild()

@@ -30,7 +30,8 @@ struct MeshArrays
 /// and the tools (what they pick, select and paint on), so both always agree. It follows the
 /// document by itself and then emits changed() saying what moved:
 /// - `MeshTopology`: new arrays (views rebuild their buffers);
-/// - `MeshGeometry`: same arrays, new positions/normals (a pose change; the cheap path);
+/// - `MeshGeometry`: same arrays, new positions/normals (a pose change, or rest vertices moved
+///   by a drag or transform: the cheap paths);
 /// - `Weights` and `Selection` are passed on with their vertex lists (colours only).
 class PosedMesh : public QObject
 {
@@ -65,6 +66,9 @@ Q_SIGNALS:
 private:
     void documentChanged(const ChangeEvent &event);
     void rebuild();
+    /// The cheap path for moved rest vertices (all when `vertices` is empty); false when the
+    /// mesh must be rebuilt instead.
+    bool updateGeometry(std::span<const int> vertices);
     void readRestMesh();
 
     QPointer<Document> m_document;

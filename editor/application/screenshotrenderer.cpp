@@ -77,11 +77,12 @@ bool showWeights(const CommandLineOptions &options, EditorState *state, QString 
     if (!joint.isValid())
         joint = rig.findByHanimName(options.weightsJoint);
     if (!joint.isValid()) {
-        *error = QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
-                     .arg(options.file.isEmpty() ? QCoreApplication::translate(
-                                                       "ScreenshotRenderer", "the sample humanoid")
-                                                 : QDir::toNativeSeparators(options.file),
-                          options.weightsJoint);
+        *error =
+            QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
+                .arg(options.file.isEmpty()
+                         ? QCoreApplication::translate("ScreenshotRenderer", "the sample humanoid")
+                         : QDir::toNativeSeparators(options.file),
+                     options.weightsJoint);
         return false;
     }
     state->selectJoint(joint);
@@ -144,6 +145,11 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
     if (!showWeights(options, &state, &error))
         return fail(error);
     ViewportWidget viewport(&state);
+    // Missing or broken textures: the faces draw in their material colour, the file is named.
+    QObject::connect(&viewport, &ViewportWidget::textureProblems, [](const QStringList &problems) {
+        for (const QString &problem : problems)
+            QTextStream(stderr) << "marionette: " << problem << "\n";
+    });
     viewport.resize(options.size);
     viewport.show();
     if (!waitExposed(viewport.windowHandle(), 10000))

@@ -1,5 +1,6 @@
 #include "editor/application/userprompts.h"
 
+#include <QColorDialog>
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QPushButton>
@@ -54,6 +55,13 @@ QString UserPrompts::chooseFile(const FileRequest &request)
                                             filters);
     return QFileDialog::getSaveFileName(m_dialogParent, request.caption, request.directory,
                                         filters);
+}
+
+QColor UserPrompts::chooseColor(const QString &title, const QColor &initial)
+{
+    if (m_colorHandler)
+        return m_colorHandler(title, initial);
+    return QColorDialog::getColor(initial, m_dialogParent, title, QColorDialog::ShowAlphaChannel);
 }
 
 } // namespace marionette

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QColor>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -36,12 +37,15 @@ public:
         std::function<int(const QString &title, const QString &text, const QStringList &choices)>;
     /// Returns the chosen path, or an empty string for "cancel".
     using FileHandler = std::function<QString(const FileRequest &request)>;
+    /// Returns the chosen colour, or an invalid QColor for "cancel".
+    using ColorHandler = std::function<QColor(const QString &title, const QColor &initial)>;
 
     explicit UserPrompts(QWidget *dialogParent, QObject *parent = nullptr);
 
     void setMessageHandler(MessageHandler handler) { m_messageHandler = std::move(handler); }
     void setQuestionHandler(QuestionHandler handler) { m_questionHandler = std::move(handler); }
     void setFileHandler(FileHandler handler) { m_fileHandler = std::move(handler); }
+    void setColorHandler(ColorHandler handler) { m_colorHandler = std::move(handler); }
 
     /// Tells the user something (a dialog, or the test's handler).
     void message(Severity severity, const QString &title, const QString &text);
@@ -50,6 +54,8 @@ public:
     int ask(const QString &title, const QString &text, const QStringList &choices);
     /// Asks for a file to open or a path to save to; empty when cancelled.
     QString chooseFile(const FileRequest &request);
+    /// Asks for a colour (QColorDialog, alpha included); invalid when cancelled.
+    QColor chooseColor(const QString &title, const QColor &initial);
 
 Q_SIGNALS:
     /// Emitted for every message, whether shown by a dialog or a handler (for logs and tests).
@@ -61,6 +67,7 @@ private:
     MessageHandler m_messageHandler;
     QuestionHandler m_questionHandler;
     FileHandler m_fileHandler;
+    ColorHandler m_colorHandler;
 };
 
 } // namespace marionette

@@ -1,6 +1,7 @@
 #include "meshentity.h"
 
 #include "navigationproxy.h"
+#include "texturedsurface.h"
 #include "viewportmaterials.h"
 
 #include <Qt3DCore/QAttribute>
@@ -82,6 +83,7 @@ MeshEntity::MeshEntity(Qt3DRender::QLayer *solidLayer, Qt3DRender::QLayer *wireL
     m_solid->addComponent(m_solidRenderer);
     m_solid->addComponent(m_solidMaterial);
     m_solid->addComponent(solidLayer);
+    m_surface = new TexturedSurface(m_positions, m_normals, m_colors, solidLayer, this);
 
     // The navigation proxy: same vertex buffers, its own (coarse) triangle list.
     m_proxyRenderer = new Qt3DRender::QGeometryRenderer(m_proxy);
@@ -135,23 +137,14 @@ void MeshEntity::setMesh(const MeshArrays &mesh)
     if (m_vertexColors.size() != m_vertexCount)
         m_vertexColors.clear();
 
-    if (m_soup) {
-        m_triangleIndexAttribute->setCount(0);
-        if (m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
-            m_solidGeometry->removeAttribute(m_triangleIndexAttribute);
-        m_triangleIndices->setData({});
-    } else {
-        m_triangleIndices->setData(bytesOf(m_triangles.data(), m_triangles.size()));
-        m_triangleIndexAttribute->setCount(uint(m_triangles.size()));
-        if (!m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
-            m_solidGeometry->addAttribute(m_triangleIndexAttribute);
-    }
+    if (m_hiddenFaces.size() != m_triangleCount)
+        m_hiddenFaces.clear();
+    uploadTriangleIndices();
     const uint elements = uint(m_soup ? m_triangles.size() : m_vertexCount);
     for (QAttribute *a : m_solidVertexAttributes)
         a->setCount(elements);
     for (QAttribute *a : m_wireVertexAttributes)
         a->setCount(elements);
-    m_solidRenderer->setVertexCount(int(m_triangles.size()));
 
     m_proxyTriangleCount = 0;
     if (!m_soup && m_triangleCount > kProxyTriangleLimit) {
@@ -167,10 +160,57 @@ void MeshEntity::setMesh(const MeshArrays &mesh)
         m_proxyIndices->setData({});
     }
 
+    m_surface->setCornerCount(m_soup ? m_triangles.size() : 0);
     uploadPositions(mesh);
     uploadColors();
     m_wireDirty = true;
     applyVisibility();
+}
+
+void MeshEntity::uploadTriangleIndices()
+{
+    // The soup draws unindexed unless some faces are hidden (an MS3D hidden group); the indexed
+    // layout draws its vertex triangles, less the hidden ones.
+    std::vector<std::uint32_t> indices;
+    const bool hiding = !m_hiddenFaces.empty();
+    if (m_soup && hiding) {
+        for (std::size_t t = 0; t < m_triangleCount; ++t) {
+            if (!m_hiddenFaces[t])
+                indices.insert(indices.end(), {std::uint32_t(3 * t), std::uint32_t(3 * t + 1),
+                                               std::uint32_t(3 * t + 2)});
+        }
+    } else if (!m_soup) {
+        for (std::size_t t = 0; t < m_triangleCount; ++t) {
+            if (!hiding || !m_hiddenFaces[t])
+                indices.insert(indices.end(), m_triangles.begin() + 3 * t,
+                               m_triangles.begin() + 3 * t + 3);
+        }
+    }
+    const bool indexed = !m_soup || hiding;
+    if (!indexed) {
+        m_triangleIndexAttribute->setCount(0);
+        if (m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
+            m_solidGeometry->removeAttribute(m_triangleIndexAttribute);
+        m_triangleIndices->setData({});
+        m_solidRenderer->setVertexCount(int(m_triangles.size()));
+        return;
+    }
+    m_triangleIndices->setData(bytesOf(indices.data(), indices.size()));
+    m_triangleIndexAttribute->setCount(uint(indices.size()));
+    if (!m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
+        m_solidGeometry->addAttribute(m_triangleIndexAttribute);
+    m_solidRenderer->setVertexCount(int(indices.size()));
+}
+
+void MeshEntity::setHiddenFaces(std::vector<std::uint8_t> hidden)
+{
+    const bool any = std::find(hidden.begin(), hidden.end(), 1) != hidden.end();
+    if (!any || hidden.size() != m_triangleCount)
+        hidden.clear();
+    if (hidden == m_hiddenFaces)
+        return;
+    m_hiddenFaces = std::move(hidden);
+    uploadTriangleIndices();
 }
 
 void MeshEntity::updateGeometry(const MeshArrays &mesh)
@@ -289,6 +329,32 @@ void MeshEntity::setShading(ShadingMode mode)
     applyVisibility();
 }
 
+void MeshEntity::setCornerUvs(std::span<const float> uvs)
+{
+    if (m_soup)
+        m_surface->setUvs(uvs);
+}
+
+void MeshEntity::setSurfaceTextures(const std::vector<QImage> &images)
+{
+    m_surface->setTextures(images);
+}
+
+void MeshEntity::setSurfaceParts(const std::vector<SurfacePart> &parts)
+{
+    m_surface->setParts(m_soup ? parts : std::vector<SurfacePart>{});
+}
+
+int MeshEntity::surfacePartCount() const
+{
+    return m_surface->partCount();
+}
+
+bool MeshEntity::surfaceReady() const
+{
+    return m_surface->texturesReady();
+}
+
 void MeshEntity::setNavigating(bool navigating)
 {
     if (m_navigating == navigating)
@@ -320,7 +386,9 @@ void MeshEntity::applyVisibility()
     if (wire)
         ensureWireframe();
     const bool coarse = m_navigating && m_proxyTriangleCount > 0;
-    m_solid->setEnabled(any && !coarse);
+    const bool textured = any && m_shading == ShadingMode::Textured && m_soup;
+    m_surface->setEnabled(textured);
+    m_solid->setEnabled(any && !coarse && !textured);
     m_proxy->setEnabled(any && coarse);
     m_wire->setEnabled(wire && !coarse);
 }

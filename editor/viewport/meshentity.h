@@ -4,6 +4,7 @@
 #include "editor/application/posedmesh.h"
 
 #include <Eigen/Geometry>
+#include <QImage>
 #include <Qt3DCore/QEntity>
 
 #include <cstdint>
@@ -23,6 +24,9 @@ class QMaterial;
 } // namespace Qt3DRender
 
 namespace marionette {
+
+class TexturedSurface;
+struct SurfacePart;
 
 /// The document's skinned mesh: a triangle entity (solid or X-ray material) and a line entity
 /// (wireframe) sharing one dynamic position buffer updated with QBuffer::setData on every pose
@@ -50,6 +54,19 @@ public:
     void setVertexColors(std::span<const std::uint32_t> colors);
 
     void setShading(ShadingMode mode);
+    /// One flag per triangle (1: hidden, an MS3D hidden group): the surface leaves those out
+    /// (the wireframe still shows them). Empty: all shown.
+    void setHiddenFaces(std::vector<std::uint8_t> hidden);
+    /// The textured mode's data (soup layout only; a bigger mesh draws solid): two floats per
+    /// corner, the decoded textures, and one part per group.
+    void setCornerUvs(std::span<const float> uvs);
+    void setSurfaceTextures(const std::vector<QImage> &images);
+    void setSurfaceParts(const std::vector<SurfacePart> &parts);
+    /// True when the textured mode can draw this mesh (soup layout).
+    bool canDrawTextured() const { return m_soup && m_triangleCount > 0; }
+    int surfacePartCount() const;
+    /// False while the textured mode's textures are still uploading.
+    bool surfaceReady() const;
     /// While the camera moves, a big mesh (above kProxyTriangleLimit) is drawn from a coarse
     /// proxy over the same vertex buffers, and its wireframe is left out; the full mesh comes
     /// back when navigation ends.
@@ -62,6 +79,7 @@ public:
     std::size_t proxyTriangleCount() const { return m_proxyTriangleCount; }
     void setMeshVisible(bool visible);
     bool isEmpty() const { return m_triangleCount == 0; }
+    std::size_t triangleCount() const { return m_triangleCount; }
     bool usesTriangleSoup() const { return m_soup; }
     /// Bounds of the current (posed) positions; empty box without a mesh.
     Eigen::AlignedBox3d bounds() const { return m_bounds; }
@@ -69,6 +87,7 @@ public:
 private:
     void uploadPositions(const MeshArrays &mesh);
     void uploadColors();
+    void uploadTriangleIndices();
     void ensureWireframe();
     void applyVisibility();
     static void useMaterial(Qt3DCore::QEntity *entity, Qt3DRender::QMaterial *wanted,
@@ -77,6 +96,7 @@ private:
     Qt3DCore::QEntity *m_solid;
     Qt3DCore::QEntity *m_proxy;
     Qt3DCore::QEntity *m_wire;
+    TexturedSurface *m_surface;
     Qt3DRender::QGeometryRenderer *m_solidRenderer;
     Qt3DRender::QGeometryRenderer *m_wireRenderer;
     Qt3DRender::QGeometryRenderer *m_proxyRenderer;
@@ -109,6 +129,7 @@ private:
     std::size_t m_triangleCount = 0;
     std::vector<std::uint32_t> m_triangles;    // copy of the topology (soup gathers, edges)
     std::vector<std::uint32_t> m_vertexColors; // per mesh vertex, empty = white
+    std::vector<std::uint8_t> m_hiddenFaces;   // per triangle, empty = none hidden
     std::vector<float> m_scratch;              // soup gather buffer, reused
     Eigen::AlignedBox3d m_bounds;
 };

@@ -7,7 +7,9 @@
 #include "viewportmaterials.h"
 
 #include <QColor>
+
 #include <Qt3DRender/QMaterial>
+#include <cmath>
 
 namespace marionette {
 
@@ -30,8 +32,12 @@ ViewHud::ViewHud(const QString &title, Qt3DCore::QNode *parent)
     : Qt3DCore::QEntity(parent), m_title(new TexturedQuad(false, this)),
       m_axes(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this)),
       m_hover(new TexturedQuad(false, this)),
-      m_toolPath(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this))
+      m_toolPath(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this)),
+      m_cursor(new GeometryEntity(Qt3DRender::QGeometryRenderer::Lines, this))
 {
+    m_cursor->addComponent(
+        viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay, Qt::white, m_cursor));
+    m_cursor->setEnabled(false);
     m_toolPath->addComponent(viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay,
                                                            Qt::white, m_toolPath));
     m_toolPath->setEnabled(false);
@@ -107,6 +113,36 @@ void ViewHud::setToolPath(const QPolygonF &path, bool closed, const QColor &colo
     }
     m_toolPath->setData(data);
     m_toolPath->setEnabled(true);
+}
+
+void ViewHud::setCursorMark(const QPointF &pixel, bool visible)
+{
+    if (!visible) {
+        m_cursor->setEnabled(false);
+        return;
+    }
+    GeometryData data;
+    const std::uint32_t red = packColor(0.95f, 0.25f, 0.2f);
+    const std::uint32_t white = packColor(0.95f, 0.95f, 0.95f);
+    const float x = float(std::round(pixel.x()) + 0.5), y = float(-std::round(pixel.y()) - 0.5);
+    auto line = [&](float ax, float ay, float bx, float by, std::uint32_t c) {
+        const float a[3] = {x + ax, y + ay, 0.0f};
+        const float b[3] = {x + bx, y + by, 0.0f};
+        data.addLine(a, b, c);
+    };
+    // MilkShape-like: a cross with a gap in the middle, inside a ring of alternating colours.
+    line(-11, 0, -3, 0, white);
+    line(3, 0, 11, 0, white);
+    line(0, -11, 0, -3, white);
+    line(0, 3, 0, 11, white);
+    constexpr int kSegments = 16;
+    for (int i = 0; i < kSegments; ++i) {
+        const double a0 = 2.0 * M_PI * i / kSegments, a1 = 2.0 * M_PI * (i + 1) / kSegments;
+        line(float(7 * std::cos(a0)), float(7 * std::sin(a0)), float(7 * std::cos(a1)),
+             float(7 * std::sin(a1)), i % 2 ? white : red);
+    }
+    m_cursor->setData(data);
+    m_cursor->setEnabled(true);
 }
 
 void ViewHud::setHoverLabel(const QString &text, const QPointF &pixel)

@@ -32,6 +32,9 @@ public:
     void setHoverLabel(const QString &text, const QPointF &pixel);
     /// Draws a tool's shape (rubber band, lasso, brush circle) in view pixels; empty hides it.
     void setToolPath(const QPolygonF &path, bool closed, const QColor &color);
+    /// Draws the 3D cursor (a small red and white cross in a ring) at `pixel`; hidden when
+    /// `visible` is false.
+    void setCursorMark(const QPointF &pixel, bool visible);
 
 private:
     TexturedQuad *m_title;
@@ -39,6 +42,7 @@ private:
     std::array<TexturedQuad *, 3> m_axisLetters;
     TexturedQuad *m_hover;
     GeometryEntity *m_toolPath;
+    GeometryEntity *m_cursor;
     QString m_hoverText;
     QSize m_viewSize;
 };

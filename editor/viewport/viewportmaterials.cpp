@@ -162,6 +162,66 @@ void main()
 }
 )";
 
+// The lit shading with the material's diffuse colour and texture (MS3D per-corner UVs, t from
+// the top of the image as the painted texture stores it), for the textured mode.
+const char *kTexturedLitVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+in vec4 vertexColor;
+in vec2 vertexTexCoord;
+uniform mat4 modelViewProjection;
+uniform mat3 modelViewNormal;
+uniform mat3 modelNormalMatrix;
+out vec3 eyeNormal;
+out vec3 worldNormal;
+out vec4 color;
+out vec2 texCoord;
+void main()
+{
+    eyeNormal = modelViewNormal * vertexNormal;
+    worldNormal = modelNormalMatrix * vertexNormal;
+    color = vertexColor;
+    texCoord = vertexTexCoord;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+}
+)";
+
+const char *kTexturedLitFragment = R"(#version 330 core
+in vec3 eyeNormal;
+in vec3 worldNormal;
+in vec4 color;
+in vec2 texCoord;
+uniform vec4 baseColor;
+uniform float alpha;
+uniform float useTexture;
+uniform sampler2D image;
+out vec4 fragColor;
+void main()
+{
+    vec4 texel = vec4(1.0);
+    if (useTexture > 0.5) {
+        texel = texture(image, texCoord);
+        // The painted texture holds premultiplied colour.
+        if (texel.a > 0.0)
+            texel.rgb /= texel.a;
+    }
+    float a = alpha * baseColor.a * color.a * texel.a;
+    if (a < 0.04)
+        discard;
+    vec3 n = normalize(eyeNormal);
+    vec3 w = normalize(worldNormal);
+    if (!gl_FrontFacing) { n = -n; w = -w; }
+    const vec3 key = normalize(vec3(0.45, 0.65, 0.62));
+    const vec3 fill = normalize(vec3(-0.7, 0.1, 0.45));
+    const vec3 viewer = vec3(0.0, 0.0, 1.0);
+    vec3 albedo = baseColor.rgb * color.rgb * texel.rgb;
+    float diffuse = 0.72 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0);
+    vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.55, 0.56, 0.58), 0.5 + 0.5 * w.y);
+    float specular = 0.10 * pow(max(dot(n, normalize(key + viewer)), 0.0), 40.0);
+    fragColor = vec4(albedo * (ambient + diffuse) + vec3(specular), a);
+}
+)";
+
 QVector4D toVector(const QColor &c)
 {
     return {float(c.redF()), float(c.greenF()), float(c.blueF()), float(c.alphaF())};
@@ -346,6 +406,26 @@ QMaterial *createTextured(QAbstractTexture *texture, float opacity, Qt3DCore::QN
     return material({pass(kTexturedVertex, kTexturedFragment, states)},
                     {new QParameter(QStringLiteral("image"), texture),
                      new QParameter(QStringLiteral("opacity"), opacity)},
+                    parent);
+}
+
+QMaterial *createTexturedLit(QAbstractTexture *texture, bool useTexture, const QColor &baseColor,
+                             float alpha, Qt3DCore::QNode *parent)
+{
+    // Blended for alpha maps and hair; depth still written so the nearest surface wins (the
+    // fully transparent texels are discarded, so they hide nothing).
+    std::vector<QRenderState *> states = alphaBlend();
+    states.push_back(cull(QCullFace::NoCulling));
+    states.push_back(depthTest(QDepthTest::Less));
+    auto *offset = new QPolygonOffset;
+    offset->setScaleFactor(1.0f);
+    offset->setDepthSteps(1.0f);
+    states.push_back(offset);
+    return material({pass(kTexturedLitVertex, kTexturedLitFragment, states)},
+                    {new QParameter(QStringLiteral("baseColor"), toVector(baseColor)),
+                     new QParameter(QStringLiteral("alpha"), alpha),
+                     new QParameter(QStringLiteral("useTexture"), useTexture ? 1.0f : 0.0f),
+                     new QParameter(QStringLiteral("image"), texture)},
                     parent);
 }
 

@@ -69,6 +69,14 @@ Qt3DRender::QMaterial *createHiddenLineWire(const QColor &front, const QColor &h
 Qt3DRender::QMaterial *createTextured(Qt3DRender::QAbstractTexture *texture, float opacity,
                                       Qt3DCore::QNode *parent);
 
+/// Lit surface with a material's diffuse colour and optional texture (vertexTexCoord, wrapped
+/// as the texture says), blended by the colour's, the texture's and `alpha`'s opacity; texels
+/// almost fully transparent are discarded. Without `useTexture`, `texture` (which must be
+/// there: a sampler needs one) is ignored and the colour alone shows.
+Qt3DRender::QMaterial *createTexturedLit(Qt3DRender::QAbstractTexture *texture, bool useTexture,
+                                         const QColor &baseColor, float alpha,
+                                         Qt3DCore::QNode *parent);
+
 /// The named parameter of a material created above, or nullptr.
 Qt3DRender::QParameter *parameter(Qt3DRender::QMaterial *material, const char *name);
 

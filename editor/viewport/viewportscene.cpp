@@ -6,6 +6,7 @@
 #include "referenceplanes.h"
 #include "selectionoverlay.h"
 #include "skeletonentity.h"
+#include "texturedsurface.h"
 #include "viewhud.h"
 #include "viewportinput.h"
 #include "viewportmaterials.h"
@@ -15,6 +16,7 @@
 #include "editor/tools/jointpicker.h"
 #include "model/document.h"
 #include "model/meshproperties.h"
+#include "model/modelling/groupoperations.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QCamera>
@@ -146,6 +148,10 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     connect(state, &EditorState::selectionChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::hoveredJointChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::shadingModeChanged, this, &ViewportScene::updateShading);
+    connect(state, &EditorState::cursor3dChanged, this, [this] {
+        for (ViewKind view : kViews)
+            updateCursorMark(view);
+    });
     m_window->resize(widget->size().isEmpty() ? QSize(800, 600) : widget->size());
     relayout();
     updateShading();
@@ -153,6 +159,9 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     everything.parts = ChangeEvent::Everything;
     meshChanged(everything);
     setDocument(state->document());
+    // The mesh came before the document: the textured mode's parts need both.
+    if (m_surfaceStale)
+        updateShading();
 }
 
 ViewportScene::~ViewportScene()
@@ -183,6 +192,9 @@ void ViewportScene::documentChanged(const ChangeEvent &event)
     if (everything || event.touchesAny(ChangeEvent::Hierarchy | ChangeEvent::RestTransforms |
                                        ChangeEvent::JointProperties | ChangeEvent::Pose))
         updateSkeleton();
+    if (!everything && event.touches(ChangeEvent::Materials) &&
+        !event.touches(ChangeEvent::MeshTopology))
+        updateSurface();
     if (everything || event.touches(ChangeEvent::ReferenceImages))
         m_references->sync(m_document ? m_document->referenceImages()
                                       : std::vector<ReferenceImage>{});
@@ -200,6 +212,10 @@ void ViewportScene::meshChanged(const ChangeEvent &event)
     if (event.isEverything() || event.touches(ChangeEvent::MeshTopology)) {
         m_mesh->setMesh(arrays);
         updateWeightColors();
+        // A new document (or folder) finds its textures afresh.
+        if (event.isEverything())
+            m_textures.clear();
+        updateSurface();
     } else {
         if (event.touches(ChangeEvent::MeshGeometry))
             m_mesh->updateGeometry(arrays);
@@ -237,7 +253,7 @@ void ViewportScene::updateWeightColors(std::span<const int> vertices, bool all)
         changed.reserve(vertices.size());
         for (int v : vertices)
             changed.push_back(static_cast<size_t>(v) < weights.size() ? weights[v]
-                                                                       : SkinInfluences{});
+                                                                      : SkinInfluences{});
         m_heatMap.update(vertices, changed);
     }
     m_heatJoint = joint;
@@ -283,9 +299,121 @@ void ViewportScene::updateSkeleton()
                        m_jointRadius);
 }
 
+void ViewportScene::updateSurface()
+{
+    // Hidden groups (the MS3D flag the Groups panel sets) leave the surface in every mode.
+    if (m_document) {
+        const DocumentContent &c = m_document->content();
+        const std::span<const int> faceGroup = meshprops::faceGroup(c.mesh);
+        std::vector<std::uint8_t> hidden;
+        for (const auto fh : c.mesh.faces()) {
+            if (c.mesh.status(fh).deleted())
+                continue;
+            const int g = fh.idx() < int(faceGroup.size()) ? faceGroup[fh.idx()] : -1;
+            hidden.push_back(g >= 0 && g < int(c.groups.size()) &&
+                             (c.groups[g].flags & kGroupHidden));
+        }
+        m_mesh->setHiddenFaces(std::move(hidden));
+    }
+    if (m_state->shadingMode() != ShadingMode::Textured || !m_document) {
+        m_surfaceStale = true;
+        return;
+    }
+    m_surfaceStale = false;
+    const DocumentContent &content = m_document->content();
+    const Mesh &mesh = content.mesh;
+    const bool hasUvs = mesh.has_halfedge_texcoords2D();
+    std::vector<float> uvs;
+    uvs.reserve(6 * mesh.n_faces());
+    std::vector<int> faceOfCorner; // soup triangle order = the drawn face order
+    for (const auto fh : mesh.faces()) {
+        if (mesh.status(fh).deleted())
+            continue;
+        faceOfCorner.push_back(fh.idx());
+        for (const auto heh : mesh.fh_range(fh)) {
+            const OpenMesh::Vec2f t = hasUvs ? mesh.texcoord2D(heh) : OpenMesh::Vec2f(0, 0);
+            uvs.push_back(t[0]);
+            uvs.push_back(t[1]);
+        }
+    }
+    // The drawn mesh has not caught up with the document yet (its change comes next): build
+    // then, never parts that index past the buffers.
+    if (faceOfCorner.size() != m_mesh->triangleCount()) {
+        m_surfaceStale = true;
+        return;
+    }
+    m_mesh->setCornerUvs(uvs);
+
+    // One image per material (its texture, with its alpha map as alpha when it has one).
+    const QString project = m_document->filePath();
+    std::vector<QImage> images;
+    for (const Material &material : content.materials) {
+        QImage image;
+        if (!material.texture.isEmpty()) {
+            const TextureLoad &load = m_textures.texture(material.texture, project);
+            if (load.ok())
+                image = load.image;
+        }
+        if (!image.isNull() && !material.alphaMap.isEmpty()) {
+            const TextureLoad &alpha = m_textures.texture(material.alphaMap, project);
+            if (alpha.ok()) {
+                image = image.convertToFormat(QImage::Format_ARGB32);
+                image.setAlphaChannel(
+                    alpha.image.scaled(image.size()).convertToFormat(QImage::Format_Grayscale8));
+            }
+        }
+        images.push_back(image);
+    }
+    m_mesh->setSurfaceTextures(images);
+
+    // One draw per group; faces outside every group draw in the clay colour; hidden groups
+    // (MS3D flag) are left out.
+    const std::span<const int> faceGroup = meshprops::faceGroup(mesh);
+    const int groupCount = int(content.groups.size());
+    std::vector<SurfacePart> parts(groupCount + 1);
+    for (int g = 0; g < groupCount; ++g) {
+        const MeshGroup &group = content.groups[g];
+        const int m = group.materialIndex;
+        if (m < 0 || m >= int(content.materials.size()))
+            continue;
+        const Material &material = content.materials[m];
+        parts[g].color = QColor::fromRgbF(std::clamp(material.diffuse[0], 0.0f, 1.0f),
+                                          std::clamp(material.diffuse[1], 0.0f, 1.0f),
+                                          std::clamp(material.diffuse[2], 0.0f, 1.0f));
+        // A textured material shows its texture as painted, lit (MilkShape's look).
+        if (!images[m].isNull())
+            parts[g].color = Qt::white;
+        parts[g].alpha = std::clamp(material.transparency, 0.0f, 1.0f);
+        parts[g].texture = images[m].isNull() ? -1 : m;
+    }
+    parts[groupCount].color = QColor(206, 201, 192);
+    for (size_t t = 0; t < faceOfCorner.size(); ++t) {
+        const int f = faceOfCorner[t];
+        int g = f < int(faceGroup.size()) ? faceGroup[f] : -1;
+        if (g < 0 || g >= groupCount)
+            g = groupCount;
+        else if (content.groups[g].flags & kGroupHidden)
+            continue;
+        for (int k = 0; k < 3; ++k)
+            parts[g].corners.push_back(std::uint32_t(3 * t + k));
+    }
+    m_mesh->setSurfaceParts(parts);
+    const QStringList problems = m_textures.takeProblems();
+    // Queued: the first build runs while the views are being made, before anyone listens.
+    if (!problems.isEmpty())
+        QTimer::singleShot(0, this, [this, problems] { Q_EMIT textureProblems(problems); });
+}
+
+int ViewportScene::texturedPartCount() const
+{
+    return m_state->shadingMode() == ShadingMode::Textured ? m_mesh->surfacePartCount() : 0;
+}
+
 void ViewportScene::updateShading()
 {
     const ShadingMode mode = m_state->shadingMode();
+    if (mode == ShadingMode::Textured && m_surfaceStale)
+        updateSurface();
     m_mesh->setShading(mode);
     // The wireframe fills depth with the (invisible) surface to dim its hidden lines; the
     // skeleton must still show through it, as in X-ray.
@@ -391,6 +519,18 @@ void ViewportScene::updateViewDecorations(ViewKind view)
     m_grids[i]->update(camera(view), aspect(view), std::max(r.height(), 1), m_gridUnit);
     m_grids[i]->setEnabled(m_gridVisible);
     m_huds[i]->update(camera(view), r.size());
+    updateCursorMark(view);
+}
+
+void ViewportScene::updateCursorMark(ViewKind view)
+{
+    const QRect r = m_rects[viewIndex(view)];
+    const Eigen::Vector4d clip = viewProjection(view) * m_state->cursor3d().homogeneous();
+    const bool inFront = clip.w() > 1e-9;
+    const Eigen::Vector3d ndc =
+        inFront ? Eigen::Vector3d(clip.head<3>() / clip.w()) : Eigen::Vector3d::Zero();
+    const QPointF pixel((ndc.x() * 0.5 + 0.5) * r.width(), (0.5 - ndc.y() * 0.5) * r.height());
+    m_huds[viewIndex(view)]->setCursorMark(pixel, inFront && isVisible(view));
 }
 
 void ViewportScene::frameBox(const Eigen::AlignedBox3d &box, std::optional<ViewKind> only)
@@ -534,6 +674,9 @@ QImage ViewportScene::capture(int timeoutMs)
     // frame equal to the one before it is complete.
     QElapsedTimer timer;
     timer.start();
+    // A textured draw is left out until its texture is uploaded: wait for them first.
+    while (!m_mesh->surfaceReady() && timer.elapsed() < timeoutMs)
+        captureNext(std::max(1, timeoutMs - int(timer.elapsed())));
     QImage previous = captureNext(timeoutMs);
     while (!previous.isNull()) {
         const int remaining = timeoutMs - int(timer.elapsed());

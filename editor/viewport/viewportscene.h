@@ -5,6 +5,7 @@
 
 #include "editor/application/editorstate.h"
 #include "model/changeevent.h"
+#include "model/modelling/texturecache.h"
 #include "model/weights/weightheatmap.h"
 
 #include <Eigen/Geometry>
@@ -106,6 +107,12 @@ public:
     /// The next frame Qt3D draws, as it is (for timing).
     QImage captureNext(int timeoutMs);
     ViewportInput *input() const { return m_input.get(); }
+    /// Parts the textured mode draws (0 outside it): for tests.
+    int texturedPartCount() const;
+
+Q_SIGNALS:
+    /// Textures that could not be found or decoded, each reported once (naming the file).
+    void textureProblems(const QStringList &messages);
 
 private:
     void setDocument(Document *document);
@@ -118,7 +125,12 @@ private:
     void updateSkeleton();
     void updateModelSize();
     void updateShading();
+    /// The textured mode's UVs, textures and per-group draws (only while it is on; marked
+    /// stale otherwise and built when it is switched on).
+    void updateSurface();
     void updateViewDecorations(ViewKind view);
+    /// Puts the 3D cursor's mark where it shows in `view`.
+    void updateCursorMark(ViewKind view);
 
     EditorState *m_state;
     QPointer<Document> m_document;
@@ -142,6 +154,8 @@ private:
     QMetaObject::Connection m_documentConnection;
     QTimer *m_navigationTimer;
 
+    TextureCache m_textures;
+    bool m_surfaceStale = true;
     bool m_gridVisible = true;
     bool m_bonesVisible = true;
     bool m_bonesInFront = true;

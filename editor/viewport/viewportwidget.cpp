@@ -21,6 +21,7 @@ ViewportWidget::ViewportWidget(EditorState *state, QWidget *parent) : QWidget(pa
     layout->setSpacing(0);
     layout->addWidget(m_scene->container());
     connect(m_scene->window(), &ViewportWindow::filesDropped, this, &ViewportWidget::filesDropped);
+    connect(m_scene.get(), &ViewportScene::textureProblems, this, &ViewportWidget::textureProblems);
     setMinimumSize(160, 120);
 }
 
@@ -131,6 +132,16 @@ QWindow *ViewportWidget::renderWindow() const
 QRect ViewportWidget::viewRect(ViewKind view) const
 {
     return m_scene->viewRect(view);
+}
+
+int ViewportWidget::texturedPartCount() const
+{
+    return m_scene->texturedPartCount();
+}
+
+Eigen::Vector3d ViewportWidget::viewDirection(ViewKind view) const
+{
+    return m_scene->camera(view).forward();
 }
 
 Eigen::Matrix4d ViewportWidget::viewProjection(ViewKind view) const

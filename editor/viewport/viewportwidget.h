@@ -75,12 +75,18 @@ public:
     QRect viewRect(ViewKind view) const;
     /// projection · view of a view's camera (model space → clip space) at its current size.
     Eigen::Matrix4d viewProjection(ViewKind view) const;
+    /// Draws of the textured shading mode (one per visible group; 0 in other modes).
+    int texturedPartCount() const;
+    /// The unit direction a view's camera looks along (model space).
+    Eigen::Vector3d viewDirection(ViewKind view) const;
     /// Where a model-space point appears in the render window (pixels, origin top-left).
     QPointF projectToWindow(ViewKind view, const Eigen::Vector3d &point) const;
 
 Q_SIGNALS:
     /// The text to show about what is under the cursor (joint name, coordinates).
     void hoverTextChanged(const QString &text);
+    /// Textures that could not be found or read (each reported once, naming the file).
+    void textureProblems(const QStringList &messages);
     /// Local files were dropped on the 3D views.
     void filesDropped(const QStringList &paths);
 

@@ -207,6 +207,14 @@ public:
                                       .arg(wanted, choices.join(QLatin1Char('|')));
                 return index;
             });
+        prompts->setColorHandler([this](const QString &title, const QColor &) {
+            colorRequests << title;
+            if (colors.isEmpty()) {
+                unexpected << QStringLiteral("colour dialog: %1").arg(title);
+                return QColor();
+            }
+            return colors.dequeue();
+        });
         prompts->setFileHandler([this](const UserPrompts::FileRequest &request) {
             fileRequests << request.caption;
             if (files.isEmpty()) {
@@ -234,6 +242,8 @@ public:
     QStringList fileRequests;
     QQueue<QString> answers;
     QQueue<QString> files;
+    QStringList colorRequests;
+    QQueue<QColor> colors;
     QStringList unexpected;
 };
 

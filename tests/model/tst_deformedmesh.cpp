@@ -240,6 +240,52 @@ private slots:
         QVERIFY(deformed.isEmpty());
     }
 
+    void movedRestVerticesMatchARebuild_data()
+    {
+        QTest::addColumn<bool>("flat");
+        QTest::addColumn<bool>("posed");
+        QTest::newRow("smooth, rest pose") << false << false;
+        QTest::newRow("smooth, posed") << false << true;
+        QTest::newRow("flat, posed") << true << true;
+    }
+
+    void movedRestVerticesMatchARebuild()
+    {
+        // A vertex drag moves rest positions: the cheap path must skin exactly what a full
+        // rebuild of the moved mesh skins.
+        QFETCH(bool, flat);
+        QFETCH(bool, posed);
+        DocumentContent content = testmeshes::riggedBody(30, 20, false, 5);
+        if (flat)
+            makeFlat(content.mesh);
+        if (posed)
+            testmeshes::setPose(content.rig, 0.8);
+        DeformedMesh cheap;
+        QVERIFY(cheap.rebuild(content));
+        std::vector<int> moved;
+        for (int v = 0; v < int(content.mesh.n_vertices()); v += 7) {
+            const OpenMesh::VertexHandle vh(v);
+            content.mesh.set_point(vh,
+                                   content.mesh.point(vh) + OpenMesh::Vec3f(0.05f, -0.02f, 0.1f));
+            moved.push_back(v);
+        }
+        QVERIFY(cheap.updateBindGeometry(content, moved));
+        DeformedMesh full;
+        QVERIFY(full.rebuild(content));
+        for (int v = 0; v < full.vertexCount(); ++v)
+            QVERIFY2((at(cheap.vertexPositions(), v) - at(full.vertexPositions(), v)).norm() < 1e-5,
+                     qPrintable(QString::number(v)));
+        for (size_t c = 0; c < full.cornerNormals().size() / 3; ++c)
+            QVERIFY((at(cheap.cornerNormals(), c) - at(full.cornerNormals(), c)).norm() < 1e-5);
+        // The cheap path is allocation-free.
+        QCOMPARE(testsupport::allocationsDuring([&] { cheap.updateBindGeometry(content, moved); }),
+                 0L);
+
+        // Another topology: refused, so the caller rebuilds.
+        DocumentContent other = testmeshes::riggedBody(20, 10, false, 5);
+        QVERIFY(!cheap.updateBindGeometry(other, {}));
+    }
+
     void updateDoesNotAllocate()
     {
         DocumentContent small = testmeshes::riggedBody(30, 20, true);

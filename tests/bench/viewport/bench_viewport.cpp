@@ -4,6 +4,10 @@
 //                               65,534 triangles, rigged (32 joints with keys, 1.8 weights):
 //                               .ms3d file → Document → viewport shown → first complete frame.
 //                               Issue 4 asks for ≤ 2 s after launch.
+//   BM_MoveSelectionFrame/65534 dragging all 65,534 vertices of that rigged model with the Move
+//                               tool in the maximised front view: one mouse move → the frame
+//                               that shows it (the preview re-skins, it does not rebuild).
+//                               Issue 9 asks for ≤ 33 ms.
 //   BM_OrbitFrame/1000000/Q     one orbit step of the perspective view (mouse move → the frame
 //                               that shows it) on a 1M-triangle mesh; Q = 1: quad layout (four
 //                               views drawn), Q = 0: the perspective view maximised.
@@ -18,14 +22,18 @@
 
 #include "editor/application/application.h"
 #include "editor/application/editorstate.h"
+#include "editor/application/modellingcontroller.h"
+#include "editor/tools/transformtool.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"
 #include "model/io/ioerror.h"
+#include "model/selection/documentselection.h"
 
 #include <QApplication>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 #include <QWindow>
 
 #include <benchmark/benchmark.h>
@@ -36,36 +44,42 @@ using namespace marionette;
 
 namespace {
 
-void BM_OpenToFirstFrame(benchmark::State &state)
+/// Writes the largest MS3D file the format allows (see BM_OpenToFirstFrame) to `path`; the
+/// error, or an empty string.
+std::string writeLargestMs3d(const QString &path)
 {
     // A rigged torus of 151 × 217 = 32,767 vertices and 65,534 triangles, every vertex then
     // doubled and every other triangle moved to the copies (a seam at each edge, as MilkShape
     // writes flat-shaded or UV-split parts): 65,534 vertices, the most the format holds.
+    Ms3dSampleOptions options;
+    options.rings = 151;
+    options.segments = 217;
+    Ms3dFile file = generateMs3dSample(options);
+    const int shared = int(file.vertices.size());
+    file.vertices.append(QList<Ms3dVertex>(file.vertices));
+    if (!file.vertexExtra.records.isEmpty())
+        file.vertexExtra.records.append(QList<Ms3dVertexExtraRecord>(file.vertexExtra.records));
+    for (int t = 1; t < file.triangles.size(); t += 2) {
+        for (quint16 &index : file.triangles[t].vertexIndices)
+            index = quint16(index + shared);
+    }
+    if (file.vertices.size() != 65534 || file.triangles.size() != 65534)
+        return "generated model has the wrong size";
+    IoError error;
+    QStringList warnings;
+    if (!writeMs3dFile(path, file, Ms3dWriteOptions{}, &error, &warnings))
+        return error.message().toStdString();
+    return {};
+}
+
+void BM_OpenToFirstFrame(benchmark::State &state)
+{
+    // The largest model the format holds (writeLargestMs3d).
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("largest.ms3d"));
-    {
-        Ms3dSampleOptions options;
-        options.rings = 151;
-        options.segments = 217;
-        Ms3dFile file = generateMs3dSample(options);
-        const int shared = int(file.vertices.size());
-        file.vertices.append(QList<Ms3dVertex>(file.vertices));
-        if (!file.vertexExtra.records.isEmpty())
-            file.vertexExtra.records.append(QList<Ms3dVertexExtraRecord>(file.vertexExtra.records));
-        for (int t = 1; t < file.triangles.size(); t += 2) {
-            for (quint16 &index : file.triangles[t].vertexIndices)
-                index = quint16(index + shared);
-        }
-        if (file.vertices.size() != state.range(0) || file.triangles.size() != 65534) {
-            state.SkipWithError("generated model has the wrong size");
-            return;
-        }
-        IoError error;
-        QStringList warnings;
-        if (!writeMs3dFile(path, file, Ms3dWriteOptions{}, &error, &warnings)) {
-            state.SkipWithError(error.message().toStdString().c_str());
-            return;
-        }
+    if (const std::string error = writeLargestMs3d(path); !error.empty()) {
+        state.SkipWithError(error.c_str());
+        return;
     }
     for (auto _ : state) {
         DocumentContent content;
@@ -94,6 +108,67 @@ BENCHMARK(BM_OpenToFirstFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
+
+void BM_MoveSelectionFrame(benchmark::State &state)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("largest.ms3d"));
+    if (const std::string error = writeLargestMs3d(path); !error.empty()) {
+        state.SkipWithError(error.c_str());
+        return;
+    }
+    DocumentContent content;
+    IoError error;
+    QStringList warnings;
+    if (!FormatRegistry::readFile(path, &content, &error, &warnings)) {
+        state.SkipWithError(error.message().toStdString().c_str());
+        return;
+    }
+    Document document;
+    document.resetContent(std::move(content), path);
+    if (int(document.mesh().n_vertices()) != state.range(0)) {
+        state.SkipWithError("the model has the wrong size");
+        return;
+    }
+    EditorState editorState;
+    editorState.setDocument(&document);
+    ModellingController modelling(&editorState);
+    TransformTool move(TransformTool::Mode::Move, &editorState, &modelling);
+    editorState.setSelectionMode(SelectionMode::Vertices);
+    editorState.setActiveTool(&move);
+    DocumentSelection::selectAllVertices(document);
+    ViewportWidget viewport(&editorState);
+    viewport.resize(1200, 900);
+    viewport.show();
+    viewport.maximiseView(ViewKind::Front);
+    viewport.frameAll();
+    if (viewport.captureFrame(60000).isNull()) {
+        state.SkipWithError("no frame rendered");
+        return;
+    }
+    QWindow *window = viewport.renderWindow();
+    const QPoint start = viewport.viewRect(ViewKind::Front).center();
+    QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
+    int step = 0;
+    for (auto _ : state) {
+        ++step;
+        QTest::mouseMove(window, start + QPoint(2 * (step % 80), step % 7));
+        if (viewport.captureNextFrame(60000).isNull()) {
+            state.SkipWithError("no frame rendered");
+            break;
+        }
+    }
+    QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, start + QPoint(10, 0));
+    if (document.undoStack()->count() != 1)
+        state.SkipWithError("the drag did not end as one undo step");
+    state.counters["fps"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MoveSelectionFrame)
+    ->Arg(65534)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(30);
 
 void BM_OrbitFrame(benchmark::State &state)
 {
