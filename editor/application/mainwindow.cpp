@@ -3,6 +3,7 @@
 #include "editor/application/editorstate.h"
 #include "editor/application/languagemanager.h"
 #include "editor/application/mainactions.h"
+#include "editor/application/meshmenu.h"
 #include "editor/application/modellingcontroller.h"
 #include "editor/application/preferences.h"
 #include "editor/application/preferencesdialog.h"
@@ -307,42 +308,9 @@ void MainWindow::connectActions()
         });
 
     // Mesh
-    ModellingController *mc = m_modelling;
-    connect(a->mirrorX, &QAction::triggered, this, [mc] { mc->mirror(Axis::X); });
-    connect(a->mirrorY, &QAction::triggered, this, [mc] { mc->mirror(Axis::Y); });
-    connect(a->mirrorZ, &QAction::triggered, this, [mc] { mc->mirror(Axis::Z); });
-    connect(a->flattenX, &QAction::triggered, this, [mc] { mc->flatten(Axis::X); });
-    connect(a->flattenY, &QAction::triggered, this, [mc] { mc->flatten(Axis::Y); });
-    connect(a->flattenZ, &QAction::triggered, this, [mc] { mc->flatten(Axis::Z); });
-    connect(a->alignToSketch, &QAction::triggered, this,
-            [this] { m_modelling->alignToSketchPlane(sketchViewUnderCursor()); });
+    connectMeshMenu(a, m_modelling, m_viewport);
     connect(a->addPrimitive, &QAction::triggered, this, &MainWindow::showPrimitiveDialog);
-    connect(a->cursorToSelection, &QAction::triggered, mc, &ModellingController::cursorToSelection);
-    connect(a->extrude, &QAction::triggered, this, [this] {
-        m_modelling->extrude(m_viewport->viewDirection(m_viewport->viewUnderCursor()));
-    });
-    connect(a->duplicate, &QAction::triggered, mc, &ModellingController::duplicate);
-    connect(a->deleteMesh, &QAction::triggered, mc, &ModellingController::deleteSelection);
-    connect(a->weld, &QAction::triggered, mc, &ModellingController::weld);
-    connect(a->snapTogether, &QAction::triggered, mc, &ModellingController::snapTogether);
-    connect(a->unweld, &QAction::triggered, mc, &ModellingController::unweld);
-    connect(a->reverseWinding, &QAction::triggered, mc, &ModellingController::reverseWinding);
-    connect(a->turnEdge, &QAction::triggered, mc, &ModellingController::turnEdge);
-    connect(a->subdivide4, &QAction::triggered, this,
-            [mc] { mc->subdivide(SubdivideMode::Midpoints); });
-    connect(a->subdivide3, &QAction::triggered, this,
-            [mc] { mc->subdivide(SubdivideMode::Centre); });
-    connect(a->smoothAll, &QAction::triggered, mc, &ModellingController::smoothAll);
-    for (QAction *action : std::as_const(a->smoothingGroups)) {
-        connect(action, &QAction::triggered, this,
-                [mc, action] { mc->setSmoothingGroup(action->data().toInt()); });
-    }
-    connect(a->projectFront, &QAction::triggered, this,
-            [mc] { mc->projectUvs(ReferenceView::Front); });
-    connect(a->projectSide, &QAction::triggered, this,
-            [mc] { mc->projectUvs(ReferenceView::Side); });
-    connect(a->projectTop, &QAction::triggered, this, [mc] { mc->projectUvs(ReferenceView::Top); });
-    connect(mc, &ModellingController::message, this,
+    connect(m_modelling, &ModellingController::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 8000); });
     connect(a->toolPaint, &QAction::triggered, this, [this] { activateTool(m_paintTool); });
     connect(a->weightsOff, &QAction::triggered, this,
@@ -446,20 +414,6 @@ void MainWindow::activateTool(AbstractTool *tool)
 AbstractTool *MainWindow::moveToolForMode() const
 {
     return m_state->selectionMode() == SelectionMode::Joints ? m_moveTool : m_moveMeshTool;
-}
-
-ReferenceView MainWindow::sketchViewUnderCursor() const
-{
-    switch (m_viewport->viewUnderCursor()) {
-    case ViewKind::Side:
-        return ReferenceView::Side;
-    case ViewKind::Top:
-        return ReferenceView::Top;
-    case ViewKind::Front:
-    case ViewKind::Perspective:
-        break;
-    }
-    return ReferenceView::Front;
 }
 
 void MainWindow::showPrimitiveDialog()

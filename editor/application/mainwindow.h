@@ -126,8 +126,6 @@ private:
     /// The Move action's tool: joints in joint mode, the mesh selection otherwise.
     AbstractTool *moveToolForMode() const;
     void showPrimitiveDialog();
-    /// The view the mouse is over, as a sketch view (the front view for the perspective one).
-    ReferenceView sketchViewUnderCursor() const;
     void showPreferences();
     void showShortcuts();
     void showAbout();

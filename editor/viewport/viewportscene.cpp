@@ -6,7 +6,7 @@
 #include "referenceplanes.h"
 #include "selectionoverlay.h"
 #include "skeletonentity.h"
-#include "texturedsurface.h"
+#include "surfacedata.h"
 #include "viewhud.h"
 #include "viewportinput.h"
 #include "viewportmaterials.h"
@@ -16,7 +16,6 @@
 #include "editor/tools/jointpicker.h"
 #include "model/document.h"
 #include "model/meshproperties.h"
-#include "model/modelling/groupoperations.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QCamera>
@@ -302,102 +301,21 @@ void ViewportScene::updateSkeleton()
 void ViewportScene::updateSurface()
 {
     // Hidden groups (the MS3D flag the Groups panel sets) leave the surface in every mode.
-    if (m_document) {
-        const DocumentContent &c = m_document->content();
-        const std::span<const int> faceGroup = meshprops::faceGroup(c.mesh);
-        std::vector<std::uint8_t> hidden;
-        for (const auto fh : c.mesh.faces()) {
-            if (c.mesh.status(fh).deleted())
-                continue;
-            const int g = fh.idx() < int(faceGroup.size()) ? faceGroup[fh.idx()] : -1;
-            hidden.push_back(g >= 0 && g < int(c.groups.size()) &&
-                             (c.groups[g].flags & kGroupHidden));
-        }
-        m_mesh->setHiddenFaces(std::move(hidden));
-    }
+    if (m_document)
+        m_mesh->setHiddenFaces(hiddenFaces(m_document->content()));
     if (m_state->shadingMode() != ShadingMode::Textured || !m_document) {
         m_surfaceStale = true;
         return;
     }
-    m_surfaceStale = false;
-    const DocumentContent &content = m_document->content();
-    const Mesh &mesh = content.mesh;
-    const bool hasUvs = mesh.has_halfedge_texcoords2D();
-    std::vector<float> uvs;
-    uvs.reserve(6 * mesh.n_faces());
-    std::vector<int> faceOfCorner; // soup triangle order = the drawn face order
-    for (const auto fh : mesh.faces()) {
-        if (mesh.status(fh).deleted())
-            continue;
-        faceOfCorner.push_back(fh.idx());
-        for (const auto heh : mesh.fh_range(fh)) {
-            const OpenMesh::Vec2f t = hasUvs ? mesh.texcoord2D(heh) : OpenMesh::Vec2f(0, 0);
-            uvs.push_back(t[0]);
-            uvs.push_back(t[1]);
-        }
-    }
+    SurfaceData data = buildSurfaceData(m_document->content(), m_document->filePath(), m_textures);
     // The drawn mesh has not caught up with the document yet (its change comes next): build
     // then, never parts that index past the buffers.
-    if (faceOfCorner.size() != m_mesh->triangleCount()) {
-        m_surfaceStale = true;
+    m_surfaceStale = data.faces != m_mesh->triangleCount();
+    if (m_surfaceStale)
         return;
-    }
-    m_mesh->setCornerUvs(uvs);
-
-    // One image per material (its texture, with its alpha map as alpha when it has one).
-    const QString project = m_document->filePath();
-    std::vector<QImage> images;
-    for (const Material &material : content.materials) {
-        QImage image;
-        if (!material.texture.isEmpty()) {
-            const TextureLoad &load = m_textures.texture(material.texture, project);
-            if (load.ok())
-                image = load.image;
-        }
-        if (!image.isNull() && !material.alphaMap.isEmpty()) {
-            const TextureLoad &alpha = m_textures.texture(material.alphaMap, project);
-            if (alpha.ok()) {
-                image = image.convertToFormat(QImage::Format_ARGB32);
-                image.setAlphaChannel(
-                    alpha.image.scaled(image.size()).convertToFormat(QImage::Format_Grayscale8));
-            }
-        }
-        images.push_back(image);
-    }
-    m_mesh->setSurfaceTextures(images);
-
-    // One draw per group; faces outside every group draw in the clay colour; hidden groups
-    // (MS3D flag) are left out.
-    const std::span<const int> faceGroup = meshprops::faceGroup(mesh);
-    const int groupCount = int(content.groups.size());
-    std::vector<SurfacePart> parts(groupCount + 1);
-    for (int g = 0; g < groupCount; ++g) {
-        const MeshGroup &group = content.groups[g];
-        const int m = group.materialIndex;
-        if (m < 0 || m >= int(content.materials.size()))
-            continue;
-        const Material &material = content.materials[m];
-        parts[g].color = QColor::fromRgbF(std::clamp(material.diffuse[0], 0.0f, 1.0f),
-                                          std::clamp(material.diffuse[1], 0.0f, 1.0f),
-                                          std::clamp(material.diffuse[2], 0.0f, 1.0f));
-        // A textured material shows its texture as painted, lit (MilkShape's look).
-        if (!images[m].isNull())
-            parts[g].color = Qt::white;
-        parts[g].alpha = std::clamp(material.transparency, 0.0f, 1.0f);
-        parts[g].texture = images[m].isNull() ? -1 : m;
-    }
-    parts[groupCount].color = QColor(206, 201, 192);
-    for (size_t t = 0; t < faceOfCorner.size(); ++t) {
-        const int f = faceOfCorner[t];
-        int g = f < int(faceGroup.size()) ? faceGroup[f] : -1;
-        if (g < 0 || g >= groupCount)
-            g = groupCount;
-        else if (content.groups[g].flags & kGroupHidden)
-            continue;
-        for (int k = 0; k < 3; ++k)
-            parts[g].corners.push_back(std::uint32_t(3 * t + k));
-    }
-    m_mesh->setSurfaceParts(parts);
+    m_mesh->setCornerUvs(data.uvs);
+    m_mesh->setSurfaceTextures(data.images);
+    m_mesh->setSurfaceParts(data.parts);
     const QStringList problems = m_textures.takeProblems();
     // Queued: the first build runs while the views are being made, before anyone listens.
     if (!problems.isEmpty())
