@@ -7,7 +7,8 @@
 //   BM_MoveSelectionFrame/65534 dragging all 65,534 vertices of that rigged model with the Move
 //                               tool in the maximised front view: one mouse move → the frame
 //                               that shows it (the preview re-skins, it does not rebuild).
-//                               Issue 9 asks for ≤ 33 ms.
+//                               Issue 9 asks for ≤ 33 ms. Counter idle_frame_ms: a frame of
+//                               the same scene with nothing moved (the renderer's own share).
 //   BM_OrbitFrame/1000000/Q     one orbit step of the perspective view (mouse move → the frame
 //                               that shows it) on a 1M-triangle mesh; Q = 1: quad layout (four
 //                               views drawn), Q = 0: the perspective view maximised.
@@ -31,6 +32,7 @@
 #include "model/selection/documentselection.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -146,6 +148,13 @@ void BM_MoveSelectionFrame(benchmark::State &state)
         state.SkipWithError("no frame rendered");
         return;
     }
+    // For reference: a frame of the same scene with nothing changed (the renderer's share).
+    QElapsedTimer idle;
+    idle.start();
+    constexpr int kIdleFrames = 5;
+    for (int i = 0; i < kIdleFrames; ++i)
+        viewport.captureNextFrame(60000);
+    state.counters["idle_frame_ms"] = double(idle.elapsed()) / kIdleFrames;
     QWindow *window = viewport.renderWindow();
     const QPoint start = viewport.viewRect(ViewKind::Front).center();
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
