@@ -73,6 +73,11 @@ TransformPanel::TransformPanel(EditorState *state, ModellingController *modellin
     m_grid->addWidget(m_extrudeDirection, row, 3, 1, 2);
     ++row;
     m_grid->setRowStretch(row, 1);
+    for (QWidget *w : std::initializer_list<QWidget *>{m_gridStep, m_extrudeDistance, m_pivot,
+                                                       m_extrudeDirection}) {
+        w->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+        w->setMinimumWidth(48);
+    }
 
     auto values = [](const Fields &fields) {
         return Eigen::Vector3d(fields[0]->value(), fields[1]->value(), fields[2]->value());
@@ -115,6 +120,11 @@ TransformPanel::Fields TransformPanel::makeFields(const char *name, double value
         box->setDecimals(decimals);
         box->setValue(value);
         box->setKeyboardTracking(false);
+        // Three fields, a label and a button fit the dock's width: the wide range must not set
+        // the width (typed values and the wheel still work without the arrows).
+        box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+        box->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+        box->setMinimumWidth(48);
         fields[k] = box;
     }
     return fields;

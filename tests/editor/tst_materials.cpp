@@ -195,6 +195,7 @@ private Q_SLOTS:
         QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("groupSelect")),
                           Qt::LeftButton);
         QCOMPARE(DocumentSelection::selectedFaceCount(doc->mesh()), 4);
+        keepScreenshot(w, QStringLiteral("groups-panel.png"));
 
         // Delete it with its faces, then undo everything: the exact original.
         const int faces = int(doc->mesh().n_faces());

@@ -18,6 +18,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
@@ -176,6 +177,8 @@ private Q_SLOTS:
         QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("applyScale")),
                           Qt::LeftButton);
         QVERIFY((point(*doc, selected[0]) - 2.0 * p1).norm() < 1e-5);
+        w.findChild<QDockWidget *>(QStringLiteral("transformDock"))->raise();
+        keepScreenshot(w, QStringLiteral("modelling-transform-panel.png"));
         // Undo twice: back where it was, exactly.
         action(w, "actionUndo")->trigger();
         action(w, "actionUndo")->trigger();
