@@ -135,6 +135,56 @@ private Q_SLOTS:
                 different += image.pixel(x, y) != corner;
         QVERIFY2(different > 100, qPrintable(QString::number(different)));
     }
+
+    void binaryRendersTexturedCharacter()
+    {
+        // A real MilkShape character, its textures found beside it in textures/: with
+        // --shading textured the skin, hair and clothes show instead of the solid mode's clay.
+        const QString file =
+            QStringLiteral(MARIONETTE_SHARED_DIR "/testdata/ms3d/glscene_Woman4.ms3d");
+        if (!QFile::exists(file)) {
+            if (qgetenv("CI") == "true")
+                QFAIL(qPrintable(QStringLiteral("%1 missing on CI").arg(file)));
+            QSKIP(qPrintable(
+                QStringLiteral("%1 missing (a fresh clone has no ../shared)").arg(file)));
+        }
+        CommandLineOptions options;
+        QString message;
+        QCOMPARE(parse({"--screenshot", "x.png", "--shading", "textured", "body.ms3d"}, &options,
+                       &message),
+                 CommandLine::Outcome::Run);
+        QCOMPARE(options.shading, ShadingMode::Textured);
+
+        QTemporaryDir dir;
+        auto shoot = [&](const QString &shading) {
+            const QString out = dir.filePath(shading + QStringLiteral(".png"));
+            QProcess process;
+            process.start(binary(), {"--screenshot", out, "--view", "front", "--size", "400x600",
+                                     "--shading", shading, file});
+            if (!process.waitForFinished(120000) || process.exitCode() != 0)
+                return QImage();
+            // Every texture was found: nothing reported.
+            if (process.readAllStandardError().contains("texture"))
+                return QImage();
+            return QImage(out);
+        };
+        const QImage solid = shoot(QStringLiteral("solid"));
+        const QImage textured = shoot(QStringLiteral("textured"));
+        QVERIFY(!solid.isNull() && !textured.isNull());
+        // Warm skin pixels (red over green over blue) only come from the texture.
+        auto skin = [](const QImage &image) {
+            int n = 0;
+            for (int y = 0; y < image.height(); y += 2) {
+                for (int x = 0; x < image.width(); x += 2) {
+                    const QColor c(image.pixel(x, y));
+                    n += c.red() > c.green() + 20 && c.green() > c.blue() + 10;
+                }
+            }
+            return n;
+        };
+        QVERIFY2(skin(textured) > skin(solid) + 300,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(skin(textured)).arg(skin(solid))));
+    }
 };
 
 QTEST_MAIN(TestCommandLine)
