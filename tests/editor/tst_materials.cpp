@@ -181,11 +181,18 @@ private Q_SLOTS:
         QTest::keyClicks(name, QString(32, QLatin1Char('a')));
         QCOMPARE(name->text().size(), 31);
         name->setText(doc->content().groups[g].name);
+        // The comment, one step (undone below with the rest).
+        auto *comment = panel->findChild<QLineEdit *>(QStringLiteral("groupComment"));
+        comment->setFocus();
+        QTest::keyClicks(comment, QStringLiteral("the head"));
+        QTest::keyClick(comment, Qt::Key_Return);
+        QCOMPARE(doc->content().groups[g].comment, QStringLiteral("the head"));
+        QCOMPARE(doc->undoStack()->count(), 3);
 
         // Hide: the Visible tick is the MS3D hidden flag, one undo step.
         list->topLevelItem(g)->setCheckState(3, Qt::Unchecked);
         QVERIFY(doc->content().groups[g].flags & kGroupHidden);
-        QCOMPARE(doc->undoStack()->count(), 3);
+        QCOMPARE(doc->undoStack()->count(), 4);
         // Select: its faces.
         DocumentSelection::clearFaces(*doc);
         QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("groupSelect")),
@@ -280,6 +287,32 @@ private Q_SLOTS:
         QVERIFY2(redBefore < 50 && redAfter > 1000,
                  qPrintable(QStringLiteral("%1 -> %2").arg(redBefore).arg(redAfter)));
         keepScreenshot(w, QStringLiteral("materials-panel.png"));
+
+        // Rename: typed as MS3D stores it (31 characters at most), one step.
+        auto *name = panel->findChild<QLineEdit *>(QStringLiteral("materialName"));
+        name->setFocus();
+        name->selectAll();
+        QTest::keyClicks(name, QString(40, QLatin1Char('s')));
+        QCOMPARE(name->text().size(), 31);
+        name->selectAll();
+        QTest::keyClicks(name, QStringLiteral("Skin"));
+        QTest::keyClick(name, Qt::Key_Return);
+        QCOMPARE(doc->content().materials[m].name, QStringLiteral("Skin"));
+        // Opacity (MS3D's transparency), one step.
+        const int beforeOpacity = doc->undoStack()->count();
+        typeInto(panel->findChild<QDoubleSpinBox *>(QStringLiteral("materialTransparency")),
+                 QStringLiteral("0.5"));
+        QCOMPARE(doc->content().materials[m].transparency, 0.5f);
+        QCOMPARE(doc->undoStack()->count(), beforeOpacity + 1);
+        // Delete: the group that used it is left without a material; undo gives it back.
+        const QByteArray beforeDelete = doc->fingerprint();
+        panel->setCurrentMaterial(m);
+        QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("materialDelete")),
+                          Qt::LeftButton);
+        QCOMPARE(int(doc->content().materials.size()), materials);
+        QCOMPARE(doc->content().groups[g].materialIndex, -1);
+        action(w, "actionUndo")->trigger();
+        QCOMPARE(doc->fingerprint(), beforeDelete);
     }
 
     void realCharactersDrawTextured_data()
