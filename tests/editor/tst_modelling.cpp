@@ -143,6 +143,26 @@ private Q_SLOTS:
         QVERIFY((point(*doc, v) - before).norm() > 1e-3);
         action(w, "actionUndo")->trigger();
         QCOMPARE(doc->fingerprint(), original);
+
+        // Scale (R): dragging from 50 to 100 pixels right of the pivot (the selection's centre)
+        // doubles every offset from it in the view's plane; the depth stays.
+        Eigen::AlignedBox3d box3;
+        for (int s : selected)
+            box3.extend(point(*doc, s));
+        const Eigen::Vector3d centre = box3.center();
+        const QPoint pivot = w.viewport()->projectToWindow(ViewKind::Front, centre).toPoint();
+        action(w, "actionToolScale")->trigger();
+        drag(render, pivot + QPoint(50, 0), pivot + QPoint(100, 0));
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        const Eigen::Vector3d scaled = point(*doc, v);
+        QVERIFY2(std::abs((scaled.x() - centre.x()) - 2.0 * (before.x() - centre.x())) <
+                         0.05 * box3.sizes().norm() &&
+                     std::abs((scaled.y() - centre.y()) - 2.0 * (before.y() - centre.y())) <
+                         0.05 * box3.sizes().norm(),
+                 qPrintable(QStringLiteral("%1,%2").arg(scaled.x()).arg(scaled.y())));
+        QCOMPARE(scaled.z(), before.z());
+        action(w, "actionUndo")->trigger();
+        QCOMPARE(doc->fingerprint(), original);
     }
 
     void transformPanelAppliesNumbers()
