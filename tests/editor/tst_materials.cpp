@@ -418,6 +418,7 @@ private Q_SLOTS:
         w.findChild<QDockWidget *>(QStringLiteral("uvEditorDock"))->show();
         w.findChild<QDockWidget *>(QStringLiteral("uvEditorDock"))->raise();
         QTRY_VERIFY(canvas->isVisible());
+        keepScreenshot(w, QStringLiteral("uv-editor.png"));
         const QPoint from = canvas->toPixel({0.5, 0.5}).toPoint();
         const QPoint to = canvas->toPixel({0.6, 0.5}).toPoint();
         QTest::mousePress(canvas, Qt::LeftButton, {}, from);
