@@ -190,7 +190,12 @@ void GroupsPanel::showCurrent()
     const MeshGroup &group = document->content().groups[g];
     const bool was = m_updating;
     m_updating = true;
-    m_name->setText(group.name);
+    // An imported name MS3D cannot store: the field offers the storable one (Enter renames to
+    // it) and says why; the validator would refuse every keystroke on the old one.
+    const QString problem = ms3dNameProblem(group.name, Ms3dNameKind::Group);
+    m_name->setText(problem.isEmpty() ? group.name : storableMs3dName(group.name));
+    m_nameProblem->setText(problem);
+    m_nameProblem->setVisible(!problem.isEmpty());
     m_comment->setText(group.comment);
     m_material->setCurrentIndex(std::max(0, m_material->findData(group.materialIndex)));
     m_updating = was;

@@ -216,7 +216,11 @@ void MaterialsPanel::showCurrent()
     }
     const bool was = m_updating;
     m_updating = true;
-    m_name->setText(m->name);
+    // As in the Groups panel: a name MS3D cannot store shows as the storable one, with why.
+    const QString problem = ms3dNameProblem(m->name, Ms3dNameKind::Material);
+    m_name->setText(problem.isEmpty() ? m->name : storableMs3dName(m->name));
+    m_nameProblem->setText(problem);
+    m_nameProblem->setVisible(!problem.isEmpty());
     for (int slot = 0; slot < 4; ++slot) {
         Material copy = *m;
         const QColor c = toColor(colorSlot(copy, slot));

@@ -17,6 +17,7 @@
 #include "editor/panels/uveditorpanel.h"
 #include "model/meshproperties.h"
 #include "model/modelling/groupoperations.h"
+#include "model/modelling/ms3dnames.h"
 #include "model/selection/documentselection.h"
 
 #include <QAction>
@@ -216,6 +217,22 @@ private Q_SLOTS:
         DocumentSelection::clearVertices(*doc);
         QCOMPARE(doc->fingerprint(), original);
         QCOMPARE(list->topLevelItemCount(), groups);
+
+        // An imported name MS3D cannot store (Cyrillic, too long): the field offers the
+        // storable one and says why; Enter renames the group to it.
+        DocumentContent imported = doc->content();
+        const QString bad = QStringLiteral("Тело ") + QString(40, QLatin1Char('x'));
+        imported.groups[0].name = bad;
+        doc->resetContent(std::move(imported));
+        panel->setCurrentGroup(0);
+        QCOMPARE(name->text(), storableMs3dName(bad));
+        QVERIFY(name->text().size() <= 31);
+        auto *problem = panel->findChild<QLabel *>(QStringLiteral("groupNameProblem"));
+        QVERIFY(problem->isVisible() && !problem->text().isEmpty());
+        name->setFocus();
+        QTest::keyClick(name, Qt::Key_Backspace); // editable: the field holds a storable name
+        QTest::keyClick(name, Qt::Key_Return);
+        QCOMPARE(doc->content().groups[0].name, storableMs3dName(bad).chopped(1));
     }
 
     void materialsPanelEditsOneStepEach()
