@@ -70,7 +70,7 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     shadingSolidWireframe =
         make("actionShadingSolidWireframe", "shading-solid-wireframe", QKeySequence(Qt::Key_8));
     shadingXRay = make("actionShadingXRay", "shading-xray", QKeySequence(Qt::Key_9));
-    shadingTextured = make("actionShadingTextured", "shading-solid", QKeySequence(Qt::Key_0));
+    shadingTextured = make("actionShadingTextured", "shading-textured", QKeySequence(Qt::Key_0));
     shadingGroup = new QActionGroup(this);
     for (QAction *a :
          {shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay, shadingTextured}) {
@@ -120,8 +120,8 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     toolSelect = make("actionToolSelect", "tool-select", QKeySequence(Qt::Key_Q));
     toolMove = make("actionToolMove", "tool-move", QKeySequence(Qt::Key_W));
     toolPaint = make("actionToolPaintWeights", "tool-paint-weights", QKeySequence(Qt::Key_B));
-    toolRotate = make("actionToolRotate", "tool-move", QKeySequence(Qt::Key_E));
-    toolScale = make("actionToolScale", "tool-move", QKeySequence(Qt::Key_R));
+    toolRotate = make("actionToolRotate", "tool-rotate", QKeySequence(Qt::Key_E));
+    toolScale = make("actionToolScale", "tool-scale", QKeySequence(Qt::Key_R));
     toolVertex = make("actionToolVertex", "select-vertices", QKeySequence(Qt::Key_V));
     toolFace = make("actionToolFace", "select-faces", QKeySequence(Qt::Key_T));
     toolPrimitive = make("actionToolPrimitive", nullptr, QKeySequence(Qt::Key_P));
