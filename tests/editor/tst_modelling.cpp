@@ -269,6 +269,52 @@ private Q_SLOTS:
         QCOMPARE(doc->undoStack()->index(), 0);
     }
 
+    void meshMenuActionIsOneStep_data()
+    {
+        QTest::addColumn<QString>("actionName");
+        QTest::addColumn<bool>("topology"); // adds or rewires triangles
+        QTest::newRow("duplicate") << "actionDuplicate" << true;
+        // Faces rewound against their neighbours are rebuilt with corner copies (MeshBuilder).
+        QTest::newRow("reverse winding") << "actionReverseWinding" << true;
+        QTest::newRow("unweld") << "actionUnweld" << true;
+        QTest::newRow("subdivide at centres") << "actionSubdivide3" << true;
+        QTest::newRow("flatten along Z") << "actionFlattenZ" << false;
+        QTest::newRow("smoothing group 3") << "actionSmoothingGroup3" << false;
+        QTest::newRow("smooth all") << "actionSmoothAll" << false;
+    }
+
+    void meshMenuActionIsOneStep()
+    {
+        // Each Mesh menu edit on a face selection: one undo step that changes the document,
+        // undone exactly.
+        QFETCH(QString, actionName);
+        QFETCH(bool, topology);
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        action(w, "actionModeFaces")->trigger();
+        // Selecting is not an undo step: the same selection before and after, from none.
+        auto select = [doc] {
+            DocumentSelection::clearVertices(*doc);
+            DocumentSelection::clearFaces(*doc);
+            DocumentSelection::selectFaces(*doc, std::vector<int>{0, 1, 2}, SelectionOp::Replace);
+        };
+        select();
+        const QByteArray before = doc->fingerprint();
+        const int faces = int(doc->mesh().n_faces());
+        const int vertices = int(doc->mesh().n_vertices());
+        QAction *a = w.findChild<QAction *>(actionName);
+        QVERIFY(a);
+        a->trigger();
+        QVERIFY2(doc->undoStack()->count() == 1, qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(doc->fingerprint() != before);
+        const bool grew =
+            int(doc->mesh().n_faces()) != faces || int(doc->mesh().n_vertices()) != vertices;
+        QCOMPARE(grew, topology);
+        action(w, "actionUndo")->trigger();
+        select();
+        QCOMPARE(doc->fingerprint(), before);
+    }
+
     void vertexAndFaceToolsMakeATriangle()
     {
         MainWindow &w = *m_window;
