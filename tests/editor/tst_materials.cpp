@@ -344,6 +344,11 @@ private Q_SLOTS:
                                 << "textured-zombie.png";
         QTest::newRow("beast") << "psionic_beast.ms3d"
                                << "textured-beast.png";
+        // Stored as "Textures\dwarf.jpg": a Windows separator, a folder in another case.
+        QTest::newRow("dwarf (H3DView)") << "psionic_dwarf_h3dview.ms3d"
+                                         << "textured-dwarf-h3dview.png";
+        QTest::newRow("bird") << "h3dview_Bird.ms3d"
+                              << "textured-bird.png";
     }
 
     void realCharactersDrawTextured()
