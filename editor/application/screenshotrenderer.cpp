@@ -77,12 +77,11 @@ bool showWeights(const CommandLineOptions &options, EditorState *state, QString 
     if (!joint.isValid())
         joint = rig.findByHanimName(options.weightsJoint);
     if (!joint.isValid()) {
-        *error =
-            QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
-                .arg(options.file.isEmpty()
-                         ? QCoreApplication::translate("ScreenshotRenderer", "the sample humanoid")
-                         : QDir::toNativeSeparators(options.file),
-                     options.weightsJoint);
+        *error = QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
+                     .arg(options.file.isEmpty() ? QCoreApplication::translate(
+                                                       "ScreenshotRenderer", "the sample humanoid")
+                                                 : QDir::toNativeSeparators(options.file),
+                          options.weightsJoint);
         return false;
     }
     state->selectJoint(joint);

@@ -252,7 +252,7 @@ void ViewportScene::updateWeightColors(std::span<const int> vertices, bool all)
         changed.reserve(vertices.size());
         for (int v : vertices)
             changed.push_back(static_cast<size_t>(v) < weights.size() ? weights[v]
-                                                                      : SkinInfluences{});
+                                                                       : SkinInfluences{});
         m_heatMap.update(vertices, changed);
     }
     m_heatJoint = joint;
