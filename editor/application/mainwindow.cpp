@@ -580,6 +580,13 @@ void MainWindow::updateActionStates()
     // In vertex and face mode Delete deletes the mesh selection (it says so if there is none).
     m_actions->deleteJoint->setEnabled(hasSelection ||
                                        m_state->selectionMode() != SelectionMode::Joints);
+    if (m_state->selectionMode() != SelectionMode::Joints) {
+        m_actions->deleteJoint->setText(tr("&Delete Selected Vertices or Faces"));
+        m_actions->deleteJoint->setStatusTip(tr("Delete the selected vertices or faces"));
+    } else if (m_actions->deleteJoint->text() != m_deleteJointText) {
+        m_actions->deleteJoint->setText(m_deleteJointText);
+        m_actions->deleteJoint->setStatusTip(m_deleteJointTip);
+    }
     m_actions->renameJoint->setEnabled(m_state->currentJoint().isValid());
     m_actions->frameSelected->setEnabled(hasSelection);
     m_actions->placeAtOrigin->setEnabled(!m_document->rig().isEmpty());
@@ -606,6 +613,8 @@ void MainWindow::updateActionStates()
 void MainWindow::retranslateUi()
 {
     m_actions->retranslate();
+    m_deleteJointText = m_actions->deleteJoint->text();
+    m_deleteJointTip = m_actions->deleteJoint->statusTip();
     m_actions->toolSelect->setText(m_selectTool->name());
     m_actions->toolMove->setText(m_moveTool->name());
     m_actions->toolRotate->setText(m_rotateTool->name());
@@ -645,8 +654,10 @@ void MainWindow::retranslateUi()
 
 void MainWindow::changeEvent(QEvent *event)
 {
-    if (event->type() == QEvent::LanguageChange)
+    if (event->type() == QEvent::LanguageChange) {
         retranslateUi();
+        updateActionStates(); // the Delete action's text follows the selection mode
+    }
     QMainWindow::changeEvent(event);
 }
 

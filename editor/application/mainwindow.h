@@ -180,6 +180,8 @@ private:
     AbstractTool *m_vertexTool;
     AbstractTool *m_faceTool;
     AbstractTool *m_primitiveTool;
+    /// The Delete action's joint-mode texts (it deletes the mesh selection in the other modes).
+    QString m_deleteJointText, m_deleteJointTip;
 };
 
 } // namespace marionette

@@ -242,7 +242,9 @@ private Q_SLOTS:
         QVERIFY(int(doc->mesh().n_faces()) >= faces + 6);
         action(w, "actionUndo")->trigger();
 
-        // Delete (the Delete key's action) in face mode deletes the faces, not a joint.
+        // Delete (the Delete key's action) in face mode deletes the faces, not a joint, and
+        // says so.
+        QVERIFY(action(w, "actionDeleteJoint")->text().contains(QStringLiteral("Faces")));
         const int joints = doc->rig().jointCount();
         DocumentSelection::selectFaces(*doc, std::vector<int>{0}, SelectionOp::Replace);
         action(w, "actionDeleteJoint")->trigger();
