@@ -144,6 +144,11 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
     if (!showWeights(options, &state, &error))
         return fail(error);
     ViewportWidget viewport(&state);
+    // Missing or broken textures: the faces draw in their material colour, the file is named.
+    QObject::connect(&viewport, &ViewportWidget::textureProblems, [](const QStringList &problems) {
+        for (const QString &problem : problems)
+            QTextStream(stderr) << "marionette: " << problem << "\n";
+    });
     viewport.resize(options.size);
     viewport.show();
     if (!waitExposed(viewport.windowHandle(), 10000))

@@ -6,6 +6,7 @@
 #include "referenceplanes.h"
 #include "selectionoverlay.h"
 #include "skeletonentity.h"
+#include "surfacedata.h"
 #include "viewhud.h"
 #include "viewportinput.h"
 #include "viewportmaterials.h"
@@ -146,6 +147,10 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     connect(state, &EditorState::selectionChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::hoveredJointChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::shadingModeChanged, this, &ViewportScene::updateShading);
+    connect(state, &EditorState::cursor3dChanged, this, [this] {
+        for (ViewKind view : kViews)
+            updateCursorMark(view);
+    });
     m_window->resize(widget->size().isEmpty() ? QSize(800, 600) : widget->size());
     relayout();
     updateShading();
@@ -153,6 +158,9 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     everything.parts = ChangeEvent::Everything;
     meshChanged(everything);
     setDocument(state->document());
+    // The mesh came before the document: the textured mode's parts need both.
+    if (m_surfaceStale)
+        updateShading();
 }
 
 ViewportScene::~ViewportScene()
@@ -183,6 +191,9 @@ void ViewportScene::documentChanged(const ChangeEvent &event)
     if (everything || event.touchesAny(ChangeEvent::Hierarchy | ChangeEvent::RestTransforms |
                                        ChangeEvent::JointProperties | ChangeEvent::Pose))
         updateSkeleton();
+    if (!everything && event.touches(ChangeEvent::Materials) &&
+        !event.touches(ChangeEvent::MeshTopology))
+        updateSurface();
     if (everything || event.touches(ChangeEvent::ReferenceImages))
         m_references->sync(m_document ? m_document->referenceImages()
                                       : std::vector<ReferenceImage>{});
@@ -200,6 +211,10 @@ void ViewportScene::meshChanged(const ChangeEvent &event)
     if (event.isEverything() || event.touches(ChangeEvent::MeshTopology)) {
         m_mesh->setMesh(arrays);
         updateWeightColors();
+        // A new document (or folder) finds its textures afresh.
+        if (event.isEverything())
+            m_textures.clear();
+        updateSurface();
     } else {
         if (event.touches(ChangeEvent::MeshGeometry))
             m_mesh->updateGeometry(arrays);
@@ -283,9 +298,40 @@ void ViewportScene::updateSkeleton()
                        m_jointRadius);
 }
 
+void ViewportScene::updateSurface()
+{
+    // Hidden groups (the MS3D flag the Groups panel sets) leave the surface in every mode.
+    if (m_document)
+        m_mesh->setHiddenFaces(hiddenFaces(m_document->content()));
+    if (m_state->shadingMode() != ShadingMode::Textured || !m_document) {
+        m_surfaceStale = true;
+        return;
+    }
+    SurfaceData data = buildSurfaceData(m_document->content(), m_document->filePath(), m_textures);
+    // The drawn mesh has not caught up with the document yet (its change comes next): build
+    // then, never parts that index past the buffers.
+    m_surfaceStale = data.faces != m_mesh->triangleCount();
+    if (m_surfaceStale)
+        return;
+    m_mesh->setCornerUvs(data.uvs);
+    m_mesh->setSurfaceTextures(data.images);
+    m_mesh->setSurfaceParts(data.parts);
+    const QStringList problems = m_textures.takeProblems();
+    // Queued: the first build runs while the views are being made, before anyone listens.
+    if (!problems.isEmpty())
+        QTimer::singleShot(0, this, [this, problems] { Q_EMIT textureProblems(problems); });
+}
+
+int ViewportScene::texturedPartCount() const
+{
+    return m_state->shadingMode() == ShadingMode::Textured ? m_mesh->surfacePartCount() : 0;
+}
+
 void ViewportScene::updateShading()
 {
     const ShadingMode mode = m_state->shadingMode();
+    if (mode == ShadingMode::Textured && m_surfaceStale)
+        updateSurface();
     m_mesh->setShading(mode);
     // The wireframe fills depth with the (invisible) surface to dim its hidden lines; the
     // skeleton must still show through it, as in X-ray.
@@ -391,6 +437,18 @@ void ViewportScene::updateViewDecorations(ViewKind view)
     m_grids[i]->update(camera(view), aspect(view), std::max(r.height(), 1), m_gridUnit);
     m_grids[i]->setEnabled(m_gridVisible);
     m_huds[i]->update(camera(view), r.size());
+    updateCursorMark(view);
+}
+
+void ViewportScene::updateCursorMark(ViewKind view)
+{
+    const QRect r = m_rects[viewIndex(view)];
+    const Eigen::Vector4d clip = viewProjection(view) * m_state->cursor3d().homogeneous();
+    const bool inFront = clip.w() > 1e-9;
+    const Eigen::Vector3d ndc =
+        inFront ? Eigen::Vector3d(clip.head<3>() / clip.w()) : Eigen::Vector3d::Zero();
+    const QPointF pixel((ndc.x() * 0.5 + 0.5) * r.width(), (0.5 - ndc.y() * 0.5) * r.height());
+    m_huds[viewIndex(view)]->setCursorMark(pixel, inFront && isVisible(view));
 }
 
 void ViewportScene::frameBox(const Eigen::AlignedBox3d &box, std::optional<ViewKind> only)
@@ -534,6 +592,9 @@ QImage ViewportScene::capture(int timeoutMs)
     // frame equal to the one before it is complete.
     QElapsedTimer timer;
     timer.start();
+    // A textured draw is left out until its texture is uploaded: wait for them first.
+    while (!m_mesh->surfaceReady() && timer.elapsed() < timeoutMs)
+        captureNext(std::max(1, timeoutMs - int(timer.elapsed())));
     QImage previous = captureNext(timeoutMs);
     while (!previous.isNull()) {
         const int remaining = timeoutMs - int(timer.elapsed());

@@ -12,6 +12,11 @@
 //                               real main window (mouse move → brush dab → heat-map colours →
 //                               the frame that shows them), front view maximised. Issue 7 asks
 //                               for ≤ 33 ms.
+//   BM_MoveSelectionFrame/65534 dragging all 65,534 vertices of that rigged model with the Move
+//                               tool in the maximised front view: one mouse move → the frame
+//                               that shows it (the preview re-skins, it does not rebuild).
+//                               Issue 9 asks for ≤ 33 ms. Counter idle_frame_ms: a frame of
+//                               the same scene with nothing moved (the renderer's own share).
 //   BM_OrbitFrame/1000000/Q     one orbit step of the perspective view (mouse move → the frame
 //                               that shows it) on a 1M-triangle mesh; Q = 1: quad layout (four
 //                               views drawn), Q = 0: the perspective view maximised.
@@ -27,6 +32,8 @@
 #include "editor/application/application.h"
 #include "editor/application/editorstate.h"
 #include "editor/application/mainwindow.h"
+#include "editor/application/modellingcontroller.h"
+#include "editor/tools/transformtool.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"
@@ -36,6 +43,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -246,6 +254,75 @@ BENCHMARK(BM_PaintStrokeFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(40);
+
+void BM_MoveSelectionFrame(benchmark::State &state)
+{
+    QTemporaryDir dir;
+    QString problem;
+    const QString path = writeLargestRig(dir, &problem);
+    if (path.isEmpty()) {
+        state.SkipWithError(problem.toStdString().c_str());
+        return;
+    }
+    DocumentContent content;
+    IoError error;
+    QStringList warnings;
+    if (!FormatRegistry::readFile(path, &content, &error, &warnings)) {
+        state.SkipWithError(error.message().toStdString().c_str());
+        return;
+    }
+    Document document;
+    document.resetContent(std::move(content), path);
+    if (int(document.mesh().n_vertices()) != state.range(0)) {
+        state.SkipWithError("the model has the wrong size");
+        return;
+    }
+    EditorState editorState;
+    editorState.setDocument(&document);
+    ModellingController modelling(&editorState);
+    TransformTool move(TransformTool::Mode::Move, &editorState, &modelling);
+    editorState.setSelectionMode(SelectionMode::Vertices);
+    editorState.setActiveTool(&move);
+    DocumentSelection::selectAllVertices(document);
+    ViewportWidget viewport(&editorState);
+    viewport.resize(1200, 900);
+    viewport.show();
+    viewport.maximiseView(ViewKind::Front);
+    viewport.frameAll();
+    if (viewport.captureFrame(60000).isNull()) {
+        state.SkipWithError("no frame rendered");
+        return;
+    }
+    // For reference: a frame of the same scene with nothing changed (the renderer's share).
+    QElapsedTimer idle;
+    idle.start();
+    constexpr int kIdleFrames = 5;
+    for (int i = 0; i < kIdleFrames; ++i)
+        viewport.captureNextFrame(60000);
+    state.counters["idle_frame_ms"] = double(idle.elapsed()) / kIdleFrames;
+    QWindow *window = viewport.renderWindow();
+    const QPoint start = viewport.viewRect(ViewKind::Front).center();
+    QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
+    int step = 0;
+    for (auto _ : state) {
+        ++step;
+        QTest::mouseMove(window, start + QPoint(2 * (step % 80), step % 7));
+        if (viewport.captureNextFrame(60000).isNull()) {
+            state.SkipWithError("no frame rendered");
+            break;
+        }
+    }
+    QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, start + QPoint(10, 0));
+    if (document.undoStack()->count() != 1)
+        state.SkipWithError("the drag did not end as one undo step");
+    state.counters["fps"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MoveSelectionFrame)
+    ->Arg(65534)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(30);
 
 void BM_OrbitFrame(benchmark::State &state)
 {
