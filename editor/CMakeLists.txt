@@ -1,6 +1,7 @@
 # marionette (the editor), in three libraries so that the layering is what the build links:
-#   marionette_editor_core  editor state, the posed mesh, the tools (no widgets of their own,
-#                           no Qt3D): what the views and the panels share
+#   marionette_editor_core  editor state, the posed mesh, the tools and the modelling controller
+#                           they call (no widgets of their own, no Qt3D): what the views and
+#                           the panels share
 #   marionette_viewport     editor/viewport/: the 3D views, the only target that links Qt3D
 #   marionette_editor       the application, its files and panels, on top of both
 # plus a thin main, so the GUI tests drive the real MainWindow.
@@ -9,7 +10,7 @@ list(FILTER MARIONETTE_EDITOR_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 
 set(MARIONETTE_EDITOR_CORE_SOURCES ${MARIONETTE_EDITOR_SOURCES})
 list(FILTER MARIONETTE_EDITOR_CORE_SOURCES INCLUDE REGEX
-     ".*/editor/(tools/.*|application/(editorstate|posedmesh)\\.(h|cpp))$")
+     ".*/editor/(tools/.*|application/(editorstate|posedmesh|modellingcontroller)\\.(h|cpp))$")
 set(MARIONETTE_VIEWPORT_SOURCES ${MARIONETTE_EDITOR_SOURCES})
 list(FILTER MARIONETTE_VIEWPORT_SOURCES INCLUDE REGEX ".*/editor/viewport/.*")
 list(REMOVE_ITEM MARIONETTE_EDITOR_SOURCES ${MARIONETTE_EDITOR_CORE_SOURCES}
