@@ -96,8 +96,20 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
             "Colour the mesh by the weights of <joint> (joint or H-Anim name; \"influences\": by "
             "influence count)."),
         QStringLiteral("joint"));
+    const QCommandLineOption poseOption(
+        QStringLiteral("pose"),
+        QCoreApplication::translate(
+            "CommandLine",
+            "Pose the skeleton from <pose.json> ({\"angles_deg\": {joint: [x, y, z]}}, the format "
+            "of marionette-cli pose) before rendering."),
+        QStringLiteral("pose.json"));
+    const QCommandLineOption limitsOption(
+        QStringLiteral("limits"),
+        QCoreApplication::translate("CommandLine",
+                                    "Draw the limit gizmo of <joint> (joint or H-Anim name)."),
+        QStringLiteral("joint"));
     parser.addOptions({screenshotOption, viewOption, sizeOption, shadingOption, windowOption,
-                       importOption, weightsOption});
+                       importOption, weightsOption, poseOption, limitsOption});
     parser.addPositionalArgument(
         QStringLiteral("FILE"),
         QCoreApplication::translate("CommandLine",
@@ -159,6 +171,16 @@ CommandLine::Outcome CommandLine::parse(const QStringList &arguments, CommandLin
     options.weightsJoint = parser.value(weightsOption);
     if (parser.isSet(weightsOption) && options.weightsJoint.isEmpty()) {
         *message = QCoreApplication::translate("CommandLine", "--weights needs a joint name.");
+        return Outcome::UsageError;
+    }
+    options.posePath = parser.value(poseOption);
+    if (parser.isSet(poseOption) && options.posePath.isEmpty()) {
+        *message = QCoreApplication::translate("CommandLine", "--pose needs a file name.");
+        return Outcome::UsageError;
+    }
+    options.limitsJoint = parser.value(limitsOption);
+    if (parser.isSet(limitsOption) && options.limitsJoint.isEmpty()) {
+        *message = QCoreApplication::translate("CommandLine", "--limits needs a joint name.");
         return Outcome::UsageError;
     }
     *out = options;

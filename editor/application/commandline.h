@@ -29,6 +29,10 @@ struct CommandLineOptions
     /// --weights JOINT: colour the mesh by JOINT's weights (the heat map); "influences" colours by
     /// influence count instead. Empty: no weight colours.
     QString weightsJoint;
+    /// --pose POSE.json: pose the skeleton (the `marionette-cli pose` format) before rendering.
+    QString posePath;
+    /// --limits JOINT: draw JOINT's limit gizmo (joint or H-Anim name).
+    QString limitsJoint;
 
     bool screenshot() const { return !screenshotPath.isEmpty(); }
 };

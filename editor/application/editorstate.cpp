@@ -18,6 +18,9 @@ void EditorState::setDocument(Document *document)
     m_posedMesh->setDocument(document);
     m_selection.clear();
     m_hovered = {};
+    m_pinned.clear();
+    m_reach.clear();
+    m_dhFrames.clear();
     Q_EMIT documentChanged(document);
     Q_EMIT selectionChanged();
 }
@@ -146,6 +149,124 @@ void EditorState::setWeightThreshold(double threshold)
         return;
     m_weightThreshold = threshold;
     Q_EMIT selectionOptionsChanged();
+}
+
+void EditorState::setPoseMode(bool on)
+{
+    if (m_poseMode == on)
+        return;
+    m_poseMode = on;
+    Q_EMIT poseModeChanged(on);
+}
+
+void EditorState::setRespectLimits(bool on)
+{
+    if (m_respectLimits == on)
+        return;
+    m_respectLimits = on;
+    Q_EMIT poseOptionsChanged();
+}
+
+void EditorState::setLimitGizmoDisplay(LimitGizmoDisplay display)
+{
+    if (m_limitDisplay == display)
+        return;
+    m_limitDisplay = display;
+    Q_EMIT gizmosChanged();
+}
+
+std::vector<JointId> EditorState::limitGizmoJoints() const
+{
+    if (!m_document)
+        return {};
+    if (m_limitDisplay == LimitGizmoDisplay::All) {
+        std::vector<JointId> all;
+        for (const RigJoint &joint : m_document->rig().joints())
+            all.push_back(joint.id);
+        return all;
+    }
+    if ((m_limitDisplay == LimitGizmoDisplay::Selected || m_limitForced) &&
+        currentJoint().isValid())
+        return {currentJoint()};
+    return {};
+}
+
+void EditorState::setLimitGizmoForced(bool on)
+{
+    if (m_limitForced == on)
+        return;
+    m_limitForced = on;
+    Q_EMIT gizmosChanged();
+}
+
+void EditorState::setRotateGizmoVisible(bool on)
+{
+    if (m_rotateGizmo == on)
+        return;
+    m_rotateGizmo = on;
+    Q_EMIT gizmosChanged();
+}
+
+void EditorState::setHoveredGizmoPart(const GizmoPartRef &part)
+{
+    if (m_hoveredPart == part)
+        return;
+    m_hoveredPart = part;
+    Q_EMIT gizmosChanged();
+}
+
+void EditorState::setActiveGizmoPart(const GizmoPartRef &part)
+{
+    if (m_activePart == part)
+        return;
+    m_activePart = part;
+    Q_EMIT gizmosChanged();
+}
+
+void EditorState::setLimitGizmoReference(const std::optional<Eigen::Vector3d> &angles)
+{
+    m_limitReference = angles;
+    Q_EMIT gizmosChanged();
+}
+
+void EditorState::setJointPinned(JointId joint, bool pinned)
+{
+    if (m_pinned.contains(joint) == pinned)
+        return;
+    if (pinned)
+        m_pinned.insert(joint);
+    else
+        m_pinned.remove(joint);
+    Q_EMIT poseOptionsChanged();
+}
+
+void EditorState::setPinFeet(bool on)
+{
+    if (m_pinFeet == on)
+        return;
+    m_pinFeet = on;
+    Q_EMIT poseOptionsChanged();
+}
+
+void EditorState::setIkChainLength(int joints)
+{
+    joints = std::max(0, joints);
+    if (m_ikChainLength == joints)
+        return;
+    m_ikChainLength = joints;
+    Q_EMIT poseOptionsChanged();
+}
+
+void EditorState::setReachCloud(std::vector<Eigen::Vector3f> points)
+{
+    m_reach = std::move(points);
+    Q_EMIT reachCloudChanged();
+}
+
+void EditorState::setDhFrames(std::vector<Eigen::Matrix4d> frames)
+{
+    m_dhFrames = std::move(frames);
+    Q_EMIT dhFramesChanged();
 }
 
 void EditorState::setToolOverlay(const ToolOverlay &overlay)

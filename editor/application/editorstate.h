@@ -3,12 +3,14 @@
 #include "model/jointid.h"
 #include "model/weights/weightbrushsettings.h"
 
+#include <Eigen/Core>
 #include <QColor>
 #include <QObject>
 #include <QPolygonF>
 #include <QSet>
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace marionette {
@@ -39,6 +41,22 @@ struct ToolOverlay
     bool closed = true;
     QColor color = QColor(255, 255, 255);
 };
+
+/// A part of the pose gizmo or of the limit gizmo that the cursor is over or that a tool drags:
+/// `kind` says which gizmo part (see RotateGizmo::Part and LimitGizmo::Handle), `index` which one
+/// of its kind (an axis, a rim handle). Invalid (joint invalid) when nothing.
+struct GizmoPartRef
+{
+    JointId joint;
+    int kind = -1;
+    int index = -1;
+
+    bool isValid() const { return joint.isValid() && kind >= 0; }
+    friend bool operator==(const GizmoPartRef &, const GizmoPartRef &) = default;
+};
+
+/// Which joints get their limit gizmo drawn.
+enum class LimitGizmoDisplay { Off, Selected, All };
 
 /// Editor-wide state shared by the main window, the panels, the tools and the viewport: the
 /// current document, the joint selection, hover, mirror mode, shading and the active tool.
@@ -104,6 +122,53 @@ public:
     double weightThreshold() const { return m_weightThreshold; }
     void setWeightThreshold(double threshold);
 
+    /// Pose mode: the Rotate tool and IK pose joints; rest editing (the Move tool) waits. The
+    /// pose stays when the mode is left (it is document data).
+    bool poseMode() const { return m_poseMode; }
+    void setPoseMode(bool on);
+    /// Posing clamps angles to the joints' limits (DofLimits::project); on by default.
+    bool respectLimits() const { return m_respectLimits; }
+    void setRespectLimits(bool on);
+    /// Limit gizmos in the views: none, the current joint's, or every joint's. Tools that edit
+    /// limits show the current joint's whatever this says (limitGizmoJoints()).
+    LimitGizmoDisplay limitGizmoDisplay() const { return m_limitDisplay; }
+    void setLimitGizmoDisplay(LimitGizmoDisplay display);
+    /// The joints whose limit gizmo is drawn now.
+    std::vector<JointId> limitGizmoJoints() const;
+    /// Set by a tool that needs the current joint's limit gizmo (the Limits tool).
+    void setLimitGizmoForced(bool on);
+    /// The rotate gizmo (axis rings and trackball) at the current joint (the Rotate tool).
+    bool rotateGizmoVisible() const { return m_rotateGizmo; }
+    void setRotateGizmoVisible(bool on);
+    /// The gizmo part under the cursor and the one being dragged (highlighted).
+    const GizmoPartRef &hoveredGizmoPart() const { return m_hoveredPart; }
+    const GizmoPartRef &activeGizmoPart() const { return m_activePart; }
+    void setHoveredGizmoPart(const GizmoPartRef &part);
+    void setActiveGizmoPart(const GizmoPartRef &part);
+    /// While a limit handle is dragged the gizmo keeps the frame it had at the press (the joint is
+    /// posed at the bound meanwhile, which would turn the frame under the cursor): the pose
+    /// angles the gizmo is drawn about, for `joint`. Empty: the joint's current pose.
+    const std::optional<Eigen::Vector3d> &limitGizmoReference() const { return m_limitReference; }
+    void setLimitGizmoReference(const std::optional<Eigen::Vector3d> &angles);
+
+    /// Joints IK keeps in place (the Pin toggle; not saved).
+    const QSet<JointId> &pinnedJoints() const { return m_pinned; }
+    bool isJointPinned(JointId joint) const { return m_pinned.contains(joint); }
+    void setJointPinned(JointId joint, bool pinned);
+    /// IK pins the feet (the ankles not above the dragged joint) as well as the pinned joints.
+    bool pinFeet() const { return m_pinFeet; }
+    void setPinFeet(bool on);
+    /// Most joints IK moves above the dragged one; 0: up to the first pinned joint.
+    int ikChainLength() const { return m_ikChainLength; }
+    void setIkChainLength(int joints);
+
+    /// The reach envelope drawn as a point cloud (model space); empty: none.
+    const std::vector<Eigen::Vector3f> &reachCloud() const { return m_reach; }
+    void setReachCloud(std::vector<Eigen::Vector3f> points);
+    /// DH frames drawn as axis triads (world matrices, base first); empty: none.
+    const std::vector<Eigen::Matrix4d> &dhFrames() const { return m_dhFrames; }
+    void setDhFrames(std::vector<Eigen::Matrix4d> frames);
+
     const ToolOverlay &toolOverlay() const { return m_overlay; }
     /// What the active tool draws over a view (an empty path clears it).
     void setToolOverlay(const ToolOverlay &overlay);
@@ -127,6 +192,13 @@ Q_SIGNALS:
     void weightDisplayChanged(marionette::WeightDisplay display);
     void brushSettingsChanged();
     void statusMessageChanged(const QString &message);
+    void poseModeChanged(bool on);
+    /// Respect limits, pins, pin feet, chain length.
+    void poseOptionsChanged();
+    /// Anything the pose and limit gizmos draw from the state (visibility, hover, drag).
+    void gizmosChanged();
+    void reachCloudChanged();
+    void dhFramesChanged();
 
 private:
     Document *m_document = nullptr;
@@ -146,6 +218,19 @@ private:
     WeightBrushSettings m_brush;
     double m_brushPixels = 40.0;
     ToolOverlay m_overlay;
+    bool m_poseMode = false;
+    bool m_respectLimits = true;
+    LimitGizmoDisplay m_limitDisplay = LimitGizmoDisplay::Off;
+    bool m_limitForced = false;
+    bool m_rotateGizmo = false;
+    GizmoPartRef m_hoveredPart;
+    GizmoPartRef m_activePart;
+    std::optional<Eigen::Vector3d> m_limitReference;
+    QSet<JointId> m_pinned;
+    bool m_pinFeet = true;
+    int m_ikChainLength = 0;
+    std::vector<Eigen::Vector3f> m_reach;
+    std::vector<Eigen::Matrix4d> m_dhFrames;
 };
 
 } // namespace marionette

@@ -1,5 +1,7 @@
 #include "editor/application/mainactions.h"
 
+#include "editor/application/poseactions.h"
+
 #include "model/hanim/hanimtemplate.h"
 
 #include <QAction>
@@ -118,8 +120,10 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     toolSelect = make("actionToolSelect", "tool-select", QKeySequence(Qt::Key_Q));
     toolMove = make("actionToolMove", "tool-move", QKeySequence(Qt::Key_W));
     toolPaint = make("actionToolPaintWeights", "tool-paint-weights", QKeySequence(Qt::Key_B));
+    toolRotate = make("actionToolRotate", "tool-rotate", QKeySequence(Qt::Key_E));
+    toolLimits = make("actionToolLimits", "tool-limits", QKeySequence(Qt::Key_D));
     toolGroup = new QActionGroup(this);
-    for (QAction *a : {toolSelect, toolMove, toolPaint}) {
+    for (QAction *a : {toolSelect, toolMove, toolPaint, toolRotate, toolLimits}) {
         a->setCheckable(true);
         toolGroup->addAction(a);
     }
@@ -140,6 +144,7 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     about = make("actionAbout", "help-about", {});
     about->setMenuRole(QAction::AboutRole);
     shortcuts = make("actionShortcuts", "help-shortcuts", QKeySequence(Qt::Key_F1));
+    pose = new PoseActions(window);
 }
 
 QAction *MainActions::make(const char *objectName, const char *icon, const QKeySequence &shortcut)
@@ -159,7 +164,7 @@ QAction *MainActions::make(const char *objectName, const char *icon, const QKeyS
 
 QList<QAction *> MainActions::allActions() const
 {
-    return m_actions;
+    return m_actions + pose->allActions();
 }
 
 void MainActions::buildMenus()
@@ -200,6 +205,7 @@ void MainActions::buildMenus()
     shadingMenu->setObjectName(QStringLiteral("menuShading"));
     shadingMenu->addActions({shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay});
     viewMenu->addActions({showGrid, showBones, bonesInFront});
+    pose->addViewActions(viewMenu);
     weightDisplayMenu = viewMenu->addMenu(QString());
     weightDisplayMenu->setObjectName(QStringLiteral("menuWeightDisplay"));
     weightDisplayMenu->addActions({weightsOff, weightsActiveJoint, weightsInfluenceCount});
@@ -231,8 +237,9 @@ void MainActions::buildMenus()
 
     toolsMenu = bar->addMenu(QString());
     toolsMenu->setObjectName(QStringLiteral("menuTools"));
-    toolsMenu->addActions({toolSelect, toolMove, toolPaint});
+    toolsMenu->addActions({toolSelect, toolMove, toolPaint, toolRotate, toolLimits});
 
+    pose->buildMenu(bar, nullptr);
     helpMenu = bar->addMenu(QString());
     helpMenu->setObjectName(QStringLiteral("menuHelp"));
     helpMenu->addActions({shortcuts, about});
@@ -246,7 +253,8 @@ void MainActions::buildMenus()
     mainToolBar->addSeparator();
     mainToolBar->addActions({importMesh, importReference});
     mainToolBar->addSeparator();
-    mainToolBar->addActions({toolSelect, toolMove, toolPaint});
+    pose->addToolBarActions(mainToolBar);
+    mainToolBar->addActions({toolSelect, toolMove, toolRotate, toolLimits, toolPaint});
     mainToolBar->addSeparator();
     mainToolBar->addActions({modeJoints, modeVertices, modeFaces, lassoSelect});
     mainToolBar->addSeparator();
@@ -366,9 +374,10 @@ void MainActions::retranslate()
 
     about->setText(tr("&About Marionette"));
     shortcuts->setText(tr("&Keyboard Shortcuts"));
+    pose->retranslate();
 
     // Tooltips repeat the text and show the shortcut (toolbar buttons have no other hint).
-    for (QAction *a : std::as_const(m_actions)) {
+    for (QAction *a : allActions()) {
         QString text = a->text().remove(QLatin1Char('&')).remove(QStringLiteral("…"));
         if (!a->shortcut().isEmpty())
             text = tr("%1 (%2)").arg(text, a->shortcut().toString(QKeySequence::NativeText));

@@ -13,6 +13,8 @@ class QToolButton;
 
 namespace marionette {
 
+class PoseActions;
+
 /// Every action of the main window with its icon, shortcut and object name ("actionSave", ...,
 /// so tests find them with findChild), the menus and the main toolbar. retranslate() sets all
 /// texts again after a language switch. The window connects the actions to what they do.
@@ -48,11 +50,13 @@ public:
     QAction *selectAll, *selectNone, *selectInvert, *selectGrow, *selectShrink, *selectLinked;
     QAction *selectByJoint, *lassoSelect, *ignoreBackFaces;
     // Tools (texts come from the tools; the window sets them).
-    QAction *toolSelect, *toolMove, *toolPaint;
+    QAction *toolSelect, *toolMove, *toolPaint, *toolRotate, *toolLimits;
     // View ▸ Weights
     QAction *weightsOff, *weightsActiveJoint, *weightsInfluenceCount;
     QActionGroup *weightDisplayGroup;
     QActionGroup *toolGroup;
+    // Pose menu, pose mode, limit gizmo toggles.
+    PoseActions *pose;
     // Help
     QAction *about, *shortcuts;
 

@@ -3,6 +3,8 @@
 #include "editor/application/editorstate.h"
 #include "editor/application/languagemanager.h"
 #include "editor/application/mainactions.h"
+#include "editor/application/poseactions.h"
+#include "editor/application/posecontroller.h"
 #include "editor/application/preferences.h"
 #include "editor/application/preferencesdialog.h"
 #include "editor/application/samplecontent.h"
@@ -15,7 +17,9 @@
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/outlinerpanel.h"
 #include "editor/panels/referenceimagespanel.h"
+#include "editor/tools/limitstool.h"
 #include "editor/tools/movejointtool.h"
+#include "editor/tools/posetool.h"
 #include "editor/tools/selecttool.h"
 #include "editor/tools/weightpainttool.h"
 #include "editor/viewport/viewportwidget.h"
@@ -59,6 +63,7 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_skeleton = new SkeletonController(m_state, m_prompts, this);
     m_selection = new SelectionController(m_state, this);
     m_weights = new WeightsController(m_state, this);
+    m_pose = new PoseController(m_state, m_prompts, this);
     // No file given: the editor opens on the built-in sample humanoid.
     m_document->resetContent(SampleContent::make());
 
@@ -68,6 +73,8 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_selectTool = new SelectTool(m_state, this);
     m_moveTool = new MoveJointTool(m_state, this);
     m_paintTool = new WeightPaintTool(m_state, this);
+    m_poseTool = new PoseTool(m_state, this);
+    m_limitsTool = new LimitsTool(m_state, this);
 
     m_actions = new MainActions(this);
     m_actions->buildMenus();
@@ -79,7 +86,12 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_toolLabel->setObjectName(QStringLiteral("toolLabel"));
     m_selectionLabel = new QLabel(this);
     m_selectionLabel->setObjectName(QStringLiteral("selectionLabel"));
+    m_modeLabel = new QLabel(this);
+    m_modeLabel->setObjectName(QStringLiteral("modeLabel"));
+    m_modeLabel->setStyleSheet(QStringLiteral("QLabel { color: #fb8c00; font-weight: bold; }"));
+    m_modeLabel->hide();
     statusBar()->addWidget(m_hoverLabel, 1);
+    statusBar()->addPermanentWidget(m_modeLabel);
     statusBar()->addPermanentWidget(m_selectionLabel);
     statusBar()->addPermanentWidget(m_toolLabel);
 
@@ -267,6 +279,7 @@ void MainWindow::connectActions()
     connect(m_weights, &WeightsController::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     connect(a->toolPaint, &QAction::triggered, this, [this] { m_brushDock->raise(); });
+    connectPoseActions();
     connect(a->about, &QAction::triggered, this, &MainWindow::showAbout);
     connect(a->shortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
 }
@@ -304,6 +317,8 @@ void MainWindow::connectState()
         m_actions->toolSelect->setChecked(tool == m_selectTool);
         m_actions->toolMove->setChecked(tool == m_moveTool);
         m_actions->toolPaint->setChecked(tool == m_paintTool);
+        m_actions->toolRotate->setChecked(tool == m_poseTool);
+        m_actions->toolLimits->setChecked(tool == m_limitsTool);
         updateToolText();
     });
     // Tools put what they are doing (a drag in progress, ...) in the state's status message.
@@ -338,6 +353,34 @@ void MainWindow::activateTool(AbstractTool *tool)
     m_state->setActiveTool(tool);
     if (tool)
         tool->activate();
+}
+
+void MainWindow::connectPoseActions()
+{
+    MainActions *a = m_actions;
+    connect(a->toolRotate, &QAction::triggered, this, [this] { activateTool(m_poseTool); });
+    connect(a->toolLimits, &QAction::triggered, this, [this] { activateTool(m_limitsTool); });
+    connect(a->pose->poseMode, &QAction::toggled, m_state, &EditorState::setPoseMode);
+    connect(m_state, &EditorState::poseModeChanged, this, &MainWindow::poseModeChanged);
+    m_pose->connectActions(a->pose);
+    connect(m_pose, &PoseController::message, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    poseModeChanged(m_state->poseMode());
+}
+
+void MainWindow::poseModeChanged(bool on)
+{
+    m_actions->pose->poseMode->setChecked(on);
+    m_actions->toolMove->setEnabled(!on);
+    m_actions->toolRotate->setEnabled(on);
+    m_modeLabel->setVisible(on);
+    m_modeLabel->setText(tr("Pose mode"));
+    // Entering pose mode takes the Rotate tool (unless the limits are being edited); leaving it
+    // gives the rest pose's Move tool its place back.
+    if (on && m_state->activeTool() != m_limitsTool)
+        activateTool(m_poseTool);
+    else if (!on && m_state->activeTool() == m_poseTool)
+        activateTool(m_moveTool);
 }
 
 bool MainWindow::openFile(const QString &path)
@@ -523,6 +566,11 @@ void MainWindow::retranslateUi()
     m_actions->toolPaint->setStatusTip(m_paintTool->statusText());
     m_actions->toolSelect->setStatusTip(m_selectTool->statusText());
     m_actions->toolMove->setStatusTip(m_moveTool->statusText());
+    m_actions->toolRotate->setText(m_poseTool->name());
+    m_actions->toolRotate->setStatusTip(m_poseTool->statusText());
+    m_actions->toolLimits->setText(m_limitsTool->name());
+    m_actions->toolLimits->setStatusTip(m_limitsTool->statusText());
+    m_modeLabel->setText(tr("Pose mode"));
     m_outlinerDock->setWindowTitle(tr("Skeleton"));
     m_inspectorDock->setWindowTitle(tr("Joint"));
     m_historyDock->setWindowTitle(tr("History"));

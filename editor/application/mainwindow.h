@@ -21,6 +21,9 @@ class JointInspector;
 class LanguageManager;
 class MainActions;
 class OutlinerPanel;
+class PoseController;
+class PoseTool;
+class LimitsTool;
 class RecentFiles;
 class ReferenceImagesPanel;
 class SelectionController;
@@ -59,6 +62,7 @@ public:
     SkeletonController *skeleton() const { return m_skeleton; }
     SelectionController *selection() const { return m_selection; }
     WeightsController *weights() const { return m_weights; }
+    PoseController *pose() const { return m_pose; }
     WeightsPanel *weightsPanel() const { return m_weightsPanel; }
     BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
@@ -112,6 +116,9 @@ private:
     void updateInteractionLock();
     void updateHistoryNote();
     void activateTool(AbstractTool *tool);
+    /// Pose mode on or off: the Rotate tool takes the Move tool's place, and back.
+    void poseModeChanged(bool on);
+    void connectPoseActions();
     void showPreferences();
     void showShortcuts();
     void showAbout();
@@ -151,6 +158,10 @@ private:
     AbstractTool *m_selectTool;
     AbstractTool *m_moveTool;
     WeightPaintTool *m_paintTool;
+    PoseTool *m_poseTool;
+    LimitsTool *m_limitsTool;
+    PoseController *m_pose;
+    QLabel *m_modeLabel;
 };
 
 } // namespace marionette

@@ -3,6 +3,7 @@
 #include "editor/application/commandline.h"
 #include "editor/application/editorstate.h"
 #include "editor/application/mainwindow.h"
+#include "editor/application/posefile.h"
 #include "editor/application/samplecontent.h"
 #include "editor/application/userprompts.h"
 #include "editor/viewport/viewportwidget.h"
@@ -62,6 +63,50 @@ bool save(const QImage &image, const QString &path, QString *error)
     return true;
 }
 
+/// The joint called `name` (joint or H-Anim name) in `state`'s document, or an error naming the
+/// file.
+JointId namedJoint(const CommandLineOptions &options, EditorState *state, const QString &name,
+                   QString *error)
+{
+    const Rig &rig = state->document()->rig();
+    JointId joint = rig.findByName(name);
+    if (!joint.isValid())
+        joint = rig.findByHanimName(name);
+    if (!joint.isValid())
+        *error =
+            QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
+                .arg(options.file.isEmpty()
+                         ? QCoreApplication::translate("ScreenshotRenderer", "the sample humanoid")
+                         : QDir::toNativeSeparators(options.file),
+                     name);
+    return joint;
+}
+
+/// Applies --limits: JOINT's limit gizmo (its frame drawn as the pose has it).
+bool showLimits(const CommandLineOptions &options, EditorState *state, QString *error)
+{
+    if (options.limitsJoint.isEmpty())
+        return true;
+    const JointId joint = namedJoint(options, state, options.limitsJoint, error);
+    if (!joint.isValid())
+        return false;
+    state->selectJoint(joint);
+    state->setLimitGizmoDisplay(LimitGizmoDisplay::Selected);
+    return true;
+}
+
+/// Applies --pose to `content`: false and an error naming the pose file.
+bool applyPose(const CommandLineOptions &options, DocumentContent *content, QString *error)
+{
+    if (options.posePath.isEmpty())
+        return true;
+    QString problem;
+    if (applyPoseFile(options.posePath, &content->rig, &problem))
+        return true;
+    *error = QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(options.posePath), problem);
+    return false;
+}
+
 /// Applies --weights to `state`: the heat map of a joint (by name or H-Anim name) selected as
 /// the current one, or the influence counts. False with a message for an unknown joint.
 bool showWeights(const CommandLineOptions &options, EditorState *state, QString *error)
@@ -77,11 +122,12 @@ bool showWeights(const CommandLineOptions &options, EditorState *state, QString 
     if (!joint.isValid())
         joint = rig.findByHanimName(options.weightsJoint);
     if (!joint.isValid()) {
-        *error = QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
-                     .arg(options.file.isEmpty() ? QCoreApplication::translate(
-                                                       "ScreenshotRenderer", "the sample humanoid")
-                                                 : QDir::toNativeSeparators(options.file),
-                          options.weightsJoint);
+        *error =
+            QCoreApplication::translate("ScreenshotRenderer", "%1 has no joint called %2")
+                .arg(options.file.isEmpty()
+                         ? QCoreApplication::translate("ScreenshotRenderer", "the sample humanoid")
+                         : QDir::toNativeSeparators(options.file),
+                     options.weightsJoint);
         return false;
     }
     state->selectJoint(joint);
@@ -106,6 +152,8 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
     }
 
     QString error;
+    if (!applyPose(options, &content, &error))
+        return fail(error);
     if (options.wholeWindow) {
         // The whole editor, as a user sees it (menus, panels): for the README.
         MainWindow window;
@@ -117,7 +165,8 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
         if (!options.importMesh.isEmpty() && !window.importFile(options.importMesh))
             return 1;
         window.editorState()->setShadingMode(options.shading);
-        if (!showWeights(options, window.editorState(), &error))
+        if (!showWeights(options, window.editorState(), &error) ||
+            !showLimits(options, window.editorState(), &error))
             return fail(error);
         window.resize(options.size);
         window.show();
@@ -141,7 +190,7 @@ int ScreenshotRenderer::run(const CommandLineOptions &options)
     EditorState state;
     state.setDocument(&document);
     state.setShadingMode(options.shading);
-    if (!showWeights(options, &state, &error))
+    if (!showWeights(options, &state, &error) || !showLimits(options, &state, &error))
         return fail(error);
     ViewportWidget viewport(&state);
     viewport.resize(options.size);

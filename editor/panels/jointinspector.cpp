@@ -2,8 +2,10 @@
 
 #include "doflimitseditor.h"
 #include "mirroredjointedit.h"
+#include "poseeditor.h"
 
 #include "editor/application/editorstate.h"
+#include "editor/tools/jointframe.h"
 #include "model/commands/jointmirror.h"
 #include "model/commands/movejointcommand.h"
 #include "model/commands/renamejointcommand.h"
@@ -11,9 +13,11 @@
 #include "model/commands/rigframes.h"
 #include "model/commands/setdoflimitscommand.h"
 #include "model/commands/setjointpropertiescommand.h"
+#include "model/commands/setposecommand.h"
 #include "model/commands/setrestrotationcommand.h"
 #include "model/document.h"
 #include "model/hanim/hanimtemplate.h"
+#include "model/limitpresets.h"
 
 #include <QComboBox>
 #include <QCompleter>
@@ -131,11 +135,13 @@ JointInspector::JointInspector(EditorState *state, QWidget *parent)
     m_axisRow = row(formHost, m_axis);
     m_limits = new DofLimitsEditor(formHost);
     m_limits->setObjectName(QStringLiteral("limitsEditor"));
+    m_pose = new PoseEditor(state, formHost);
+    m_pose->setObjectName(QStringLiteral("poseEditor"));
 
     // Labels get their texts in retranslateUi() (QFormLayout makes none for an empty text).
-    for (QWidget *field :
-         std::initializer_list<QWidget *>{m_name, m_hanimName, m_parent, row(formHost, m_offset),
-                                          row(formHost, m_rotation), m_type, m_axisRow, m_limits})
+    for (QWidget *field : std::initializer_list<QWidget *>{
+             m_name, m_hanimName, m_parent, row(formHost, m_offset), row(formHost, m_rotation),
+             m_type, m_axisRow, m_limits, m_pose})
         m_form->addRow(new QLabel(formHost), field);
 
     m_error = new QLabel(formHost);
@@ -166,6 +172,10 @@ JointInspector::JointInspector(EditorState *state, QWidget *parent)
         connect(m_axis[a], &QDoubleSpinBox::editingFinished, this, &JointInspector::commitAxis);
     }
     connect(m_limits, &DofLimitsEditor::limitsEdited, this, &JointInspector::commitLimits);
+    connect(m_limits, &DofLimitsEditor::presetRequested, this, &JointInspector::applyPreset);
+    connect(m_limits, &DofLimitsEditor::mirrorRequested, this, &JointInspector::mirrorLimits);
+    connect(m_pose, &PoseEditor::poseEdited, this, &JointInspector::commitPose);
+    connect(state, &EditorState::poseOptionsChanged, this, &JointInspector::refresh);
     connect(state, &EditorState::selectionChanged, this, &JointInspector::refresh);
     connect(m_document, &Document::changed, this, &JointInspector::onDocumentChanged);
     retranslateUi();
@@ -193,6 +203,7 @@ void JointInspector::retranslateUi()
     label(m_type, tr("Type"));
     label(m_axisRow, tr("Hinge axis"));
     label(m_limits, tr("Limits"));
+    label(m_pose, tr("Pose"));
     m_type->setItemText(0, tr("Ball (3 angles)"));
     m_type->setItemText(1, tr("Hinge (1 angle)"));
     m_type->setItemText(2, tr("Fixed"));
@@ -270,7 +281,11 @@ void JointInspector::refresh()
     m_axisRow->setVisible(joint->type == JointType::Hinge);
     if (QWidget *label = m_form->labelForField(m_axisRow))
         label->setVisible(joint->type == JointType::Hinge);
-    m_limits->setLimits(joint->limits, joint->type);
+    const std::vector<Eigen::Matrix4d> world = m_document->rig().posedWorldMatrices();
+    const std::optional<JointFrame> frame = JointFrame::of(m_document->rig(), world, m_joint);
+    m_limits->setLimits(joint->limits, joint->type,
+                        frame ? frame->boneLocal : Eigen::Vector3d::UnitY());
+    m_pose->setPose(m_joint, joint->pose, joint->limits, joint->type);
     m_updating = false;
 }
 
@@ -435,6 +450,69 @@ void JointInspector::commitLimits(const DofLimits &limits)
             return std::make_unique<SetDofLimitsCommand>(
                 m_document, target, mirrored ? MirroredJointEdit::mirroredLimits(limits) : limits);
         },
+        &error);
+    report(ok, error);
+}
+
+void JointInspector::commitPose(const Eigen::Vector3d &angles, int dragId)
+{
+    const RigJoint *joint = m_document->rig().joint(m_joint);
+    if (m_updating || !joint)
+        return;
+    std::vector<JointPose> poses{{m_joint, angles}};
+    if (m_state->mirrorMode()) {
+        const JointId partner = mirrorPartner(m_document->rig(), m_joint);
+        if (partner.isValid())
+            poses.push_back({partner, mirroredAnglesAcrossX(angles)});
+    }
+    QString error;
+    const bool ok = pushCommand(
+        std::make_unique<SetPoseCommand>(m_document, poses, m_state->respectLimits(), dragId),
+        &error);
+    report(ok, error);
+}
+
+void JointInspector::applyPreset(int preset, bool allJoints)
+{
+    const Rig &rig = m_document->rig();
+    const LimitPreset which =
+        preset == DofLimitsEditor::PaperTable ? LimitPreset::Paper : LimitPreset::HanimRom;
+    const QString templateId =
+        which == LimitPreset::HanimRom ? defaultRomTemplate(m_document->content()) : QString();
+    LimitsEdit edit;
+    QString error;
+    if (!presetLimits(rig, which, templateId, &edit, &error)) {
+        m_limits->showRefusal(error);
+        return;
+    }
+    if (!allJoints)
+        std::erase_if(edit.limits, [this](const auto &pair) { return pair.first != m_joint; });
+    if (edit.limits.empty()) {
+        const RigJoint *joint = rig.joint(m_joint);
+        m_limits->showRefusal(
+            tr("The preset has no limits for %1.").arg(joint ? joint->name : QString()));
+        return;
+    }
+    const QString text = which == LimitPreset::Paper ? tr("Apply the paper's limits")
+                                                     : tr("Apply H-Anim ROM limits");
+    const bool ok =
+        pushCommand(std::make_unique<SetDofLimitsCommand>(m_document, edit.limits, text), &error);
+    report(ok, error);
+    if (ok && !edit.notes.isEmpty())
+        m_limits->showRefusal(edit.notes.join(QLatin1Char('\n')));
+}
+
+void JointInspector::mirrorLimits()
+{
+    const LimitsEdit edit = mirroredLimitsToPartners(m_document->rig(), {&m_joint, 1});
+    if (edit.limits.empty()) {
+        m_limits->showRefusal(edit.notes.isEmpty() ? tr("This joint has no l_/r_ partner.")
+                                                   : edit.notes.join(QLatin1Char('\n')));
+        return;
+    }
+    QString error;
+    const bool ok = pushCommand(
+        std::make_unique<SetDofLimitsCommand>(m_document, edit.limits, tr("Mirror limits")),
         &error);
     report(ok, error);
 }

@@ -2,6 +2,8 @@
 
 #include "model/jointid.h"
 
+#include <Eigen/Core>
+
 #include <QWidget>
 
 #include <array>
@@ -18,13 +20,14 @@ namespace marionette {
 class Document;
 class DofLimitsEditor;
 class EditorState;
+class PoseEditor;
 struct ChangeEvent;
 struct DofLimits;
 
 /// The joint inspector: name, H-Anim name, parent, offset, rest rotation (degrees), joint type,
-/// hinge axis and DOF limits of the current joint. Each field commits when its edit is finished
-/// (Enter or leaving the field), as one undo command; in mirror mode the l_/r_ partner gets the
-/// mirrored edit in the same undo step. A refused edit shows the reason under the form and
+/// hinge axis, DOF limits and pose of the current joint. Each field commits when its edit is
+/// finished (Enter or leaving the field), as one undo command; in mirror mode the l_/r_ partner
+/// gets the mirrored edit in the same undo step. A refused edit shows the reason under the form and
 /// puts the field back. Disabled when no joint is selected.
 class JointInspector : public QWidget
 {
@@ -46,6 +49,7 @@ public:
     QComboBox *typeBox() const { return m_type; }
     QDoubleSpinBox *axisBox(int axis) const { return m_axis[axis]; }
     DofLimitsEditor *limitsEditor() const { return m_limits; }
+    PoseEditor *poseEditor() const { return m_pose; }
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -62,6 +66,9 @@ private:
     void commitType();
     void commitAxis();
     void commitLimits(const DofLimits &limits);
+    void commitPose(const Eigen::Vector3d &angles, int dragId);
+    void applyPreset(int preset, bool allJoints);
+    void mirrorLimits();
     /// Shows the outcome of an edit: nothing when it went through, else the reason.
     void report(bool ok, const QString &error);
     void retranslateUi();
@@ -81,6 +88,7 @@ private:
     QWidget *m_axisRow;
     std::array<QDoubleSpinBox *, 3> m_axis{};
     DofLimitsEditor *m_limits;
+    PoseEditor *m_pose;
     QLabel *m_error;
     bool m_updating = false;
 };

@@ -42,6 +42,14 @@ public:
     /// True when a left drag in the perspective view belongs to the tool (a box selection, a
     /// brush stroke) rather than orbiting the camera (Alt+left drag orbits then).
     virtual bool wantsPerspectiveDrag() const { return false; }
+    /// True when a left press at `event` belongs to the tool whatever the view and modifiers
+    /// (a gizmo ring or handle under the cursor, a joint to drag by IK with Alt) rather than to
+    /// the view's navigation (orbiting, Alt+drag). Asked before each left press.
+    virtual bool claimsPress(const ToolEvent &event) const
+    {
+        Q_UNUSED(event);
+        return false;
+    }
 
 protected:
     EditorState *state() const { return m_state; }

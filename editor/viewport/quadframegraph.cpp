@@ -62,6 +62,7 @@ QuadFrameGraph::QuadFrameGraph(QObject *surface, Qt3DCore::QEntity *sceneRoot,
         v.reference = layer(sceneRoot);
         v.grid = layer(sceneRoot);
         v.hud = layer(sceneRoot);
+        v.overlay = layer(sceneRoot);
 
         // A disabled QFrameGraphNode only skips itself; a QSubtreeEnabler hides the whole view.
         v.enabler = new QSubtreeEnabler(selector);
@@ -84,7 +85,8 @@ QuadFrameGraph::QuadFrameGraph(QObject *surface, Qt3DCore::QEntity *sceneRoot,
         v.overlayEnabler->setEnabled(false);
         auto *overlayClear = new QClearBuffers(v.overlayEnabler);
         overlayClear->setBuffers(QClearBuffers::DepthBuffer);
-        filter(overlayClear, m_layers.overlay);
+        // Any entity carrying the shared overlay layer or this view's own.
+        filter(overlayClear, m_layers.overlay)->addLayer(v.overlay);
 
         auto *hud = new QCameraSelector(v.viewport);
         hud->setCamera(v.hudCamera);

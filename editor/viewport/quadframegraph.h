@@ -58,6 +58,8 @@ public:
         Qt3DRender::QLayer *reference = nullptr;
         Qt3DRender::QLayer *grid = nullptr;
         Qt3DRender::QLayer *hud = nullptr;
+        /// Drawn in the overlay pass of this view only (gizmos sized in this view's pixels).
+        Qt3DRender::QLayer *overlay = nullptr;
         Qt3DRender::QClearBuffers *skeletonClear = nullptr;
         Qt3DRender::QSubtreeEnabler *enabler = nullptr;
         Qt3DRender::QSubtreeEnabler *overlayEnabler = nullptr;

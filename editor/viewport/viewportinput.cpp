@@ -85,6 +85,10 @@ void ViewportInput::mousePressed(QMouseEvent *event)
     if (event->button() == Qt::LeftButton && !perspective && (mods & sketchKeys) == sketchKeys &&
         beginSketchDrag(*view, event->position())) {
         m_gesture = Gesture::Sketch;
+    } else if (event->button() == Qt::LeftButton &&
+               tool()->claimsPress(mouseToolEvent(*view, event))) {
+        m_gesture = Gesture::Tool;
+        tool()->mousePressed(mouseToolEvent(*view, event));
     } else if (event->button() == Qt::MiddleButton || event->button() == Qt::RightButton) {
         m_gesture = Gesture::Pan;
     } else if (event->button() == Qt::LeftButton && mods.testFlag(Qt::AltModifier)) {

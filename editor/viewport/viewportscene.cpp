@@ -3,6 +3,7 @@
 #include "geometryentity.h"
 #include "gridentity.h"
 #include "meshentity.h"
+#include "posegizmos.h"
 #include "referenceplanes.h"
 #include "selectionoverlay.h"
 #include "skeletonentity.h"
@@ -115,6 +116,10 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     m_mesh = new MeshEntity(layers.mesh, layers.wireframe, m_root);
     m_skeleton = new SkeletonEntity(layers.skeleton, m_root);
     m_selection = new SelectionOverlay(layers.wireframe, m_root);
+    std::array<Qt3DRender::QLayer *, kViewCount> overlayLayers{};
+    for (ViewKind view : kViews)
+        overlayLayers[viewIndex(view)] = m_frameGraph->view(view).overlay;
+    m_gizmos = new PoseGizmos(overlayLayers, layers.overlay, m_root);
     m_window->setRootEntity(m_root);
 
     m_navigationTimer = new QTimer(m_container);
@@ -146,6 +151,14 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     connect(state, &EditorState::selectionChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::hoveredJointChanged, this, &ViewportScene::updateSkeleton);
     connect(state, &EditorState::shadingModeChanged, this, &ViewportScene::updateShading);
+    const auto gizmos = [this] { updateGizmos(); };
+    connect(state, &EditorState::selectionChanged, this, gizmos);
+    connect(state, &EditorState::gizmosChanged, this, gizmos);
+    connect(state, &EditorState::dhFramesChanged, this, gizmos);
+    connect(state, &EditorState::reachCloudChanged, this, [this] {
+        m_gizmos->updateReachCloud(*m_state);
+        m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
+    });
     m_window->resize(widget->size().isEmpty() ? QSize(800, 600) : widget->size());
     relayout();
     updateShading();
@@ -183,6 +196,8 @@ void ViewportScene::documentChanged(const ChangeEvent &event)
     if (everything || event.touchesAny(ChangeEvent::Hierarchy | ChangeEvent::RestTransforms |
                                        ChangeEvent::JointProperties | ChangeEvent::Pose))
         updateSkeleton();
+    if (everything || event.touchesAny(ChangeEvent::kJointParts))
+        updateGizmos();
     if (everything || event.touches(ChangeEvent::ReferenceImages))
         m_references->sync(m_document ? m_document->referenceImages()
                                       : std::vector<ReferenceImage>{});
@@ -237,7 +252,7 @@ void ViewportScene::updateWeightColors(std::span<const int> vertices, bool all)
         changed.reserve(vertices.size());
         for (int v : vertices)
             changed.push_back(static_cast<size_t>(v) < weights.size() ? weights[v]
-                                                                       : SkinInfluences{});
+                                                                      : SkinInfluences{});
         m_heatMap.update(vertices, changed);
     }
     m_heatJoint = joint;
@@ -281,6 +296,19 @@ void ViewportScene::updateSkeleton()
     }
     m_skeleton->update(m_document->rig(), m_state->selectedJoints(), m_state->hoveredJoint(),
                        m_jointRadius);
+}
+
+void ViewportScene::updateGizmos()
+{
+    for (ViewKind view : kViews)
+        m_gizmos->update(*m_state, view, gizmoView(view));
+    m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
+}
+
+void ViewportScene::updateGizmos(ViewKind view)
+{
+    m_gizmos->update(*m_state, view, gizmoView(view));
+    m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
 }
 
 void ViewportScene::updateShading()
@@ -364,6 +392,15 @@ Eigen::Matrix4d ViewportScene::viewProjection(ViewKind view) const
     return camera(view).viewProjection(aspect(view));
 }
 
+GizmoView ViewportScene::gizmoView(ViewKind view) const
+{
+    const QRect r = m_rects[viewIndex(view)];
+    GizmoView g;
+    g.viewProjection = viewProjection(view);
+    g.size = Eigen::Vector2d(std::max(r.width(), 1), std::max(r.height(), 1));
+    return g;
+}
+
 void ViewportScene::cameraChanged(ViewKind view)
 {
     const ViewCamera &cam = camera(view);
@@ -391,6 +428,8 @@ void ViewportScene::updateViewDecorations(ViewKind view)
     m_grids[i]->update(camera(view), aspect(view), std::max(r.height(), 1), m_gridUnit);
     m_grids[i]->setEnabled(m_gridVisible);
     m_huds[i]->update(camera(view), r.size());
+    if (m_gizmos)
+        updateGizmos(view);
 }
 
 void ViewportScene::frameBox(const Eigen::AlignedBox3d &box, std::optional<ViewKind> only)

@@ -4,6 +4,7 @@
 #include "viewcamera.h"
 
 #include "editor/application/editorstate.h"
+#include "editor/tools/gizmoview.h"
 #include "model/changeevent.h"
 #include "model/weights/weightheatmap.h"
 
@@ -30,6 +31,7 @@ class Document;
 class GeometryEntity;
 class GridEntity;
 class MeshEntity;
+class PoseGizmos;
 class ReferencePlanes;
 class SelectionOverlay;
 class SkeletonEntity;
@@ -74,6 +76,8 @@ public:
     double aspect(ViewKind view) const;
     /// projection · view of a view's camera at its current size.
     Eigen::Matrix4d viewProjection(ViewKind view) const;
+    /// A view's camera and size as the gizmos see it (what tools hit-test with).
+    GizmoView gizmoView(ViewKind view) const;
     void frameBox(const Eigen::AlignedBox3d &box, std::optional<ViewKind> view);
     /// Model bounds: posed mesh and joints (a default humanoid-sized box when empty).
     Eigen::AlignedBox3d modelBounds() const;
@@ -116,6 +120,9 @@ private:
     void updateWeightColors(std::span<const int> vertices = {}, bool all = true);
     void updateToolOverlay();
     void updateSkeleton();
+    /// Rebuilds the posing gizmos of every view (or of `view` after its camera moved).
+    void updateGizmos();
+    void updateGizmos(ViewKind view);
     void updateModelSize();
     void updateShading();
     void updateViewDecorations(ViewKind view);
@@ -130,6 +137,7 @@ private:
     SkeletonEntity *m_skeleton;
     ReferencePlanes *m_references;
     SelectionOverlay *m_selection;
+    PoseGizmos *m_gizmos = nullptr;
     WeightHeatMap m_heatMap;
     JointId m_heatJoint;
     std::array<GridEntity *, kViewCount> m_grids{};

@@ -7,6 +7,10 @@
 //   BM_OrbitFrame/1000000/Q     one orbit step of the perspective view (mouse move → the frame
 //                               that shows it) on a 1M-triangle mesh; Q = 1: quad layout (four
 //                               views drawn), Q = 0: the perspective view maximised.
+//   BM_RotateDragFrame/65534    one mouse move of a rotate-gizmo drag (the Rotate tool turning the
+//                               left shoulder's ring in pose mode) on a 65,534-vertex rigged body,
+//                               front view maximised: preview pose, FK + skinning, gizmo rebuilt,
+//                               the frame that shows it. Issue 8 asks for ≤ 33 ms.
 // Real (wall) time is reported: llvmpipe renders on other threads, CPU time of the main thread
 // would hide it.
 
@@ -18,6 +22,9 @@
 
 #include "editor/application/application.h"
 #include "editor/application/editorstate.h"
+#include "editor/tools/gizmoview.h"
+#include "editor/tools/posetool.h"
+#include "editor/tools/rotategizmo.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"
@@ -143,6 +150,77 @@ BENCHMARK(BM_OrbitFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(20);
+
+void BM_RotateDragFrame(benchmark::State &state)
+{
+    const int around = 217; // 217 × 302 = 65,534 vertices
+    Document document;
+    document.resetContent(testmeshes::riggedBody(around, int(state.range(0)) / around, false));
+    if (int(document.mesh().n_vertices()) != state.range(0)) {
+        state.SkipWithError("generated mesh has the wrong size");
+        return;
+    }
+    EditorState editorState;
+    editorState.setDocument(&document);
+    PoseTool tool(&editorState);
+    editorState.setPoseMode(true);
+    editorState.setActiveTool(&tool);
+    JointId shoulder = document.rig().findByHanimName(QStringLiteral("l_shoulder"));
+    if (!shoulder.isValid())
+        shoulder = document.rig().joints().back().id;
+    editorState.selectJoint(shoulder);
+    ViewportWidget viewport(&editorState);
+    viewport.resize(1200, 900);
+    viewport.show();
+    viewport.maximiseView(ViewKind::Front);
+    viewport.frameAll();
+    if (viewport.captureFrame(60000).isNull()) {
+        state.SkipWithError("no frame rendered");
+        return;
+    }
+    GizmoView view;
+    view.viewProjection = viewport.viewProjection(ViewKind::Front);
+    const QRect rect = viewport.viewRect(ViewKind::Front);
+    view.size = Eigen::Vector2d(rect.width(), rect.height());
+    const std::optional<RotateGizmo> gizmo =
+        RotateGizmo::build(document.rig(), document.rig().posedWorldMatrices(), shoulder, view);
+    if (!gizmo) {
+        state.SkipWithError("no rotate gizmo");
+        return;
+    }
+    // Grab the ring at 45° and go round it, one step of 2° per frame.
+    const Eigen::Vector2d centre = view.project(gizmo->centre()).head<2>();
+    const double radius = gizmo->radius() / view.unitsPerPixel(gizmo->centre());
+    const auto at = [&](double degrees) {
+        const double a = degrees * 3.14159265358979 / 180.0;
+        return QPoint(int(centre.x() + radius * std::cos(a)),
+                      int(centre.y() - radius * std::sin(a))) +
+               rect.topLeft();
+    };
+    QWindow *window = viewport.renderWindow();
+    QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, at(45.0));
+    if (!tool.isDragging()) {
+        state.SkipWithError("the press did not grab a ring");
+        return;
+    }
+    int step = 0;
+    for (auto _ : state) {
+        ++step;
+        QTest::mouseMove(window, at(45.0 + 2.0 * (step % 60)));
+        if (viewport.captureNextFrame(60000).isNull()) {
+            state.SkipWithError("no frame rendered");
+            break;
+        }
+    }
+    QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, at(45.0));
+    state.counters["fps"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RotateDragFrame)
+    ->Arg(65534)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(30);
 
 } // namespace
 
