@@ -490,7 +490,86 @@ private Q_SLOTS:
         QCOMPARE(w.editorState()->selectedJoints(), std::vector<JointId>{elbow});
     }
 
+    void screenshotRendersThePoseAndTheLimits()
+    {
+        const QString exe = QStringLiteral(MARIONETTE_BINARY_DIR "/editor/marionette");
+        QTemporaryDir dir;
+        const auto writeJson = [&](const char *name, const QByteArray &json) {
+            QFile file(dir.filePath(QLatin1String(name)));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(json);
+        };
+        // The left arm raised sideways, the left elbow bent forwards beyond its limit.
+        writeJson("pose.json", R"({"angles_deg": {"l_shoulder": [0, 0, 85], "l_elbow": [40]}})");
+        writeJson("unknown.json", R"({"angles_deg": {"no_such_joint": [10]}})");
+        writeJson("infinite.json", R"({"angles_deg": {"l_elbow": [1e999]}})");
+        const auto render = [&](const QString &out, const QStringList &extra) {
+            QProcess process;
+            process.start(exe, QStringList{QStringLiteral("--screenshot"), out,
+                                           QStringLiteral("--view"), QStringLiteral("front"),
+                                           QStringLiteral("--size"), QStringLiteral("500x600")} +
+                                   extra);
+            if (!process.waitForFinished(60000))
+                return -1;
+            m_stderr = process.readAllStandardError();
+            return process.exitCode();
+        };
+        const QString rest = dir.filePath(QStringLiteral("rest.png"));
+        const QString posed = dir.filePath(QStringLiteral("posed.png"));
+        const QString limits = dir.filePath(QStringLiteral("limits.png"));
+        const QString pose = dir.filePath(QStringLiteral("pose.json"));
+        QCOMPARE(render(rest, {}), 0);
+        QCOMPARE(render(posed, {QStringLiteral("--pose"), pose}), 0);
+        QCOMPARE(render(limits, {QStringLiteral("--pose"), pose, QStringLiteral("--limits"),
+                                 QStringLiteral("l_elbow")}),
+                 0);
+        // The figure (light pixels) is wider for its height with an arm out.
+        const auto aspect = [](const QImage &image) {
+            QRect box;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    if (c.red() > 150 && c.green() > 150 && c.blue() > 150)
+                        box |= QRect(x, y, 1, 1);
+                }
+            return double(box.width()) / std::max(box.height(), 1);
+        };
+        const auto reds = [](const QImage &image) {
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    n += c.red() > 200 && c.green() < 60 && c.blue() < 60;
+                }
+            return n;
+        };
+        const QImage restImage(rest), posedImage(posed), limitsImage(limits);
+        QVERIFY(!restImage.isNull() && !posedImage.isNull() && !limitsImage.isNull());
+        QVERIFY2(
+            aspect(posedImage) > 1.25 * aspect(restImage),
+            qPrintable(QStringLiteral("%1 vs %2").arg(aspect(posedImage)).arg(aspect(restImage))));
+        // The elbow's gizmo shows its pose beyond the limit in red; without --limits none.
+        QVERIFY2(reds(limitsImage) > 20 && reds(posedImage) < 5,
+                 qPrintable(QStringLiteral("%1 %2").arg(reds(limitsImage)).arg(reds(posedImage))));
+        if (const QString keep = qEnvironmentVariable("MARIONETTE_SCREENSHOT_DIR"); !keep.isEmpty())
+            limitsImage.save(QDir(keep).filePath(QStringLiteral("posing-screenshot-limits.png")));
+
+        // Bad input: exit 1, one line naming the file and the problem.
+        QCOMPARE(
+            render(rest, {QStringLiteral("--pose"), dir.filePath(QStringLiteral("unknown.json"))}),
+            1);
+        QVERIFY(m_stderr.contains("unknown.json") && m_stderr.contains("no_such_joint"));
+        QCOMPARE(
+            render(rest, {QStringLiteral("--pose"), dir.filePath(QStringLiteral("infinite.json"))}),
+            1);
+        QVERIFY(m_stderr.contains("infinite.json") && m_stderr.contains("finite"));
+        QCOMPARE(render(rest, {QStringLiteral("--limits"), QStringLiteral("no_such_joint")}), 1);
+        QVERIFY(m_stderr.contains("no_such_joint"));
+        QCOMPARE(render(rest, {QStringLiteral("--pose")}), 2);
+    }
+
 private:
+    QByteArray m_stderr;
     std::unique_ptr<MainWindow> m_window;
     std::unique_ptr<PromptRecorder> m_prompts;
 };
