@@ -1,5 +1,6 @@
 #include "editor/application/mainwindow.h"
 
+#include "editor/application/animationcontroller.h"
 #include "editor/application/editorstate.h"
 #include "editor/application/languagemanager.h"
 #include "editor/application/mainactions.h"
@@ -17,6 +18,7 @@
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/outlinerpanel.h"
 #include "editor/panels/referenceimagespanel.h"
+#include "editor/panels/timelinepanel.h"
 #include "editor/tools/limitstool.h"
 #include "editor/tools/movejointtool.h"
 #include "editor/tools/posetool.h"
@@ -64,6 +66,7 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_selection = new SelectionController(m_state, this);
     m_weights = new WeightsController(m_state, this);
     m_pose = new PoseController(m_state, m_prompts, this);
+    m_animation = new AnimationController(m_state, this);
     // No file given: the editor opens on the built-in sample humanoid.
     m_document->resetContent(SampleContent::make());
 
@@ -161,6 +164,9 @@ void MainWindow::createDocks()
     m_referenceDock = dock(m_referencePanel, "referenceDock");
     m_weightsDock = dock(m_weightsPanel, "weightsDock", true);
     m_brushDock = dock(m_brushPanel, "brushDock", true);
+    m_timeline = new TimelinePanel(m_state, m_animation, m_actions->pose, this);
+    m_timelineDock = dock(m_timeline, "timelineDock");
+    addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
@@ -364,6 +370,9 @@ void MainWindow::connectPoseActions()
     connect(m_state, &EditorState::poseModeChanged, this, &MainWindow::poseModeChanged);
     m_pose->connectActions(a->pose);
     connect(m_pose, &PoseController::message, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    m_animation->connectActions(a->pose);
+    connect(m_animation, &AnimationController::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     poseModeChanged(m_state->poseMode());
 }
@@ -577,6 +586,7 @@ void MainWindow::retranslateUi()
     m_referenceDock->setWindowTitle(tr("Reference Images"));
     m_weightsDock->setWindowTitle(tr("Weights"));
     m_brushDock->setWindowTitle(tr("Brush"));
+    m_timelineDock->setWindowTitle(tr("Timeline"));
     m_undoView->setEmptyLabel(tr("<opened>"));
     // The tool's description was put in the status in the language of its activation.
     if (AbstractTool *tool = m_state->activeTool())

@@ -21,7 +21,9 @@ class JointInspector;
 class LanguageManager;
 class MainActions;
 class OutlinerPanel;
+class AnimationController;
 class PoseController;
+class TimelinePanel;
 class PoseTool;
 class LimitsTool;
 class RecentFiles;
@@ -63,6 +65,8 @@ public:
     SelectionController *selection() const { return m_selection; }
     WeightsController *weights() const { return m_weights; }
     PoseController *pose() const { return m_pose; }
+    AnimationController *animation() const { return m_animation; }
+    TimelinePanel *timeline() const { return m_timeline; }
     WeightsPanel *weightsPanel() const { return m_weightsPanel; }
     BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
@@ -161,6 +165,9 @@ private:
     PoseTool *m_poseTool;
     LimitsTool *m_limitsTool;
     PoseController *m_pose;
+    AnimationController *m_animation;
+    TimelinePanel *m_timeline;
+    QDockWidget *m_timelineDock;
     QLabel *m_modeLabel;
 };
 

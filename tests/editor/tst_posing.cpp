@@ -6,11 +6,13 @@
 
 #include "guitesthelpers.h"
 
+#include "editor/application/animationcontroller.h"
 #include "editor/application/editorstate.h"
 #include "editor/application/mainactions.h"
 #include "editor/application/posedmesh.h"
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/poseeditor.h"
+#include "editor/panels/timelinepanel.h"
 #include "editor/tools/limitgizmo.h"
 #include "editor/tools/rotategizmo.h"
 #include "kinematics/rotation.h"
@@ -23,6 +25,8 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QProcess>
+#include <QSlider>
+#include <QSpinBox>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -488,6 +492,59 @@ private Q_SLOTS:
         QTest::mouseClick(w.viewport()->renderWindow(), Qt::LeftButton, {},
                           windowPoint(w, frontView(w).project(posed).head<2>()));
         QCOMPARE(w.editorState()->selectedJoints(), std::vector<JointId>{elbow});
+    }
+
+    void timelineKeysScrubsAndPlays()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const JointId shoulder = jointByHanim(*doc, "l_shoulder");
+        const Eigen::Vector3d first(0.0, 0.0, 0.2), second(0.4, -0.3, 1.1);
+        action(w, "actionPoseMode")->trigger();
+        w.editorState()->selectJoint(shoulder);
+        TimelinePanel *timeline = w.timeline();
+        QVERIFY(timeline->isVisible());
+        QCOMPARE(w.animation()->currentFrame(), 1);
+        QVERIFY(pushCommand(
+            std::make_unique<SetPoseCommand>(doc, std::vector<JointPose>{{shoulder, first}})));
+        action(w, "actionSetKey")->trigger();
+        typeInto(timeline->frameBox(), QStringLiteral("10"));
+        QCOMPARE(w.animation()->currentFrame(), 10);
+        QVERIFY(pushCommand(
+            std::make_unique<SetPoseCommand>(doc, std::vector<JointPose>{{shoulder, second}})));
+        action(w, "actionSetKey")->trigger();
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 2);
+        QVERIFY(timeline->keysLabel()->text().contains(QLatin1Char('1')));
+        const int steps = doc->undoStack()->count();
+
+        // Scrub to frame 5: the shoulder is 4/9 of the way along the shorter arc (MilkShape).
+        timeline->frameSlider()->setValue(5);
+        QCOMPARE(w.animation()->currentFrame(), 5);
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        const Eigen::Quaterniond a(ballRotation(first)), b(ballRotation(second));
+        const Eigen::Matrix3d expected = a.slerp(4.0 / 9.0, b).toRotationMatrix();
+        QVERIFY((ballRotation(doc->rig().joint(shoulder)->pose) - expected).norm() < 1e-5);
+        doc->undoStack()->undo();
+        QVERIFY((doc->rig().joint(shoulder)->pose - second).norm() < 1e-12);
+
+        // Play previews (the document is busy), stopping puts everything back.
+        const QByteArray before = doc->fingerprint();
+        action(w, "actionPlay")->trigger();
+        QVERIFY(w.animation()->isPlaying());
+        QVERIFY(doc->isInteracting());
+        QTRY_VERIFY(w.animation()->currentFrame() != 5);
+        QVERIFY((doc->rig().joint(shoulder)->pose - second).norm() > 1e-3); // a frame before 10
+        action(w, "actionPlay")->trigger();
+        QVERIFY(!w.animation()->isPlaying());
+        QCOMPARE(doc->fingerprint(), before);
+        QCOMPARE(doc->undoStack()->index(), steps);
+
+        // Delete the key at frame 10 (one step), undo brings it back.
+        w.animation()->setCurrentFrame(10);
+        action(w, "actionDeleteKey")->trigger();
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 1);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 2);
     }
 
     void screenshotRendersThePoseAndTheLimits()
