@@ -15,6 +15,7 @@
 #include "editor/files/autosave.h"
 #include "editor/files/filecontroller.h"
 #include "editor/files/recentfiles.h"
+#include "editor/panels/dhpanel.h"
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/outlinerpanel.h"
 #include "editor/panels/referenceimagespanel.h"
@@ -167,11 +168,14 @@ void MainWindow::createDocks()
     m_timeline = new TimelinePanel(m_state, m_animation, m_actions->pose, this);
     m_timelineDock = dock(m_timeline, "timelineDock");
     addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
+    m_dhPanel = new DhPanel(m_state, this);
+    m_dhDock = dock(m_dhPanel, "dhDock");
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_inspectorDock, m_historyDock, Qt::Vertical);
     tabifyDockWidget(m_historyDock, m_referenceDock);
+    tabifyDockWidget(m_referenceDock, m_dhDock);
     // Rigging: the weights and the brush sit with the joint inspector.
     tabifyDockWidget(m_inspectorDock, m_weightsDock);
     tabifyDockWidget(m_weightsDock, m_brushDock);
@@ -372,6 +376,16 @@ void MainWindow::connectPoseActions()
     connect(m_pose, &PoseController::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     m_animation->connectActions(a->pose);
+    connect(a->pose->dhChain, &QAction::triggered, this, [this] {
+        QString error;
+        if (m_dhPanel->showSelectedChain(&error)) {
+            m_dhDock->show();
+            m_dhDock->raise();
+        } else {
+            statusBar()->showMessage(error, 6000);
+        }
+    });
+    connect(a->pose->dhClear, &QAction::triggered, m_dhPanel, &DhPanel::clear);
     connect(m_animation, &AnimationController::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     poseModeChanged(m_state->poseMode());
@@ -587,6 +601,7 @@ void MainWindow::retranslateUi()
     m_weightsDock->setWindowTitle(tr("Weights"));
     m_brushDock->setWindowTitle(tr("Brush"));
     m_timelineDock->setWindowTitle(tr("Timeline"));
+    m_dhDock->setWindowTitle(tr("DH Chain"));
     m_undoView->setEmptyLabel(tr("<opened>"));
     // The tool's description was put in the status in the language of its activation.
     if (AbstractTool *tool = m_state->activeTool())

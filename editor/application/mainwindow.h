@@ -22,6 +22,7 @@ class LanguageManager;
 class MainActions;
 class OutlinerPanel;
 class AnimationController;
+class DhPanel;
 class PoseController;
 class TimelinePanel;
 class PoseTool;
@@ -67,6 +68,7 @@ public:
     PoseController *pose() const { return m_pose; }
     AnimationController *animation() const { return m_animation; }
     TimelinePanel *timeline() const { return m_timeline; }
+    DhPanel *dhPanel() const { return m_dhPanel; }
     WeightsPanel *weightsPanel() const { return m_weightsPanel; }
     BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
@@ -168,6 +170,8 @@ private:
     AnimationController *m_animation;
     TimelinePanel *m_timeline;
     QDockWidget *m_timelineDock;
+    DhPanel *m_dhPanel;
+    QDockWidget *m_dhDock;
     QLabel *m_modeLabel;
 };
 

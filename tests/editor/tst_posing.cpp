@@ -9,12 +9,15 @@
 #include "editor/application/animationcontroller.h"
 #include "editor/application/editorstate.h"
 #include "editor/application/mainactions.h"
+#include "editor/application/posecontroller.h"
 #include "editor/application/posedmesh.h"
+#include "editor/panels/dhpanel.h"
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/poseeditor.h"
 #include "editor/panels/timelinepanel.h"
 #include "editor/tools/limitgizmo.h"
 #include "editor/tools/rotategizmo.h"
+#include "kinematics/rangeofmotion.h"
 #include "kinematics/rotation.h"
 #include "model/commands/setdoflimitscommand.h"
 #include "model/commands/setposecommand.h"
@@ -27,6 +30,7 @@
 #include <QProcess>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -545,6 +549,105 @@ private Q_SLOTS:
         QCOMPARE(doc->content().animation.rotationKeyCount(), 1);
         doc->undoStack()->undo();
         QCOMPARE(doc->content().animation.rotationKeyCount(), 2);
+    }
+
+    void dhChainOfTheSelectionMatchesTheSkeleton()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const JointId shoulder = jointByHanim(*doc, "l_shoulder");
+        const JointId wrist = jointByHanim(*doc, "l_radiocarpal");
+        QVERIFY(pushCommand(std::make_unique<SetPoseCommand>(
+            doc, std::vector<JointPose>{
+                     {shoulder, Eigen::Vector3d(0.2, -0.3, 0.7)},
+                     {jointByHanim(*doc, "l_elbow"), Eigen::Vector3d(-0.8, 0.1, 0)}})));
+        // Selected end first: the panel orders the chain itself.
+        w.editorState()->selectJoint(wrist);
+        w.editorState()->selectJoint(shoulder, true);
+        action(w, "actionDhChain")->trigger();
+        const std::optional<DhChain> &chain = w.dhPanel()->chain();
+        QVERIFY(chain);
+        QCOMPARE(chain->root, shoulder);
+        QCOMPARE(chain->end, wrist);
+        QCOMPARE(w.dhPanel()->table()->rowCount(), int(chain->table.links.size()));
+        QVERIFY(chain->table.links.size() >= 6); // two ball joints: 3 revolute links each
+        // T = A1…An is the wrist's posed world matrix in the frame of the shoulder's parent.
+        const Rig &rig = doc->rig();
+        const std::vector<Eigen::Matrix4d> world = rig.posedWorldMatrices();
+        const Eigen::Matrix4d expected =
+            world[rig.indexOf(rig.joint(shoulder)->parent)].inverse() * world[rig.indexOf(wrist)];
+        QVERIFY((chain->t - expected).cwiseAbs().maxCoeff() < 1e-9);
+        // The frames are drawn and the last one sits at the wrist; they follow the pose.
+        const std::vector<Eigen::Matrix4d> &frames = w.editorState()->dhFrames();
+        QCOMPARE(frames.size(), chain->table.links.size() + 1);
+        QVERIFY((frames.back().topRightCorner<3, 1>() - posedPosition(*doc, wrist)).norm() < 1e-9);
+        doc->undoStack()->undo();
+        QVERIFY(
+            (w.editorState()->dhFrames().back().topRightCorner<3, 1>() - posedPosition(*doc, wrist))
+                .norm() < 1e-9);
+        action(w, "actionDhClear")->trigger();
+        QVERIFY(w.editorState()->dhFrames().empty());
+        keepScreenshot(w, QStringLiteral("posing-dh.png"));
+    }
+
+    void randomPoseRangeOfMotionAndReachStayWithinTheLimits()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const QByteArray before = doc->fingerprint();
+        action(w, "actionRandomPose")->trigger();
+        QCOMPARE(doc->undoStack()->count(), 1);
+        int moved = 0;
+        for (const RigJoint &joint : doc->rig().joints()) {
+            QVERIFY2(joint.limits.contains(joint.pose, joint.type), qPrintable(joint.name));
+            moved += !joint.pose.isZero();
+        }
+        QVERIFY(moved > 5);
+        // The next one takes the next seed: another pose.
+        const QByteArray first = doc->fingerprint();
+        action(w, "actionRandomPose")->trigger();
+        QVERIFY(doc->fingerprint() != first);
+        doc->undoStack()->undo();
+        doc->undoStack()->undo();
+        QCOMPARE(doc->fingerprint(), before);
+
+        // Range of motion: a preview that sweeps one axis and puts the pose back.
+        const JointId elbow = jointByHanim(*doc, "l_elbow");
+        QVERIFY(w.pose()->previewRangeOfMotion(elbow, int(RomAxis::X), 6));
+        QVERIFY(w.pose()->isPlayingRangeOfMotion());
+        QVERIFY(doc->isInteracting());
+        const RigJoint *joint = doc->rig().joint(elbow);
+        QVERIFY(joint->limits.contains(joint->pose, joint->type));
+        QTRY_VERIFY(!w.pose()->isPlayingRangeOfMotion());
+        QCOMPARE(doc->fingerprint(), before);
+        // Or as keys: one undo step.
+        QVERIFY(w.pose()->keyRangeOfMotion(elbow, int(RomAxis::X), 6));
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 11); // 2 × 6 − 1 poses
+        doc->undoStack()->undo();
+        QCOMPARE(doc->fingerprint(), before);
+
+        // Reach envelope of the left wrist: every sample within the arm's length of the shoulder.
+        const JointId wrist = jointByHanim(*doc, "l_radiocarpal");
+        w.editorState()->selectJoint(wrist);
+        QVERIFY(w.pose()->showReachEnvelope(true, 3000));
+        const std::vector<Eigen::Vector3f> &cloud = w.editorState()->reachCloud();
+        QCOMPARE(int(cloud.size()), 3000);
+        // With the feet pinned the chain turns at vl5 at most: the wrist stays within the
+        // straightened arm's length (vl5 → shoulder → elbow → wrist) of vl5's pivot.
+        const JointId vl5 = jointByHanim(*doc, "vl5");
+        QCOMPARE(doc->rig().joint(jointByHanim(*doc, "l_shoulder"))->parent, vl5);
+        double reach = 0.0;
+        for (const char *name : {"l_shoulder", "l_elbow", "l_radiocarpal"})
+            reach += doc->rig().joint(jointByHanim(*doc, name))->offset.norm();
+        const Eigen::Vector3d pivot = posedPosition(*doc, vl5);
+        double farthest = 0.0;
+        for (const Eigen::Vector3f &p : cloud)
+            farthest = std::max(farthest, (p.cast<double>() - pivot).norm());
+        QVERIFY2(farthest <= reach + 1e-5 && farthest > 0.5 * reach,
+                 qPrintable(QStringLiteral("%1 of %2").arg(farthest).arg(reach)));
+        QVERIFY(w.pose()->showReachEnvelope(false));
+        QVERIFY(w.editorState()->reachCloud().empty());
+        QCOMPARE(doc->fingerprint(), before);
     }
 
     void screenshotRendersThePoseAndTheLimits()

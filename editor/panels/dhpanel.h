@@ -1,0 +1,57 @@
+#pragma once
+
+#include "editor/application/dhchain.h"
+
+#include <QWidget>
+
+#include <optional>
+
+class QLabel;
+class QTableWidget;
+
+namespace marionette {
+
+class Document;
+class EditorState;
+struct ChangeEvent;
+
+/// The DH table panel (issue 8 §7): for the chain picked with Pose ▸ DH Chain from Selection,
+/// θ, d, a and α of every link with its joint value q in the current pose and the joint and
+/// axis that drive it, then T = A_1…A_n next to the end joint's FK in the root's parent frame
+/// (they agree). The link frames are drawn in the views (EditorState::setDhFrames()) and follow
+/// the pose. Read-only: the table is derived from the joints.
+class DhPanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    DhPanel(EditorState *state, QWidget *parent = nullptr);
+
+    /// The chain between the selected joints (the first and the last selected, whichever is
+    /// above the other; one joint: from its skeleton root). False with a message when there is
+    /// none.
+    bool showSelectedChain(QString *error);
+    /// The chain from `root` to `end`.
+    bool showChain(JointId root, JointId end, QString *error);
+    void clear();
+
+    const std::optional<DhChain> &chain() const { return m_chain; }
+    QTableWidget *table() const { return m_table; }
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    void documentChanged(const ChangeEvent &event);
+    void refresh();
+    void retranslateUi();
+
+    EditorState *m_state;
+    Document *m_document = nullptr;
+    std::optional<DhChain> m_chain;
+    QLabel *m_title;
+    QTableWidget *m_table;
+    QLabel *m_matrices;
+};
+
+} // namespace marionette
