@@ -44,6 +44,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -160,7 +161,13 @@ void MainWindow::createDocks()
         return d;
     };
     m_outlinerDock = dock(m_outliner, "outlinerDock");
-    m_inspectorDock = dock(m_inspector, "inspectorDock");
+    m_inspectorDock = dock(m_inspector, "inspectorDock", true);
+    // The inspector scrolls vertically (the pose rows make it tall) but never sideways.
+    if (auto *area = qobject_cast<QScrollArea *>(m_inspectorDock->widget())) {
+        area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        area->setMinimumWidth(m_inspector->minimumSizeHint().width() +
+                              area->verticalScrollBar()->sizeHint().width());
+    }
     m_historyDock = dock(m_historyPanel, "historyDock");
     m_referenceDock = dock(m_referencePanel, "referenceDock");
     m_weightsDock = dock(m_weightsPanel, "weightsDock", true);

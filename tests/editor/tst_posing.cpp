@@ -146,6 +146,8 @@ private Q_SLOTS:
         QToolBar *bar = w.findChild<QToolBar *>();
         QVERIFY(bar && bar->actions().contains(poseMode));
         QVERIFY(!w.editorState()->poseMode());
+        // The pose panel and the timeline fit: the window keeps the size it was given.
+        QCOMPARE(w.height(), 950);
         poseMode->trigger();
         QVERIFY(w.editorState()->poseMode());
         // The Rotate tool takes the Move tool's place.
@@ -585,9 +587,9 @@ private Q_SLOTS:
         QVERIFY(
             (w.editorState()->dhFrames().back().topRightCorner<3, 1>() - posedPosition(*doc, wrist))
                 .norm() < 1e-9);
+        keepScreenshot(w, QStringLiteral("posing-dh.png"));
         action(w, "actionDhClear")->trigger();
         QVERIFY(w.editorState()->dhFrames().empty());
-        keepScreenshot(w, QStringLiteral("posing-dh.png"));
     }
 
     void randomPoseRangeOfMotionAndReachStayWithinTheLimits()
