@@ -12,6 +12,8 @@
 #include "editor/application/posecontroller.h"
 #include "editor/application/posedmesh.h"
 #include "editor/panels/dhpanel.h"
+#include "editor/panels/doflimitseditor.h"
+#include "editor/panels/swingtwisteditor.h"
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/poseeditor.h"
 #include "editor/panels/timelinepanel.h"
@@ -23,6 +25,7 @@
 #include "model/commands/setposecommand.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -411,6 +414,90 @@ private Q_SLOTS:
         QVERIFY2(std::abs(snapped - 55.0) < 1e-9, qPrintable(QString::number(snapped)));
         doc->undoStack()->undo();
         QCOMPARE(doc->fingerprint(), before);
+    }
+
+    void swingTwistCapAndHingeArc()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const JointId elbow = jointByHanim(*doc, "l_elbow");
+        w.editorState()->selectJoint(elbow);
+        // Switch the elbow to swing-twist in the inspector and give it a 40° cone, ±30° twist.
+        DofLimitsEditor *editor = w.inspector()->limitsEditor();
+        editor->modeBox()->setFocus();
+        QTest::keyClick(editor->modeBox(), Qt::Key_Down);
+        QCOMPARE(doc->rig().joint(elbow)->limits.mode, LimitMode::SwingTwist);
+        SwingTwistEditor *st = editor->swingTwistEditor();
+        for (int d = 0; d < 4; ++d)
+            typeInto(st->swingBox(d), QStringLiteral("40"));
+        typeInto(st->twistMinimumBox(), QStringLiteral("-30"));
+        typeInto(st->twistMaximumBox(), QStringLiteral("30"));
+        const SwingTwistLimit limit = doc->rig().joint(elbow)->limits.swingTwist;
+        for (int d = 0; d < 4; ++d)
+            QVERIFY(std::abs(limit.swing[d] - 40.0 * kDeg) < 1e-9);
+        QVERIFY(std::abs(limit.twist.max - 30.0 * kDeg) < 1e-9);
+
+        action(w, "actionToolLimits")->trigger();
+        const GizmoView view = frontView(w);
+        const std::optional<LimitGizmo> gizmo = LimitGizmo::build(
+            doc->rig(), doc->rig().posedWorldMatrices(), elbow, view, LimitGizmo::kRadiusPx);
+        QVERIFY(gizmo);
+        QVERIFY(!gizmo->rim().empty());
+        QCOMPARE(gizmo->arcs().size(), std::size_t(1)); // the twist arc
+        // The cap sits on the sphere around the bone (which points down): every rim point 40°
+        // from the bone's rest direction.
+        const Eigen::Vector3d bone = (posedPosition(*doc, jointByHanim(*doc, "l_radiocarpal")) -
+                                      gizmo->centre()).normalized();
+        for (const Eigen::Vector3d &p : gizmo->rim()) {
+            const double angle = std::acos(std::clamp((p - gizmo->centre()).normalized().dot(bone), -1.0, 1.0));
+            QVERIFY2(std::abs(angle - 40.0 * kDeg) < 0.5 * kDeg,
+                     qPrintable(QString::number(radiansToDegrees(angle))));
+        }
+        // The rim handle drawn farthest sideways, dragged further out: that half-angle grows.
+        const LimitGizmo::HandlePoint *handle = nullptr;
+        const Eigen::Vector2d c = view.project(gizmo->centre()).head<2>();
+        for (const LimitGizmo::HandlePoint &h : gizmo->handles())
+            if (h.part.kind == LimitGizmo::SwingRim &&
+                (!handle || std::abs(view.project(h.position).x() - c.x()) >
+                                std::abs(view.project(handle->position).x() - c.x())))
+                handle = &h;
+        QVERIFY(handle);
+        const Eigen::Vector2d from = view.project(handle->position).head<2>();
+        const Eigen::Vector2d out(from.x() > c.x() ? 1.0 : -1.0, 0.0);
+        std::vector<QPoint> path;
+        for (int i = 0; i <= 8; ++i)
+            path.push_back(windowPoint(w, from + out * (2.0 * i)));
+        const QByteArray before = doc->fingerprint();
+        const int steps = doc->undoStack()->count();
+        dragThrough(w.viewport()->renderWindow(), path);
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        const SwingTwistLimit after = doc->rig().joint(elbow)->limits.swingTwist;
+        const int d = handle->part.index;
+        QVERIFY2(after.swing[d] > limit.swing[d] + 5.0 * kDeg,
+                 qPrintable(QString::number(radiansToDegrees(after.swing[d]))));
+        for (int other = 0; other < 4; ++other)
+            if (other != d)
+                QCOMPARE(after.swing[other], limit.swing[other]);
+        keepScreenshot(w, QStringLiteral("posing-swing-twist.png"));
+        doc->undoStack()->undo();
+        QCOMPARE(doc->fingerprint(), before);
+
+        // A hinge has one arc about its axis.
+        QComboBox *type = w.inspector()->typeBox();
+        type->setFocus();
+        QTest::keyClick(type, Qt::Key_Down);
+        QCOMPARE(doc->rig().joint(elbow)->type, JointType::Hinge);
+        DofLimits hinge;
+        hinge.axis[0] = {-150.0 * kDeg, 0.0};
+        QString error;
+        QVERIFY2(pushCommand(std::make_unique<SetDofLimitsCommand>(doc, elbow, hinge), &error),
+                 qPrintable(error));
+        const std::optional<LimitGizmo> arc = LimitGizmo::build(
+            doc->rig(), doc->rig().posedWorldMatrices(), elbow, view, LimitGizmo::kRadiusPx);
+        QVERIFY(arc);
+        QCOMPARE(arc->arcs().size(), std::size_t(1));
+        QCOMPARE(arc->handles().size(), std::size_t(2));
+        QCOMPARE(arc->state(), LimitState::AtLimit); // 0 is the maximum
     }
 
     void limitGizmoColoursThePose()
