@@ -1,0 +1,291 @@
+// The rest of posing in the real main window: the Move tool picks posed joints, the timeline
+// (keys, scrub, play), the DH chain panel, random poses, range of motion, the reach envelope, and
+// `marionette --screenshot --pose --limits`.
+#include "posingtesthelpers.h"
+
+using namespace marionette;
+using namespace marionette::testing;
+
+class TestPosingTools : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        isolateUserFolders();
+        QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    }
+
+    void init()
+    {
+        m_window = std::make_unique<MainWindow>();
+        m_prompts = std::make_unique<PromptRecorder>(m_window->prompts());
+        m_window->resize(1500, 950);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->viewport()->maximiseView(ViewKind::Front);
+        m_window->viewport()->frameAll();
+        QVERIFY(!m_window->viewport()->captureFrame().isNull());
+    }
+
+    void cleanup()
+    {
+        QVERIFY2(m_prompts->unexpected.isEmpty(), qPrintable(m_prompts->unexpected.join('\n')));
+        m_window.reset();
+    }
+
+    void moveToolPicksThePosedJoint()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const JointId shoulder = jointByHanim(*doc, "l_shoulder");
+        const JointId elbow = jointByHanim(*doc, "l_elbow");
+        QVERIFY(pushCommand(std::make_unique<SetPoseCommand>(
+            doc, std::vector<JointPose>{{shoulder, Eigen::Vector3d(0, 0, 1.2)}}, false)));
+        action(w, "actionToolMove")->trigger();
+        const Eigen::Vector3d posed = posedPosition(*doc, elbow);
+        QVERIFY((posed - doc->rig().restWorldPositions()[doc->rig().indexOf(elbow)]).norm() > 0.1);
+        QTest::mouseClick(w.viewport()->renderWindow(), Qt::LeftButton, {},
+                          windowPoint(w, frontView(w).project(posed).head<2>()));
+        QCOMPARE(w.editorState()->selectedJoints(), std::vector<JointId>{elbow});
+    }
+
+    void timelineKeysScrubsAndPlays()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const JointId shoulder = jointByHanim(*doc, "l_shoulder");
+        const Eigen::Vector3d first(0.0, 0.0, 0.2), second(0.4, -0.3, 1.1);
+        action(w, "actionPoseMode")->trigger();
+        w.editorState()->selectJoint(shoulder);
+        TimelinePanel *timeline = w.timeline();
+        QVERIFY(timeline->isVisible());
+        QCOMPARE(w.animation()->currentFrame(), 1);
+        QVERIFY(pushCommand(
+            std::make_unique<SetPoseCommand>(doc, std::vector<JointPose>{{shoulder, first}})));
+        action(w, "actionSetKey")->trigger();
+        typeInto(timeline->frameBox(), QStringLiteral("10"));
+        QCOMPARE(w.animation()->currentFrame(), 10);
+        QVERIFY(pushCommand(
+            std::make_unique<SetPoseCommand>(doc, std::vector<JointPose>{{shoulder, second}})));
+        action(w, "actionSetKey")->trigger();
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 2);
+        QVERIFY(timeline->keysLabel()->text().contains(QLatin1Char('1')));
+        const int steps = doc->undoStack()->count();
+
+        // Scrub to frame 5: the shoulder is 4/9 of the way along the shorter arc (MilkShape).
+        timeline->frameSlider()->setValue(5);
+        QCOMPARE(w.animation()->currentFrame(), 5);
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        const Eigen::Quaterniond a(ballRotation(first)), b(ballRotation(second));
+        const Eigen::Matrix3d expected = a.slerp(4.0 / 9.0, b).toRotationMatrix();
+        QVERIFY((ballRotation(doc->rig().joint(shoulder)->pose) - expected).norm() < 1e-5);
+        doc->undoStack()->undo();
+        QVERIFY((doc->rig().joint(shoulder)->pose - second).norm() < 1e-12);
+
+        // Play previews (the document is busy), stopping puts everything back.
+        const QByteArray before = doc->fingerprint();
+        action(w, "actionPlay")->trigger();
+        QVERIFY(w.animation()->isPlaying());
+        QVERIFY(doc->isInteracting());
+        QTRY_VERIFY(w.animation()->currentFrame() != 5);
+        QVERIFY((doc->rig().joint(shoulder)->pose - second).norm() > 1e-3); // a frame before 10
+        action(w, "actionPlay")->trigger();
+        QVERIFY(!w.animation()->isPlaying());
+        QCOMPARE(doc->fingerprint(), before);
+        QCOMPARE(doc->undoStack()->index(), steps);
+
+        // Delete the key at frame 10 (one step), undo brings it back.
+        w.animation()->setCurrentFrame(10);
+        action(w, "actionDeleteKey")->trigger();
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 1);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 2);
+    }
+
+    void dhChainOfTheSelectionMatchesTheSkeleton()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const JointId shoulder = jointByHanim(*doc, "l_shoulder");
+        const JointId wrist = jointByHanim(*doc, "l_radiocarpal");
+        QVERIFY(pushCommand(std::make_unique<SetPoseCommand>(
+            doc, std::vector<JointPose>{
+                     {shoulder, Eigen::Vector3d(0.2, -0.3, 0.7)},
+                     {jointByHanim(*doc, "l_elbow"), Eigen::Vector3d(-0.8, 0.1, 0)}})));
+        // Selected end first: the panel orders the chain itself.
+        w.editorState()->selectJoint(wrist);
+        w.editorState()->selectJoint(shoulder, true);
+        action(w, "actionDhChain")->trigger();
+        const std::optional<DhChain> &chain = w.dhPanel()->chain();
+        QVERIFY(chain);
+        QCOMPARE(chain->root, shoulder);
+        QCOMPARE(chain->end, wrist);
+        QCOMPARE(w.dhPanel()->table()->rowCount(), int(chain->table.links.size()));
+        QVERIFY(chain->table.links.size() >= 6); // two ball joints: 3 revolute links each
+        // T = A1…An is the wrist's posed world matrix in the frame of the shoulder's parent.
+        const Rig &rig = doc->rig();
+        const std::vector<Eigen::Matrix4d> world = rig.posedWorldMatrices();
+        const Eigen::Matrix4d expected =
+            world[rig.indexOf(rig.joint(shoulder)->parent)].inverse() * world[rig.indexOf(wrist)];
+        QVERIFY((chain->t - expected).cwiseAbs().maxCoeff() < 1e-9);
+        // The frames are drawn and the last one sits at the wrist; they follow the pose.
+        const std::vector<Eigen::Matrix4d> &frames = w.editorState()->dhFrames();
+        QCOMPARE(frames.size(), chain->table.links.size() + 1);
+        QVERIFY((frames.back().topRightCorner<3, 1>() - posedPosition(*doc, wrist)).norm() < 1e-9);
+        doc->undoStack()->undo();
+        QVERIFY(
+            (w.editorState()->dhFrames().back().topRightCorner<3, 1>() - posedPosition(*doc, wrist))
+                .norm() < 1e-9);
+        keepScreenshot(w, QStringLiteral("posing-dh.png"));
+        action(w, "actionDhClear")->trigger();
+        QVERIFY(w.editorState()->dhFrames().empty());
+    }
+
+    void randomPoseRangeOfMotionAndReachStayWithinTheLimits()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const QByteArray before = doc->fingerprint();
+        action(w, "actionRandomPose")->trigger();
+        QCOMPARE(doc->undoStack()->count(), 1);
+        int moved = 0;
+        for (const RigJoint &joint : doc->rig().joints()) {
+            QVERIFY2(joint.limits.contains(joint.pose, joint.type), qPrintable(joint.name));
+            moved += !joint.pose.isZero();
+        }
+        QVERIFY(moved > 5);
+        // The next one takes the next seed: another pose.
+        const QByteArray first = doc->fingerprint();
+        action(w, "actionRandomPose")->trigger();
+        QVERIFY(doc->fingerprint() != first);
+        doc->undoStack()->undo();
+        doc->undoStack()->undo();
+        QCOMPARE(doc->fingerprint(), before);
+
+        // Range of motion: a preview that sweeps one axis and puts the pose back.
+        const JointId elbow = jointByHanim(*doc, "l_elbow");
+        QVERIFY(w.pose()->previewRangeOfMotion(elbow, int(RomAxis::X), 6));
+        QVERIFY(w.pose()->isPlayingRangeOfMotion());
+        QVERIFY(doc->isInteracting());
+        const RigJoint *joint = doc->rig().joint(elbow);
+        QVERIFY(joint->limits.contains(joint->pose, joint->type));
+        QTRY_VERIFY(!w.pose()->isPlayingRangeOfMotion());
+        QCOMPARE(doc->fingerprint(), before);
+        // Or as keys: one undo step.
+        QVERIFY(w.pose()->keyRangeOfMotion(elbow, int(RomAxis::X), 6));
+        QCOMPARE(doc->content().animation.rotationKeyCount(), 11); // 2 × 6 − 1 poses
+        doc->undoStack()->undo();
+        QCOMPARE(doc->fingerprint(), before);
+
+        // Reach envelope of the left wrist: every sample within the arm's length of the shoulder.
+        const JointId wrist = jointByHanim(*doc, "l_radiocarpal");
+        w.editorState()->selectJoint(wrist);
+        QVERIFY(w.pose()->showReachEnvelope(true, 3000));
+        const std::vector<Eigen::Vector3f> &cloud = w.editorState()->reachCloud();
+        QCOMPARE(int(cloud.size()), 3000);
+        // With the feet pinned the chain turns at vl5 at most: the wrist stays within the
+        // straightened arm's length (vl5 → shoulder → elbow → wrist) of vl5's pivot.
+        const JointId vl5 = jointByHanim(*doc, "vl5");
+        QCOMPARE(doc->rig().joint(jointByHanim(*doc, "l_shoulder"))->parent, vl5);
+        double reach = 0.0;
+        for (const char *name : {"l_shoulder", "l_elbow", "l_radiocarpal"})
+            reach += doc->rig().joint(jointByHanim(*doc, name))->offset.norm();
+        const Eigen::Vector3d pivot = posedPosition(*doc, vl5);
+        double farthest = 0.0;
+        for (const Eigen::Vector3f &p : cloud)
+            farthest = std::max(farthest, (p.cast<double>() - pivot).norm());
+        QVERIFY2(farthest <= reach + 1e-5 && farthest > 0.5 * reach,
+                 qPrintable(QStringLiteral("%1 of %2").arg(farthest).arg(reach)));
+        QVERIFY(w.pose()->showReachEnvelope(false));
+        QVERIFY(w.editorState()->reachCloud().empty());
+        QCOMPARE(doc->fingerprint(), before);
+    }
+
+    void screenshotRendersThePoseAndTheLimits()
+    {
+        const QString exe = QStringLiteral(MARIONETTE_BINARY_DIR "/editor/marionette");
+        QTemporaryDir dir;
+        const auto writeJson = [&](const char *name, const QByteArray &json) {
+            QFile file(dir.filePath(QLatin1String(name)));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(json);
+        };
+        // The left arm raised sideways, the left elbow bent forwards beyond its limit.
+        writeJson("pose.json", R"({"angles_deg": {"l_shoulder": [0, 0, 85], "l_elbow": [40]}})");
+        writeJson("unknown.json", R"({"angles_deg": {"no_such_joint": [10]}})");
+        writeJson("infinite.json", R"({"angles_deg": {"l_elbow": [1e999]}})");
+        const auto render = [&](const QString &out, const QStringList &extra) {
+            QProcess process;
+            process.start(exe, QStringList{QStringLiteral("--screenshot"), out,
+                                           QStringLiteral("--view"), QStringLiteral("front"),
+                                           QStringLiteral("--size"), QStringLiteral("500x600")} +
+                                   extra);
+            if (!process.waitForFinished(60000))
+                return -1;
+            m_stderr = process.readAllStandardError();
+            return process.exitCode();
+        };
+        const QString rest = dir.filePath(QStringLiteral("rest.png"));
+        const QString posed = dir.filePath(QStringLiteral("posed.png"));
+        const QString limits = dir.filePath(QStringLiteral("limits.png"));
+        const QString pose = dir.filePath(QStringLiteral("pose.json"));
+        QCOMPARE(render(rest, {}), 0);
+        QCOMPARE(render(posed, {QStringLiteral("--pose"), pose}), 0);
+        QCOMPARE(render(limits, {QStringLiteral("--pose"), pose, QStringLiteral("--limits"),
+                                 QStringLiteral("l_elbow")}),
+                 0);
+        // The figure (light pixels) is wider for its height with an arm out.
+        const auto aspect = [](const QImage &image) {
+            QRect box;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    if (c.red() > 150 && c.green() > 150 && c.blue() > 150)
+                        box |= QRect(x, y, 1, 1);
+                }
+            return double(box.width()) / std::max(box.height(), 1);
+        };
+        const auto reds = [](const QImage &image) {
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    n += c.red() > 200 && c.green() < 60 && c.blue() < 60;
+                }
+            return n;
+        };
+        const QImage restImage(rest), posedImage(posed), limitsImage(limits);
+        QVERIFY(!restImage.isNull() && !posedImage.isNull() && !limitsImage.isNull());
+        QVERIFY2(
+            aspect(posedImage) > 1.25 * aspect(restImage),
+            qPrintable(QStringLiteral("%1 vs %2").arg(aspect(posedImage)).arg(aspect(restImage))));
+        // The elbow's gizmo shows its pose beyond the limit in red; without --limits none.
+        QVERIFY2(reds(limitsImage) > 20 && reds(posedImage) < 5,
+                 qPrintable(QStringLiteral("%1 %2").arg(reds(limitsImage)).arg(reds(posedImage))));
+        if (const QString keep = qEnvironmentVariable("MARIONETTE_SCREENSHOT_DIR"); !keep.isEmpty())
+            limitsImage.save(QDir(keep).filePath(QStringLiteral("posing-screenshot-limits.png")));
+
+        // Bad input: exit 1, one line naming the file and the problem.
+        QCOMPARE(
+            render(rest, {QStringLiteral("--pose"), dir.filePath(QStringLiteral("unknown.json"))}),
+            1);
+        QVERIFY(m_stderr.contains("unknown.json") && m_stderr.contains("no_such_joint"));
+        QCOMPARE(
+            render(rest, {QStringLiteral("--pose"), dir.filePath(QStringLiteral("infinite.json"))}),
+            1);
+        QVERIFY(m_stderr.contains("infinite.json") && m_stderr.contains("finite"));
+        QCOMPARE(render(rest, {QStringLiteral("--limits"), QStringLiteral("no_such_joint")}), 1);
+        QVERIFY(m_stderr.contains("no_such_joint"));
+        QCOMPARE(render(rest, {QStringLiteral("--pose")}), 2);
+    }
+
+private:
+    QByteArray m_stderr;
+    std::unique_ptr<MainWindow> m_window;
+    std::unique_ptr<PromptRecorder> m_prompts;
+};
+
+QTEST_MAIN(TestPosingTools)
+#include "tst_posingtools.moc"
