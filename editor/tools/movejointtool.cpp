@@ -69,17 +69,26 @@ void MoveJointTool::mousePressed(const ToolEvent &event)
         return;
     const Rig &rig = document->rig();
     const std::vector<Eigen::Vector3d> rest = rig.restWorldPositions();
+    const std::vector<Eigen::Matrix4d> restWorld = rig.restWorldMatrices();
+    const std::vector<Eigen::Matrix4d> posedWorld = rig.posedWorldMatrices();
     m_original = rig;
     m_moved.clear();
     m_start.clear();
+    m_toRest.clear();
     for (JointId id : state()->selectedJoints()) {
         const int index = rig.indexOf(id);
         if (index < 0)
             continue;
         m_moved.push_back(id);
         m_start.push_back(rest[index]);
+        const int parent = rig.indexOf(rig.joints()[index].parent);
+        m_toRest.push_back(
+            parent < 0 ? Eigen::Matrix3d::Identity()
+                       : Eigen::Matrix3d(restWorld[parent].topLeftCorner<3, 3>() *
+                                         posedWorld[parent].topLeftCorner<3, 3>().transpose()));
     }
-    m_anchor = rest[rig.indexOf(hit)];
+    // The drag plane goes through the joint where it is drawn.
+    m_anchor = posedWorld[rig.indexOf(hit)].topRightCorner<3, 1>();
     m_pressPoint = event.pointOnViewPlane(m_anchor);
     m_touched.clear();
     m_preview = std::move(preview);
@@ -96,7 +105,7 @@ std::vector<JointMove> MoveJointTool::movesFor(const ToolEvent &event) const
     const Eigen::Vector3d delta = event.pointOnViewPlane(m_anchor) - m_pressPoint;
     std::vector<JointMove> moves;
     for (size_t i = 0; i < m_moved.size(); ++i)
-        moves.push_back(JointMove{m_moved[i], m_start[i] + delta});
+        moves.push_back(JointMove{m_moved[i], m_start[i] + m_toRest[i] * delta});
     if (state()->mirrorMode()) {
         const size_t own = moves.size();
         for (size_t i = 0; i < own; ++i) {

@@ -55,6 +55,10 @@ private:
     Rig m_original;
     std::vector<JointId> m_moved;
     std::vector<Eigen::Vector3d> m_start;
+    /// Per moved joint: turns a move of its drawn (posed) pivot into the move of its rest pivot
+    /// (the parent's rest rotation times the inverse of its posed one), so a posed joint follows
+    /// the cursor where it is drawn.
+    std::vector<Eigen::Matrix3d> m_toRest;
     Eigen::Vector3d m_anchor = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_pressPoint = Eigen::Vector3d::Zero();
     /// Joints the last preview step changed (a joint it no longer changes goes back).

@@ -49,6 +49,20 @@ private Q_SLOTS:
         QTest::mouseClick(w.viewport()->renderWindow(), Qt::LeftButton, {},
                           windowPoint(w, frontView(w).project(posed).head<2>()));
         QCOMPARE(w.editorState()->selectedJoints(), std::vector<JointId>{elbow});
+        // Dragging it moves it where it is drawn: the posed elbow ends under the cursor (its
+        // rest pivot moves by the drag turned back through the shoulder's pose).
+        const GizmoView view = frontView(w);
+        const Eigen::Vector2d from = view.project(posed).head<2>();
+        const Eigen::Vector2d to = from + Eigen::Vector2d(30.0, 20.0);
+        std::vector<QPoint> path;
+        for (int i = 0; i <= 10; ++i)
+            path.push_back(windowPoint(w, from + (to - from) * i / 10.0));
+        dragThrough(w.viewport()->renderWindow(), path);
+        QCOMPARE(doc->undoStack()->count(), 2);
+        const Eigen::Vector2d now = view.project(posedPosition(*doc, elbow)).head<2>();
+        QVERIFY2(
+            (now - view.project(posed).head<2>() - Eigen::Vector2d(30.0, 20.0)).norm() < 1.5,
+            qPrintable(QStringLiteral("%1 %2").arg(now.x() - from.x()).arg(now.y() - from.y())));
     }
 
     void timelineKeysScrubsAndPlays()
