@@ -188,6 +188,41 @@ int AnimationController::keysAtCurrentFrame() const
     return count;
 }
 
+bool AnimationController::storeNamedPose(const QString &name)
+{
+    Document *document = m_state->document();
+    const Animation &animation = document->content().animation;
+    const NamedPose *existing = findNamedPose(animation, name.trimmed());
+    const int frame = existing ? existing->frame : nextFreeFrame(animation);
+    QString error;
+    const std::optional<Animation> stored =
+        withNamedPose(animation, document->rig(), name.trimmed(), frame, &error);
+    if (!stored) {
+        Q_EMIT message(error);
+        return false;
+    }
+    const bool ok = pushCommand(std::make_unique<SetAnimationCommand>(
+                                    document, *stored, tr("Store pose %1").arg(name.trimmed())),
+                                &error);
+    Q_EMIT message(ok ? tr("Stored pose %1 at frame %2.").arg(name.trimmed()).arg(frame) : error);
+    if (ok) {
+        m_frame = frame;
+        Q_EMIT currentFrameChanged(frame);
+    }
+    return ok;
+}
+
+bool AnimationController::recallNamedPose(const QString &name)
+{
+    const NamedPose *pose = findNamedPose(m_state->document()->content().animation, name);
+    if (!pose) {
+        Q_EMIT message(tr("There is no pose called %1.").arg(name));
+        return false;
+    }
+    setCurrentFrame(pose->frame);
+    return true;
+}
+
 bool AnimationController::isPlaying() const
 {
     return m_playback && m_playback->isActive();

@@ -47,6 +47,12 @@ public:
     /// Keys (rotation or translation) at the current frame, over every joint.
     int keysAtCurrentFrame() const;
 
+    /// The pose library: stores every joint's pose as the named pose `name` (at its frame when
+    /// the name exists, else at the first free frame), one undo step.
+    bool storeNamedPose(const QString &name);
+    /// Goes to the frame of the named pose `name` (posing the rig as it was stored).
+    bool recallNamedPose(const QString &name);
+
     bool isPlaying() const;
     void setPlaying(bool play);
 

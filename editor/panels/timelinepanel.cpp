@@ -7,10 +7,12 @@
 #include "model/document.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSlider>
 #include <QSpinBox>
 #include <QToolButton>
@@ -41,7 +43,8 @@ TimelinePanel::TimelinePanel(EditorState *state, AnimationController *controller
     : QWidget(parent), m_state(state), m_controller(controller),
       m_slider(new QSlider(Qt::Horizontal, this)), m_frame(new QSpinBox(this)),
       m_countLabel(new QLabel(this)), m_count(new QSpinBox(this)), m_fpsLabel(new QLabel(this)),
-      m_fps(new QDoubleSpinBox(this)), m_keys(new QLabel(this))
+      m_fps(new QDoubleSpinBox(this)), m_keys(new QLabel(this)), m_poses(new QComboBox(this)),
+      m_store(new QToolButton(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(4, 2, 4, 2);
@@ -68,6 +71,21 @@ TimelinePanel::TimelinePanel(EditorState *state, AnimationController *controller
     m_keys->setObjectName(QStringLiteral("timelineKeys"));
     m_keys->setMinimumWidth(m_keys->fontMetrics().horizontalAdvance(QStringLiteral("000 keys")));
     layout->addWidget(m_keys);
+    m_poses->setObjectName(QStringLiteral("poseLibrary"));
+    m_poses->setEditable(true);
+    m_poses->setInsertPolicy(QComboBox::NoInsert);
+    m_poses->setMinimumContentsLength(12);
+    layout->addWidget(m_poses);
+    m_store->setObjectName(QStringLiteral("storePose"));
+    layout->addWidget(m_store);
+    connect(m_store, &QToolButton::clicked, this,
+            [this] { m_controller->storeNamedPose(m_poses->currentText()); });
+    connect(m_poses->lineEdit(), &QLineEdit::returnPressed, this,
+            [this] { m_controller->storeNamedPose(m_poses->currentText()); });
+    connect(m_poses, &QComboBox::activated, this, [this](int index) {
+        if (!m_updating && index >= 0)
+            m_controller->recallNamedPose(m_poses->itemText(index));
+    });
 
     connect(m_slider, &QSlider::sliderPressed, this, [this] { m_dragId = nextDragId(); });
     connect(m_slider, &QSlider::sliderReleased, this, [this] { m_dragId = 0; });
@@ -122,6 +140,20 @@ void TimelinePanel::refresh()
     m_count->setValue(frames);
     m_fps->setValue(document ? document->content().animation.fps : 24.0);
     m_keys->setText(tr("%n keys", nullptr, m_controller->keysAtCurrentFrame()));
+    QStringList names;
+    if (document) {
+        for (const NamedPose &pose : document->content().animation.namedPoses)
+            names << pose.name;
+    }
+    QStringList shown;
+    for (int i = 0; i < m_poses->count(); ++i)
+        shown << m_poses->itemText(i);
+    if (names != shown) {
+        const QString typed = m_poses->currentText();
+        m_poses->clear();
+        m_poses->addItems(names);
+        m_poses->setCurrentText(typed);
+    }
     m_updating = false;
 }
 
@@ -133,6 +165,11 @@ void TimelinePanel::retranslateUi()
     m_count->setToolTip(tr("Frame count"));
     m_fps->setToolTip(tr("Frames per second"));
     m_keys->setToolTip(tr("Keys at the current frame (all joints)"));
+    m_poses->lineEdit()->setPlaceholderText(tr("Pose name"));
+    m_poses->setToolTip(tr("Pose library: pick a stored pose to go to its frame, or type a name "
+                           "and press Store"));
+    m_store->setText(tr("Store"));
+    m_store->setToolTip(tr("Store every joint's pose under this name (a frame of the timeline)"));
     refresh();
 }
 

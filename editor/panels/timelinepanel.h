@@ -2,6 +2,7 @@
 
 #include <QWidget>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QSlider;
@@ -17,8 +18,9 @@ class PoseActions;
 struct ChangeEvent;
 
 /// The timeline (MilkShape's animation bar): Set Key, Delete Key and Play buttons, a slider to
-/// scrub the frames, the current frame, the frame count and the frame rate, and how many keys sit
-/// on the current frame. Everything goes through the AnimationController.
+/// scrub the frames, the current frame, the frame count and the frame rate, how many keys sit on
+/// the current frame, and the pose library (named poses kept as frames). Everything goes through
+/// the AnimationController.
 class TimelinePanel : public QWidget
 {
     Q_OBJECT
@@ -32,6 +34,9 @@ public:
     QSpinBox *frameCountBox() const { return m_count; }
     QDoubleSpinBox *fpsBox() const { return m_fps; }
     QLabel *keysLabel() const { return m_keys; }
+    /// The pose library: type a name and Store, or pick a stored pose to go to its frame.
+    QComboBox *poseLibraryBox() const { return m_poses; }
+    QToolButton *storePoseButton() const { return m_store; }
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -50,6 +55,8 @@ private:
     QLabel *m_fpsLabel;
     QDoubleSpinBox *m_fps;
     QLabel *m_keys;
+    QComboBox *m_poses;
+    QToolButton *m_store;
     int m_dragId = 0;
     bool m_updating = false;
 };

@@ -19,6 +19,7 @@
 #include "editor/tools/rotategizmo.h"
 #include "kinematics/rangeofmotion.h"
 #include "kinematics/rotation.h"
+#include "model/animationedit.h"
 #include "model/commands/setdoflimitscommand.h"
 #include "model/commands/setposecommand.h"
 
@@ -28,11 +29,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProcess>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include <Eigen/Geometry>

@@ -110,12 +110,28 @@ private Q_SLOTS:
         QCOMPARE(doc->fingerprint(), before);
         QCOMPARE(doc->undoStack()->index(), steps);
 
+        // The pose library: store the pose under a name (a frame after every key), recall it.
+        QVERIFY(pushCommand(std::make_unique<SetPoseCommand>(
+            doc, std::vector<JointPose>{{shoulder, Eigen::Vector3d(0.1, 0.2, 0.5)}})));
+        timeline->poseLibraryBox()->lineEdit()->setText(QStringLiteral("Wave"));
+        QTest::mouseClick(timeline->storePoseButton(), Qt::LeftButton);
+        const NamedPose *wave = findNamedPose(doc->content().animation, QStringLiteral("Wave"));
+        QVERIFY(wave);
+        QCOMPARE(wave->frame, 11);
+        QCOMPARE(timeline->poseLibraryBox()->count(), 1);
+        action(w, "actionResetAllPoses")->trigger();
+        QVERIFY(doc->rig().joint(shoulder)->pose.isZero());
+        QVERIFY(w.animation()->recallNamedPose(QStringLiteral("Wave")));
+        QCOMPARE(w.animation()->currentFrame(), 11);
+        QVERIFY((doc->rig().joint(shoulder)->pose - Eigen::Vector3d(0.1, 0.2, 0.5)).norm() < 1e-6);
+
         // Delete the key at frame 10 (one step), undo brings it back.
         w.animation()->setCurrentFrame(10);
+        const int keys = doc->content().animation.rotationKeyCount();
         action(w, "actionDeleteKey")->trigger();
-        QCOMPARE(doc->content().animation.rotationKeyCount(), 1);
+        QCOMPARE(doc->content().animation.rotationKeyCount(), keys - 1);
         doc->undoStack()->undo();
-        QCOMPARE(doc->content().animation.rotationKeyCount(), 2);
+        QCOMPARE(doc->content().animation.rotationKeyCount(), keys);
     }
 
     void dhChainOfTheSelectionMatchesTheSkeleton()
