@@ -228,6 +228,7 @@ private Q_SLOTS:
             farthest = std::max(farthest, (p.cast<double>() - pivot).norm());
         QVERIFY2(farthest <= reach + 1e-5 && farthest > 0.5 * reach,
                  qPrintable(QStringLiteral("%1 of %2").arg(farthest).arg(reach)));
+        keepScreenshot(w, QStringLiteral("posing-reach.png"));
         QVERIFY(w.pose()->showReachEnvelope(false));
         QVERIFY(w.editorState()->reachCloud().empty());
         QCOMPARE(doc->fingerprint(), before);
