@@ -20,6 +20,7 @@ void EditorState::setDocument(Document *document)
     m_hovered = {};
     m_pinned.clear();
     m_reach.clear();
+    m_reachHull.clear();
     m_dhFrames.clear();
     Q_EMIT documentChanged(document);
     Q_EMIT selectionChanged();
@@ -260,6 +261,12 @@ void EditorState::setIkChainLength(int joints)
 void EditorState::setReachCloud(std::vector<Eigen::Vector3f> points)
 {
     m_reach = std::move(points);
+    Q_EMIT reachCloudChanged();
+}
+
+void EditorState::setReachHull(std::vector<Eigen::Vector3f> triangles)
+{
+    m_reachHull = std::move(triangles);
     Q_EMIT reachCloudChanged();
 }
 

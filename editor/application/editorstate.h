@@ -165,6 +165,10 @@ public:
     /// The reach envelope drawn as a point cloud (model space); empty: none.
     const std::vector<Eigen::Vector3f> &reachCloud() const { return m_reach; }
     void setReachCloud(std::vector<Eigen::Vector3f> points);
+    /// The reach envelope's voxel hull as triangles (3 corners each, model space, counter-clockwise
+    /// from outside); empty: none. Drawn instead of the cloud when set.
+    const std::vector<Eigen::Vector3f> &reachHull() const { return m_reachHull; }
+    void setReachHull(std::vector<Eigen::Vector3f> triangles);
     /// DH frames drawn as axis triads (world matrices, base first); empty: none.
     const std::vector<Eigen::Matrix4d> &dhFrames() const { return m_dhFrames; }
     void setDhFrames(std::vector<Eigen::Matrix4d> frames);
@@ -230,6 +234,7 @@ private:
     bool m_pinFeet = true;
     int m_ikChainLength = 0;
     std::vector<Eigen::Vector3f> m_reach;
+    std::vector<Eigen::Vector3f> m_reachHull;
     std::vector<Eigen::Matrix4d> m_dhFrames;
 };
 

@@ -33,6 +33,8 @@ PoseActions::PoseActions(QMainWindow *window) : QObject(window), m_window(window
     romKeys = make("actionRomKeys", nullptr, {});
     reachEnvelope = make("actionReachEnvelope", nullptr, {});
     reachEnvelope->setCheckable(true);
+    reachHull = make("actionReachHull", nullptr, {});
+    reachHull->setCheckable(true);
     dhChain = make("actionDhChain", nullptr, QKeySequence(QStringLiteral("Ctrl+Shift+H")));
     dhClear = make("actionDhClear", nullptr, {});
     setKey = make("actionSetKey", "key-set", QKeySequence(Qt::Key_K));
@@ -74,7 +76,7 @@ void PoseActions::buildMenu(QMenuBar *bar, QAction *before)
     poseMenu->addSeparator();
     poseMenu->addActions({respectLimits, pinJoint, pinFeet});
     poseMenu->addSeparator();
-    poseMenu->addActions({randomPose, romPreview, romKeys, reachEnvelope});
+    poseMenu->addActions({randomPose, romPreview, romKeys, reachEnvelope, reachHull});
     poseMenu->addSeparator();
     poseMenu->addActions({dhChain, dhClear});
     poseMenu->addSeparator();
@@ -125,6 +127,9 @@ void PoseActions::retranslate()
     reachEnvelope->setText(tr("Show Reac&h Envelope"));
     reachEnvelope->setStatusTip(tr("Draw where the current joint can reach: random poses of its "
                                    "chain within the limits"));
+    reachHull->setText(tr("Reach Envelope as Voxel &Hull"));
+    reachHull->setStatusTip(tr("Draw the reach envelope as the voxel hull of its samples "
+                               "instead of the point cloud"));
     dhChain->setText(tr("DH C&hain from Selection"));
     dhChain->setStatusTip(tr("Show the Denavit-Hartenberg table of the chain from the first "
                              "selected joint to the last"));

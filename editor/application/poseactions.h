@@ -33,7 +33,7 @@ public:
     QAction *poseMode, *respectLimits;
     QAction *resetSelected, *resetAll, *copyPose, *pastePose, *pasteMirrored;
     QAction *pinJoint, *pinFeet;
-    QAction *randomPose, *romPreview, *romKeys, *reachEnvelope;
+    QAction *randomPose, *romPreview, *romKeys, *reachEnvelope, *reachHull;
     QAction *dhChain, *dhClear;
     QAction *setKey, *deleteKey, *playStop, *nextFrame, *previousFrame;
     QAction *limitGizmo, *limitGizmoAll;

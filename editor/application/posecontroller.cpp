@@ -8,6 +8,7 @@
 #include "kinematics/randompose.h"
 #include "kinematics/rangeofmotion.h"
 #include "kinematics/reachjob.h"
+#include "kinematics/voxelhull.h"
 #include "model/animationedit.h"
 #include "model/commands/jointmirror.h"
 #include "model/commands/setanimationcommand.h"
@@ -15,6 +16,7 @@
 #include "model/document.h"
 #include "model/documentpreview.h"
 
+#include <Eigen/Geometry>
 #include <QAction>
 #include <QTimer>
 
@@ -101,6 +103,7 @@ void PoseController::connectActions(PoseActions *a)
         if (a->reachEnvelope->isChecked())
             showReachEnvelope(true);
     });
+    connect(a->reachHull, &QAction::toggled, this, &PoseController::setReachAsHull);
     connect(a->limitGizmo, &QAction::toggled, this, [this, a](bool on) {
         if (!on && a->limitGizmoAll->isChecked())
             return;
@@ -341,8 +344,19 @@ bool PoseController::keyRangeOfMotion(JointId jointId, int motion, int steps)
     return ok;
 }
 
+void PoseController::setReachAsHull(bool hull)
+{
+    if (m_reachHull == hull)
+        return;
+    m_reachHull = hull;
+    if (m_reachShown)
+        showReachEnvelope(true, int(m_state->reachCloud().size()));
+}
+
 bool PoseController::showReachEnvelope(bool show, int samples)
 {
+    m_reachShown = false;
+    m_state->setReachHull({});
     if (!show) {
         m_state->setReachCloud({});
         return true;
@@ -389,6 +403,24 @@ bool PoseController::showReachEnvelope(bool show, int samples)
     for (const Eigen::Vector3d &p : points)
         cloud.push_back(p.cast<float>());
     m_state->setReachCloud(std::move(cloud));
+    m_reachShown = true;
+    if (m_reachHull) {
+        Eigen::AlignedBox3d box;
+        for (const Eigen::Vector3d &p : points)
+            box.extend(p);
+        const double voxel = std::max(box.sizes().maxCoeff() / 24.0, 1e-6);
+        const VoxelHull hull = voxelHull(points, voxel);
+        std::vector<Eigen::Vector3f> triangles;
+        for (const std::array<Eigen::Vector3d, 4> &q : hull.surface()) {
+            for (int corner : {0, 1, 2, 0, 2, 3})
+                triangles.push_back(q[corner].cast<float>());
+        }
+        m_state->setReachHull(std::move(triangles));
+        Q_EMIT message(
+            tr("Reach of %1: voxel hull of %n random poses, %2 (cubic units).", nullptr, samples)
+                .arg(rig.joints()[effector].name, QString::number(hull.volume(), 'g', 3)));
+        return true;
+    }
     Q_EMIT message(tr("Reach of %1: %n random poses within the limits.", nullptr, samples)
                        .arg(rig.joints()[effector].name));
     return true;

@@ -59,6 +59,10 @@ public:
     /// Shows (or hides) the current joint's reach envelope: `samples` random poses of its IK
     /// chain within the limits.
     bool showReachEnvelope(bool show, int samples = 20000);
+    /// Draw the envelope as its voxel hull (VoxelHull, voxels 1/24 of its extent) instead of
+    /// the cloud.
+    void setReachAsHull(bool hull);
+    bool reachAsHull() const { return m_reachHull; }
 
 Q_SIGNALS:
     /// A line for the status bar.
@@ -74,6 +78,8 @@ private:
     /// The copied pose by joint name (so it pastes into another file of the same rig).
     QHash<QString, Eigen::Vector3d> m_copied;
     std::uint64_t m_seed = 1;
+    bool m_reachHull = false;
+    bool m_reachShown = false;
     std::unique_ptr<DocumentPreview> m_romPreview;
     std::vector<Eigen::Vector3d> m_romPoses;
     JointId m_romJoint;

@@ -41,8 +41,8 @@ void PosedMesh::documentChanged(const ChangeEvent &event)
             m_deformed.updateWeights(m_document->content(), event.vertices);
         // Posed vertices move with their weights; in the rest pose nothing moves (and a brush
         // stroke on a mesh in its rest pose costs no re-skinning).
-        const bool reskin = event.touches(ChangeEvent::Pose) ||
-                            (event.touches(ChangeEvent::Weights) && isPosed());
+        const bool reskin =
+            event.touches(ChangeEvent::Pose) || (event.touches(ChangeEvent::Weights) && isPosed());
         if (reskin && m_skinned && m_document) {
             m_deformed.update(m_document->rig());
             moved = true;

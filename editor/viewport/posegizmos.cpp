@@ -7,6 +7,7 @@
 #include "editor/tools/rotategizmo.h"
 #include "model/document.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QMaterial>
@@ -244,7 +245,8 @@ void drawDhFrames(Painter &painter, const std::vector<Eigen::Matrix4d> &frames,
 PoseGizmos::PoseGizmos(const std::array<Qt3DRender::QLayer *, kViewCount> &viewLayers,
                        Qt3DRender::QLayer *sharedLayer, Qt3DCore::QNode *parent)
     : Qt3DCore::QEntity(parent),
-      m_cloud(new GeometryEntity(Qt3DRender::QGeometryRenderer::Points, this))
+      m_cloud(new GeometryEntity(Qt3DRender::QGeometryRenderer::Points, this)),
+      m_hull(new GeometryEntity(Qt3DRender::QGeometryRenderer::Triangles, this))
 {
     for (int i = 0; i < kViewCount; ++i) {
         m_views[i] = new GeometryEntity(Qt3DRender::QGeometryRenderer::Triangles, this);
@@ -259,6 +261,11 @@ PoseGizmos::PoseGizmos(const std::array<Qt3DRender::QLayer *, kViewCount> &viewL
         viewportmaterials::createMarker(QColor(120, 230, 255, 150), 2.5f, m_cloud));
     m_cloud->addComponent(sharedLayer);
     m_cloud->setEnabled(false);
+    // Translucent faces, lit from a fixed direction so the voxel steps show.
+    m_hull->addComponent(
+        viewportmaterials::createFlat(viewportmaterials::FlatStyle::Overlay, Qt::white, m_hull));
+    m_hull->addComponent(sharedLayer);
+    m_hull->setEnabled(false);
 }
 
 void PoseGizmos::update(const EditorState &state, ViewKind view, const GizmoView &camera)
@@ -304,9 +311,22 @@ void PoseGizmos::updateReachCloud(const EditorState &state)
     data.positions.reserve(3 * points.size());
     for (const Eigen::Vector3f &p : points)
         data.positions.insert(data.positions.end(), {p.x(), p.y(), p.z()});
-    m_cloudHasContent = !points.empty();
-    m_cloud->setData(data);
-    m_cloud->setEnabled(m_cloudHasContent);
+    const std::vector<Eigen::Vector3f> &hull = state.reachHull();
+    const bool drawHull = !hull.empty();
+    m_cloudHasContent = !points.empty() || drawHull;
+    m_cloud->setData(drawHull ? GeometryData{} : data);
+    m_cloud->setEnabled(!points.empty() && !drawHull);
+    GeometryData faces;
+    const Eigen::Vector3f light = Eigen::Vector3f(0.4f, 0.8f, 0.45f).normalized();
+    for (size_t i = 0; i + 2 < hull.size(); i += 3) {
+        const Eigen::Vector3f n = (hull[i + 1] - hull[i]).cross(hull[i + 2] - hull[i]).normalized();
+        const float shade = 0.55f + 0.45f * std::abs(n.dot(light));
+        const std::uint32_t color = packColor(0.47f * shade, 0.9f * shade, 1.0f * shade, 0.12f);
+        for (size_t k = 0; k < 3; ++k)
+            faces.addVertex(hull[i + k].x(), hull[i + k].y(), hull[i + k].z(), color);
+    }
+    m_hull->setData(faces);
+    m_hull->setEnabled(drawHull);
 }
 
 bool PoseGizmos::hasContent() const

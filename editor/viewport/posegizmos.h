@@ -38,7 +38,7 @@ public:
 
     /// Rebuilds the gizmos of `view` as seen through `camera`.
     void update(const EditorState &state, ViewKind view, const GizmoView &camera);
-    /// Rebuilds the reach envelope's point cloud.
+    /// Rebuilds the reach envelope's point cloud or voxel hull.
     void updateReachCloud(const EditorState &state);
     /// True when something is drawn (the overlay pass may be skipped otherwise).
     bool hasContent() const;
@@ -47,6 +47,7 @@ private:
     std::array<GeometryEntity *, kViewCount> m_views{};
     std::array<bool, kViewCount> m_viewHasContent{};
     GeometryEntity *m_cloud;
+    GeometryEntity *m_hull;
     bool m_cloudHasContent = false;
 };
 

@@ -229,6 +229,20 @@ private Q_SLOTS:
         QVERIFY2(farthest <= reach + 1e-5 && farthest > 0.5 * reach,
                  qPrintable(QStringLiteral("%1 of %2").arg(farthest).arg(reach)));
         keepScreenshot(w, QStringLiteral("posing-reach.png"));
+        // As a voxel hull: triangles drawn instead of the cloud, every corner on the grid's
+        // voxels around the samples (within one voxel of a sample's box).
+        action(w, "actionReachHull")->trigger();
+        const std::vector<Eigen::Vector3f> &hull = w.editorState()->reachHull();
+        QVERIFY(!hull.empty() && hull.size() % 3 == 0);
+        Eigen::AlignedBox3f box;
+        for (const Eigen::Vector3f &p : w.editorState()->reachCloud())
+            box.extend(p);
+        const float voxel = box.sizes().maxCoeff() / 24.0f;
+        for (const Eigen::Vector3f &p : hull)
+            QVERIFY(box.exteriorDistance(p) <= 1.01f * std::sqrt(3.0f) * voxel);
+        keepScreenshot(w, QStringLiteral("posing-reach-hull.png"));
+        action(w, "actionReachHull")->trigger();
+        QVERIFY(w.editorState()->reachHull().empty());
         QVERIFY(w.pose()->showReachEnvelope(false));
         QVERIFY(w.editorState()->reachCloud().empty());
         QCOMPARE(doc->fingerprint(), before);
