@@ -1,11 +1,10 @@
 #include "editor/application/mainwindow.h"
 
-#include "editor/application/animationcontroller.h"
 #include "editor/application/editorstate.h"
 #include "editor/application/languagemanager.h"
 #include "editor/application/mainactions.h"
 #include "editor/application/poseactions.h"
-#include "editor/application/posecontroller.h"
+#include "editor/application/poseworkspace.h"
 #include "editor/application/preferences.h"
 #include "editor/application/preferencesdialog.h"
 #include "editor/application/samplecontent.h"
@@ -15,14 +14,10 @@
 #include "editor/files/autosave.h"
 #include "editor/files/filecontroller.h"
 #include "editor/files/recentfiles.h"
-#include "editor/panels/dhpanel.h"
 #include "editor/panels/jointinspector.h"
 #include "editor/panels/outlinerpanel.h"
 #include "editor/panels/referenceimagespanel.h"
-#include "editor/panels/timelinepanel.h"
-#include "editor/tools/limitstool.h"
 #include "editor/tools/movejointtool.h"
-#include "editor/tools/posetool.h"
 #include "editor/tools/selecttool.h"
 #include "editor/tools/weightpainttool.h"
 #include "editor/viewport/viewportwidget.h"
@@ -67,8 +62,7 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_skeleton = new SkeletonController(m_state, m_prompts, this);
     m_selection = new SelectionController(m_state, this);
     m_weights = new WeightsController(m_state, this);
-    m_pose = new PoseController(m_state, m_prompts, this);
-    m_animation = new AnimationController(m_state, this);
+    m_posing = new PoseWorkspace(m_state, m_prompts, this);
     // No file given: the editor opens on the built-in sample humanoid.
     m_document->resetContent(SampleContent::make());
 
@@ -78,8 +72,6 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_selectTool = new SelectTool(m_state, this);
     m_moveTool = new MoveJointTool(m_state, this);
     m_paintTool = new WeightPaintTool(m_state, this);
-    m_poseTool = new PoseTool(m_state, this);
-    m_limitsTool = new LimitsTool(m_state, this);
 
     m_actions = new MainActions(this);
     m_actions->buildMenus();
@@ -172,17 +164,15 @@ void MainWindow::createDocks()
     m_referenceDock = dock(m_referencePanel, "referenceDock");
     m_weightsDock = dock(m_weightsPanel, "weightsDock", true);
     m_brushDock = dock(m_brushPanel, "brushDock", true);
-    m_timeline = new TimelinePanel(m_state, m_animation, m_actions->pose, this);
-    m_timelineDock = dock(m_timeline, "timelineDock");
-    addDockWidget(Qt::BottomDockWidgetArea, m_timelineDock);
-    m_dhPanel = new DhPanel(m_state, this);
-    m_dhDock = dock(m_dhPanel, "dhDock");
+    m_posing->createPanels(m_actions,
+                           [&dock](QWidget *panel, const char *name) { return dock(panel, name); });
+    addDockWidget(Qt::BottomDockWidgetArea, m_posing->timelineDock());
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_inspectorDock, m_historyDock, Qt::Vertical);
     tabifyDockWidget(m_historyDock, m_referenceDock);
-    tabifyDockWidget(m_referenceDock, m_dhDock);
+    tabifyDockWidget(m_referenceDock, m_posing->dhDock());
     // Rigging: the weights and the brush sit with the joint inspector.
     tabifyDockWidget(m_inspectorDock, m_weightsDock);
     tabifyDockWidget(m_weightsDock, m_brushDock);
@@ -334,8 +324,8 @@ void MainWindow::connectState()
         m_actions->toolSelect->setChecked(tool == m_selectTool);
         m_actions->toolMove->setChecked(tool == m_moveTool);
         m_actions->toolPaint->setChecked(tool == m_paintTool);
-        m_actions->toolRotate->setChecked(tool == m_poseTool);
-        m_actions->toolLimits->setChecked(tool == m_limitsTool);
+        m_actions->toolRotate->setChecked(tool == m_posing->rotateTool());
+        m_actions->toolLimits->setChecked(tool == m_posing->limitsTool());
         updateToolText();
     });
     // Tools put what they are doing (a drag in progress, ...) in the state's status message.
@@ -374,26 +364,9 @@ void MainWindow::activateTool(AbstractTool *tool)
 
 void MainWindow::connectPoseActions()
 {
-    MainActions *a = m_actions;
-    connect(a->toolRotate, &QAction::triggered, this, [this] { activateTool(m_poseTool); });
-    connect(a->toolLimits, &QAction::triggered, this, [this] { activateTool(m_limitsTool); });
-    connect(a->pose->poseMode, &QAction::toggled, m_state, &EditorState::setPoseMode);
+    m_posing->connectActions(m_actions, [this](AbstractTool *tool) { activateTool(tool); });
     connect(m_state, &EditorState::poseModeChanged, this, &MainWindow::poseModeChanged);
-    m_pose->connectActions(a->pose);
-    connect(m_pose, &PoseController::message, this,
-            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
-    m_animation->connectActions(a->pose);
-    connect(a->pose->dhChain, &QAction::triggered, this, [this] {
-        QString error;
-        if (m_dhPanel->showSelectedChain(&error)) {
-            m_dhDock->show();
-            m_dhDock->raise();
-        } else {
-            statusBar()->showMessage(error, 6000);
-        }
-    });
-    connect(a->pose->dhClear, &QAction::triggered, m_dhPanel, &DhPanel::clear);
-    connect(m_animation, &AnimationController::message, this,
+    connect(m_posing, &PoseWorkspace::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     poseModeChanged(m_state->poseMode());
 }
@@ -407,9 +380,10 @@ void MainWindow::poseModeChanged(bool on)
     m_modeLabel->setText(tr("Pose mode"));
     // Entering pose mode takes the Rotate tool (unless the limits are being edited); leaving it
     // gives the rest pose's Move tool its place back.
-    if (on && m_state->activeTool() != m_limitsTool)
-        activateTool(m_poseTool);
-    else if (!on && m_state->activeTool() == m_poseTool)
+    AbstractTool *rotate = m_posing->rotateTool();
+    if (on && m_state->activeTool() != m_posing->limitsTool())
+        activateTool(rotate);
+    else if (!on && m_state->activeTool() == rotate)
         activateTool(m_moveTool);
 }
 
@@ -596,10 +570,7 @@ void MainWindow::retranslateUi()
     m_actions->toolPaint->setStatusTip(m_paintTool->statusText());
     m_actions->toolSelect->setStatusTip(m_selectTool->statusText());
     m_actions->toolMove->setStatusTip(m_moveTool->statusText());
-    m_actions->toolRotate->setText(m_poseTool->name());
-    m_actions->toolRotate->setStatusTip(m_poseTool->statusText());
-    m_actions->toolLimits->setText(m_limitsTool->name());
-    m_actions->toolLimits->setStatusTip(m_limitsTool->statusText());
+    m_posing->retranslate(m_actions);
     m_modeLabel->setText(tr("Pose mode"));
     m_outlinerDock->setWindowTitle(tr("Skeleton"));
     m_inspectorDock->setWindowTitle(tr("Joint"));
@@ -607,8 +578,6 @@ void MainWindow::retranslateUi()
     m_referenceDock->setWindowTitle(tr("Reference Images"));
     m_weightsDock->setWindowTitle(tr("Weights"));
     m_brushDock->setWindowTitle(tr("Brush"));
-    m_timelineDock->setWindowTitle(tr("Timeline"));
-    m_dhDock->setWindowTitle(tr("DH Chain"));
     m_undoView->setEmptyLabel(tr("<opened>"));
     // The tool's description was put in the status in the language of its activation.
     if (AbstractTool *tool = m_state->activeTool())

@@ -21,12 +21,7 @@ class JointInspector;
 class LanguageManager;
 class MainActions;
 class OutlinerPanel;
-class AnimationController;
-class DhPanel;
-class PoseController;
-class TimelinePanel;
-class PoseTool;
-class LimitsTool;
+class PoseWorkspace;
 class RecentFiles;
 class ReferenceImagesPanel;
 class SelectionController;
@@ -65,10 +60,8 @@ public:
     SkeletonController *skeleton() const { return m_skeleton; }
     SelectionController *selection() const { return m_selection; }
     WeightsController *weights() const { return m_weights; }
-    PoseController *pose() const { return m_pose; }
-    AnimationController *animation() const { return m_animation; }
-    TimelinePanel *timeline() const { return m_timeline; }
-    DhPanel *dhPanel() const { return m_dhPanel; }
+    /// Pose mode's controllers, tools and panels.
+    PoseWorkspace *posing() const { return m_posing; }
     WeightsPanel *weightsPanel() const { return m_weightsPanel; }
     BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
@@ -164,14 +157,7 @@ private:
     AbstractTool *m_selectTool;
     AbstractTool *m_moveTool;
     WeightPaintTool *m_paintTool;
-    PoseTool *m_poseTool;
-    LimitsTool *m_limitsTool;
-    PoseController *m_pose;
-    AnimationController *m_animation;
-    TimelinePanel *m_timeline;
-    QDockWidget *m_timelineDock;
-    DhPanel *m_dhPanel;
-    QDockWidget *m_dhDock;
+    PoseWorkspace *m_posing;
     QLabel *m_modeLabel;
 };
 

@@ -9,6 +9,7 @@
 #include "editor/application/mainactions.h"
 #include "editor/application/posecontroller.h"
 #include "editor/application/posedmesh.h"
+#include "editor/application/poseworkspace.h"
 #include "editor/panels/dhpanel.h"
 #include "editor/panels/doflimitseditor.h"
 #include "editor/panels/jointinspector.h"

@@ -73,14 +73,14 @@ private Q_SLOTS:
         const Eigen::Vector3d first(0.0, 0.0, 0.2), second(0.4, -0.3, 1.1);
         action(w, "actionPoseMode")->trigger();
         w.editorState()->selectJoint(shoulder);
-        TimelinePanel *timeline = w.timeline();
+        TimelinePanel *timeline = w.posing()->timeline();
         QVERIFY(timeline->isVisible());
-        QCOMPARE(w.animation()->currentFrame(), 1);
+        QCOMPARE(w.posing()->animation()->currentFrame(), 1);
         QVERIFY(pushCommand(
             std::make_unique<SetPoseCommand>(doc, std::vector<JointPose>{{shoulder, first}})));
         action(w, "actionSetKey")->trigger();
         typeInto(timeline->frameBox(), QStringLiteral("10"));
-        QCOMPARE(w.animation()->currentFrame(), 10);
+        QCOMPARE(w.posing()->animation()->currentFrame(), 10);
         QVERIFY(pushCommand(
             std::make_unique<SetPoseCommand>(doc, std::vector<JointPose>{{shoulder, second}})));
         action(w, "actionSetKey")->trigger();
@@ -90,7 +90,7 @@ private Q_SLOTS:
 
         // Scrub to frame 5: the shoulder is 4/9 of the way along the shorter arc (MilkShape).
         timeline->frameSlider()->setValue(5);
-        QCOMPARE(w.animation()->currentFrame(), 5);
+        QCOMPARE(w.posing()->animation()->currentFrame(), 5);
         QCOMPARE(doc->undoStack()->count(), steps + 1);
         const Eigen::Quaterniond a(ballRotation(first)), b(ballRotation(second));
         const Eigen::Matrix3d expected = a.slerp(4.0 / 9.0, b).toRotationMatrix();
@@ -101,12 +101,12 @@ private Q_SLOTS:
         // Play previews (the document is busy), stopping puts everything back.
         const QByteArray before = doc->fingerprint();
         action(w, "actionPlay")->trigger();
-        QVERIFY(w.animation()->isPlaying());
+        QVERIFY(w.posing()->animation()->isPlaying());
         QVERIFY(doc->isInteracting());
-        QTRY_VERIFY(w.animation()->currentFrame() != 5);
+        QTRY_VERIFY(w.posing()->animation()->currentFrame() != 5);
         QVERIFY((doc->rig().joint(shoulder)->pose - second).norm() > 1e-3); // a frame before 10
         action(w, "actionPlay")->trigger();
-        QVERIFY(!w.animation()->isPlaying());
+        QVERIFY(!w.posing()->animation()->isPlaying());
         QCOMPARE(doc->fingerprint(), before);
         QCOMPARE(doc->undoStack()->index(), steps);
 
@@ -121,12 +121,12 @@ private Q_SLOTS:
         QCOMPARE(timeline->poseLibraryBox()->count(), 1);
         action(w, "actionResetAllPoses")->trigger();
         QVERIFY(doc->rig().joint(shoulder)->pose.isZero());
-        QVERIFY(w.animation()->recallNamedPose(QStringLiteral("Wave")));
-        QCOMPARE(w.animation()->currentFrame(), 11);
+        QVERIFY(w.posing()->animation()->recallNamedPose(QStringLiteral("Wave")));
+        QCOMPARE(w.posing()->animation()->currentFrame(), 11);
         QVERIFY((doc->rig().joint(shoulder)->pose - Eigen::Vector3d(0.1, 0.2, 0.5)).norm() < 1e-6);
 
         // Delete the key at frame 10 (one step), undo brings it back.
-        w.animation()->setCurrentFrame(10);
+        w.posing()->animation()->setCurrentFrame(10);
         const int keys = doc->content().animation.rotationKeyCount();
         action(w, "actionDeleteKey")->trigger();
         QCOMPARE(doc->content().animation.rotationKeyCount(), keys - 1);
@@ -148,11 +148,11 @@ private Q_SLOTS:
         w.editorState()->selectJoint(wrist);
         w.editorState()->selectJoint(shoulder, true);
         action(w, "actionDhChain")->trigger();
-        const std::optional<DhChain> &chain = w.dhPanel()->chain();
+        const std::optional<DhChain> &chain = w.posing()->dhPanel()->chain();
         QVERIFY(chain);
         QCOMPARE(chain->root, shoulder);
         QCOMPARE(chain->end, wrist);
-        QCOMPARE(w.dhPanel()->table()->rowCount(), int(chain->table.links.size()));
+        QCOMPARE(w.posing()->dhPanel()->table()->rowCount(), int(chain->table.links.size()));
         QVERIFY(chain->table.links.size() >= 6); // two ball joints: 3 revolute links each
         // T = A1…An is the wrist's posed world matrix in the frame of the shoulder's parent.
         const Rig &rig = doc->rig();
@@ -196,15 +196,15 @@ private Q_SLOTS:
 
         // Range of motion: a preview that sweeps one axis and puts the pose back.
         const JointId elbow = jointByHanim(*doc, "l_elbow");
-        QVERIFY(w.pose()->previewRangeOfMotion(elbow, int(RomAxis::X), 6));
-        QVERIFY(w.pose()->isPlayingRangeOfMotion());
+        QVERIFY(w.posing()->controller()->previewRangeOfMotion(elbow, int(RomAxis::X), 6));
+        QVERIFY(w.posing()->controller()->isPlayingRangeOfMotion());
         QVERIFY(doc->isInteracting());
         const RigJoint *joint = doc->rig().joint(elbow);
         QVERIFY(joint->limits.contains(joint->pose, joint->type));
-        QTRY_VERIFY(!w.pose()->isPlayingRangeOfMotion());
+        QTRY_VERIFY(!w.posing()->controller()->isPlayingRangeOfMotion());
         QCOMPARE(doc->fingerprint(), before);
         // Or as keys: one undo step.
-        QVERIFY(w.pose()->keyRangeOfMotion(elbow, int(RomAxis::X), 6));
+        QVERIFY(w.posing()->controller()->keyRangeOfMotion(elbow, int(RomAxis::X), 6));
         QCOMPARE(doc->content().animation.rotationKeyCount(), 11); // 2 × 6 − 1 poses
         doc->undoStack()->undo();
         QCOMPARE(doc->fingerprint(), before);
@@ -212,7 +212,7 @@ private Q_SLOTS:
         // Reach envelope of the left wrist: every sample within the arm's length of the shoulder.
         const JointId wrist = jointByHanim(*doc, "l_radiocarpal");
         w.editorState()->selectJoint(wrist);
-        QVERIFY(w.pose()->showReachEnvelope(true, 3000));
+        QVERIFY(w.posing()->controller()->showReachEnvelope(true, 3000));
         const std::vector<Eigen::Vector3f> &cloud = w.editorState()->reachCloud();
         QCOMPARE(int(cloud.size()), 3000);
         // With the feet pinned the chain turns at vl5 at most: the wrist stays within the
@@ -243,7 +243,7 @@ private Q_SLOTS:
         keepScreenshot(w, QStringLiteral("posing-reach-hull.png"));
         action(w, "actionReachHull")->trigger();
         QVERIFY(w.editorState()->reachHull().empty());
-        QVERIFY(w.pose()->showReachEnvelope(false));
+        QVERIFY(w.posing()->controller()->showReachEnvelope(false));
         QVERIFY(w.editorState()->reachCloud().empty());
         QCOMPARE(doc->fingerprint(), before);
     }
