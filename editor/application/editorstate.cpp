@@ -24,6 +24,9 @@ void EditorState::setDocument(Document *document)
     m_dhFrames.clear();
     Q_EMIT documentChanged(document);
     Q_EMIT selectionChanged();
+    // The reach envelope and the DH frames belonged to the old document.
+    Q_EMIT reachCloudChanged();
+    Q_EMIT dhFramesChanged();
 }
 
 bool EditorState::isSelected(JointId id) const
