@@ -59,13 +59,30 @@ PoseController::PoseController(EditorState *state, UserPrompts *prompts, QObject
 {
     m_romTimer->setInterval(40);
     connect(m_romTimer, &QTimer::timeout, this, &PoseController::romStep);
-    connect(state, &EditorState::documentChanged, this, [this] {
+    connect(state, &EditorState::documentChanged, this, [this](Document *document) {
         stopRangeOfMotion();
         m_copied.clear();
+        watch(document);
     });
+    watch(state->document());
 }
 
 PoseController::~PoseController() = default;
+
+void PoseController::watch(Document *document)
+{
+    if (m_watched)
+        disconnect(m_watched, nullptr, this, nullptr);
+    m_watched = document;
+    if (!document)
+        return;
+    // Another file in the same document: the envelope drawn belonged to the old one (the copied
+    // pose stays, to paste into another file of the same rig).
+    connect(document, &Document::changed, this, [this](const ChangeEvent &event) {
+        if (event.isEverything() && m_reachShown)
+            showReachEnvelope(false);
+    });
+}
 
 void PoseController::connectActions(PoseActions *a)
 {

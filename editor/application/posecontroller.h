@@ -15,6 +15,7 @@ class QTimer;
 
 namespace marionette {
 
+class Document;
 class DocumentPreview;
 class EditorState;
 class PoseActions;
@@ -72,6 +73,8 @@ private:
     void setPoses(const std::vector<std::pair<JointId, Eigen::Vector3d>> &poses,
                   bool clampToLimits);
     void romStep();
+    /// Follows `document`'s changes (a new file clears the reach envelope).
+    void watch(Document *document);
 
     EditorState *m_state;
     UserPrompts *m_prompts;
@@ -80,6 +83,7 @@ private:
     std::uint64_t m_seed = 1;
     bool m_reachHull = false;
     bool m_reachShown = false;
+    Document *m_watched = nullptr;
     std::unique_ptr<DocumentPreview> m_romPreview;
     std::vector<Eigen::Vector3d> m_romPoses;
     JointId m_romJoint;

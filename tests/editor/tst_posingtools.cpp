@@ -243,6 +243,10 @@ private Q_SLOTS:
         keepScreenshot(w, QStringLiteral("posing-reach-hull.png"));
         action(w, "actionReachHull")->trigger();
         QVERIFY(w.editorState()->reachHull().empty());
+        // A new file clears it.
+        doc->resetContent(doc->content());
+        QVERIFY(w.editorState()->reachCloud().empty());
+        QVERIFY(w.posing()->controller()->showReachEnvelope(true, 100));
         QVERIFY(w.posing()->controller()->showReachEnvelope(false));
         QVERIFY(w.editorState()->reachCloud().empty());
         QCOMPARE(doc->fingerprint(), before);
