@@ -218,6 +218,10 @@ void ViewportScene::meshChanged(const ChangeEvent &event)
     } else {
         if (event.touches(ChangeEvent::MeshGeometry))
             m_mesh->updateGeometry(arrays);
+        // A pose being dragged re-skins every frame: a big mesh shows its navigation proxy
+        // meanwhile (the same vertex buffers, fewer triangles), full quality once it rests.
+        if (event.touches(ChangeEvent::Pose) && m_document && m_document->isInteracting())
+            noteNavigation();
         if (event.touches(ChangeEvent::Weights))
             updateWeightColors(event.vertices, event.vertices.empty());
     }
