@@ -41,4 +41,12 @@ if(TARGET marionette_editor)
   target_link_libraries(marionette-viewport-bench PRIVATE benchmark::benchmark marionette_editor
                         Qt6::Test marionette_warnings)
   set_target_properties(marionette-viewport-bench PROPERTIES AUTOMOC OFF)
+  # Reference point for the navigation proxy (BM_NavigationProxy): meshoptimizer's simplifiers
+  # (optional, libmeshoptimizer-dev).
+  find_package(meshoptimizer CONFIG QUIET)
+  if(TARGET meshoptimizer::meshoptimizer)
+    target_link_libraries(marionette-viewport-bench PRIVATE meshoptimizer::meshoptimizer)
+    target_compile_definitions(marionette-viewport-bench PRIVATE
+                               MARIONETTE_BENCH_HAVE_MESHOPTIMIZER)
+  endif()
 endif()

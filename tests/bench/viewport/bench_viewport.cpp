@@ -11,6 +11,11 @@
 //                               left shoulder's ring in pose mode) on a 65,534-vertex rigged body,
 //                               front view maximised: preview pose, FK + skinning, gizmo rebuilt,
 //                               the frame that shows it. Issue 8 asks for ≤ 33 ms.
+//   BM_NavigationProxy/1000000/M building the navigation proxy (60k triangles) of a 1M-triangle
+//                               mesh: M = 0 our vertex clustering (navigationproxy.h), 1
+//                               meshoptimizer's meshopt_simplify (quadric collapses), 2
+//                               meshopt_simplifySloppy (its clustering). All keep the original
+//                               vertices, so any of them could draw from the skinned buffer.
 // Real (wall) time is reported: llvmpipe renders on other threads, CPU time of the main thread
 // would hide it.
 
@@ -25,6 +30,7 @@
 #include "editor/tools/gizmoview.h"
 #include "editor/tools/posetool.h"
 #include "editor/tools/rotategizmo.h"
+#include "editor/viewport/navigationproxy.h"
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 #include "model/io/formatregistry.h"
@@ -36,6 +42,10 @@
 #include <QWindow>
 
 #include <benchmark/benchmark.h>
+
+#ifdef MARIONETTE_BENCH_HAVE_MESHOPTIMIZER
+#include <meshoptimizer.h>
+#endif
 
 #include <memory>
 
@@ -221,6 +231,56 @@ BENCHMARK(BM_RotateDragFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(30);
+
+void BM_NavigationProxy(benchmark::State &state)
+{
+    const Mesh mesh = testmeshes::bodyTube(1000, 501); // 1,000,000 triangles
+    std::vector<float> positions;
+    for (auto vh : mesh.vertices()) {
+        const auto p = mesh.point(vh);
+        positions.insert(positions.end(), {p[0], p[1], p[2]});
+    }
+    std::vector<std::uint32_t> triangles;
+    for (auto fh : mesh.faces()) {
+        for (auto vh : mesh.fv_range(fh))
+            triangles.push_back(std::uint32_t(vh.idx()));
+    }
+    if (int(triangles.size() / 3) != state.range(0)) {
+        state.SkipWithError("generated mesh has the wrong size");
+        return;
+    }
+    const std::size_t target = 60000;
+    std::size_t kept = 0;
+    for (auto _ : state) {
+        if (state.range(1) == 0) {
+            kept = clusteredTriangles(positions, triangles, target).size() / 3;
+        } else {
+#ifdef MARIONETTE_BENCH_HAVE_MESHOPTIMIZER
+            std::vector<std::uint32_t> out(triangles.size());
+            const std::size_t vertices = positions.size() / 3;
+            kept = (state.range(1) == 1
+                        ? meshopt_simplify(out.data(), triangles.data(), triangles.size(),
+                                           positions.data(), vertices, 3 * sizeof(float),
+                                           3 * target, 1.0f)
+                        : meshopt_simplifySloppy(out.data(), triangles.data(), triangles.size(),
+                                                 positions.data(), vertices, 3 * sizeof(float),
+                                                 3 * target, 1.0f, nullptr)) /
+                   3;
+#else
+            state.SkipWithError("built without meshoptimizer");
+            return;
+#endif
+        }
+        benchmark::DoNotOptimize(kept);
+    }
+    state.counters["triangles"] = double(kept);
+}
+BENCHMARK(BM_NavigationProxy)
+    ->Args({1000000, 0})
+    ->Args({1000000, 1})
+    ->Args({1000000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 } // namespace
 
