@@ -24,10 +24,14 @@ std::vector<JointId> IkDrag::pinsFor(const Rig &rig, JointId effector, const IkD
 {
     std::vector<JointId> pins;
     for (const RigJoint &j : rig.joints()) {
-        // The dragged joint and the joints above it are never pinned: the user asks them to move.
-        if (rig.isAncestorOrSelf(j.id, effector))
+        if (j.id == effector)
             continue;
-        if (options.pinned.contains(j.id) || (options.pinFeet && isFoot(j.hanimName, j.name)))
+        // A joint the user pinned above the dragged one ends the chain there (it may turn, its
+        // pivot stays: the shoulder pinned, the torso keeps still). The feet pin only when they
+        // are not what is dragged or above it (dragging a foot moves the leg).
+        const bool above = rig.isAncestorOrSelf(j.id, effector);
+        if (options.pinned.contains(j.id) ||
+            (options.pinFeet && !above && isFoot(j.hanimName, j.name)))
             pins.push_back(j.id);
     }
     return pins;

@@ -60,7 +60,8 @@ public:
     /// The pins in effect (the user's and the feet), rig joints.
     const std::vector<JointId> &pins() const { return m_pins; }
 
-    /// The joints `options` pins for a drag of `effector` (never the effector or a joint above it).
+    /// The joints `options` pins for a drag of `effector`: the user's pins (a pin above the
+    /// effector ends the chain there) and the feet not above it; never the effector itself.
     static std::vector<JointId> pinsFor(const Rig &rig, JointId effector,
                                         const IkDragOptions &options);
     /// Joints that count as feet for pinFeet: ankles by H-Anim name (talocrural, HAnim 1

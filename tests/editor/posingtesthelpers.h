@@ -25,6 +25,7 @@
 #include "model/commands/setposecommand.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QJsonDocument>

@@ -542,6 +542,28 @@ private Q_SLOTS:
         QVERIFY((posedPosition(*doc, rightAnkle) - ankleR).norm() < 1e-9);
         doc->undoStack()->undo();
         QCOMPARE(doc->fingerprint(), before);
+
+        // Pin the shoulder in the inspector: it may turn but nothing above it moves.
+        const JointId shoulder = jointByHanim(*doc, "l_shoulder");
+        w.editorState()->selectJoint(shoulder);
+        QTest::mouseClick(w.inspector()->poseEditor()->pinBox(), Qt::LeftButton);
+        QVERIFY(w.editorState()->isJointPinned(shoulder));
+        w.editorState()->clearSelection();
+        const std::vector<Eigen::Vector3d> restPoses = [&] {
+            std::vector<Eigen::Vector3d> poses;
+            for (const RigJoint &joint : doc->rig().joints())
+                poses.push_back(joint.pose);
+            return poses;
+        }();
+        dragThrough(w.viewport()->renderWindow(), path, Qt::AltModifier);
+        QCOMPARE(doc->undoStack()->index(), 1);
+        QVERIFY((posedPosition(*doc, wrist) - target).norm() < 3.0 * unit + 1e-3);
+        for (const RigJoint &joint : doc->rig().joints()) {
+            const bool chain = joint.id == shoulder || joint.id == jointByHanim(*doc, "l_elbow");
+            if (!chain)
+                QVERIFY2((joint.pose - restPoses[doc->rig().indexOf(joint.id)]).norm() < 1e-12,
+                         qPrintable(joint.name));
+        }
     }
 
 private:
