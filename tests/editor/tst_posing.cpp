@@ -509,6 +509,13 @@ private Q_SLOTS:
                 }
         QVERIFY2(red > 10, qPrintable(QString::number(red)));
         keepScreenshot(w, QStringLiteral("posing-beyond-limit.png"));
+        // Every joint's gizmo (small ones, the current joint's large), and off again.
+        action(w, "actionLimitGizmoAll")->trigger();
+        QCOMPARE(int(w.editorState()->limitGizmoJoints().size()), doc->rig().jointCount());
+        keepScreenshot(w, QStringLiteral("posing-all-limits.png"));
+        action(w, "actionLimitGizmoAll")->trigger();
+        action(w, "actionLimitGizmo")->trigger();
+        QVERIFY(w.editorState()->limitGizmoJoints().empty());
     }
 
     void ikDragMovesTheHandAndKeepsTheFeet()
