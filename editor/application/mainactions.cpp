@@ -1,5 +1,7 @@
 #include "editor/application/mainactions.h"
 
+#include "editor/application/poseactions.h"
+
 #include "model/hanim/hanimtemplate.h"
 
 #include <QAction>
@@ -128,10 +130,11 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     toolScale = make("actionToolScale", "tool-scale", QKeySequence(Qt::Key_R));
     toolVertex = make("actionToolVertex", "select-vertices", QKeySequence(Qt::Key_V));
     toolFace = make("actionToolFace", "select-faces", QKeySequence(Qt::Key_T));
-    toolPrimitive = make("actionToolPrimitive", nullptr, QKeySequence(Qt::Key_P));
+    toolPrimitive = make("actionToolPrimitive", nullptr, QKeySequence(QStringLiteral("Shift+P")));
+    toolLimits = make("actionToolLimits", "tool-limits", QKeySequence(Qt::Key_D));
     toolGroup = new QActionGroup(this);
     for (QAction *a : {toolSelect, toolMove, toolPaint, toolRotate, toolScale, toolVertex, toolFace,
-                       toolPrimitive}) {
+                       toolPrimitive, toolLimits}) {
         a->setCheckable(true);
         toolGroup->addAction(a);
     }
@@ -184,6 +187,7 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     about = make("actionAbout", "help-about", {});
     about->setMenuRole(QAction::AboutRole);
     shortcuts = make("actionShortcuts", "help-shortcuts", QKeySequence(Qt::Key_F1));
+    pose = new PoseActions(window);
 }
 
 QAction *MainActions::make(const char *objectName, const char *icon, const QKeySequence &shortcut)
@@ -203,7 +207,7 @@ QAction *MainActions::make(const char *objectName, const char *icon, const QKeyS
 
 QList<QAction *> MainActions::allActions() const
 {
-    return m_actions;
+    return m_actions + pose->allActions();
 }
 
 void MainActions::buildMenus()
@@ -245,6 +249,7 @@ void MainActions::buildMenus()
     shadingMenu->addActions(
         {shadingSolid, shadingWireframe, shadingSolidWireframe, shadingXRay, shadingTextured});
     viewMenu->addActions({showGrid, showBones, bonesInFront});
+    pose->addViewActions(viewMenu);
     weightDisplayMenu = viewMenu->addMenu(QString());
     weightDisplayMenu->setObjectName(QStringLiteral("menuWeightDisplay"));
     weightDisplayMenu->addActions({weightsOff, weightsActiveJoint, weightsInfluenceCount});
@@ -276,7 +281,7 @@ void MainActions::buildMenus()
 
     toolsMenu = bar->addMenu(QString());
     toolsMenu->setObjectName(QStringLiteral("menuTools"));
-    toolsMenu->addActions({toolSelect, toolMove, toolRotate, toolScale, toolPaint});
+    toolsMenu->addActions({toolSelect, toolMove, toolRotate, toolScale, toolPaint, toolLimits});
     toolsMenu->addSeparator();
     toolsMenu->addActions({toolVertex, toolFace, toolPrimitive});
 
@@ -307,6 +312,7 @@ void MainActions::buildMenus()
     projectMenu->setObjectName(QStringLiteral("menuProjectUvs"));
     projectMenu->addActions({projectFront, projectSide, projectTop});
 
+    pose->buildMenu(bar, nullptr);
     helpMenu = bar->addMenu(QString());
     helpMenu->setObjectName(QStringLiteral("menuHelp"));
     helpMenu->addActions({shortcuts, about});
@@ -320,7 +326,8 @@ void MainActions::buildMenus()
     mainToolBar->addSeparator();
     mainToolBar->addActions({importMesh, importReference});
     mainToolBar->addSeparator();
-    mainToolBar->addActions({toolSelect, toolMove, toolRotate, toolScale, toolPaint});
+    pose->addToolBarActions(mainToolBar);
+    mainToolBar->addActions({toolSelect, toolMove, toolRotate, toolScale, toolLimits, toolPaint});
     mainToolBar->addSeparator();
     mainToolBar->addActions({modeJoints, modeVertices, modeFaces, lassoSelect});
     mainToolBar->addSeparator();
@@ -485,9 +492,10 @@ void MainActions::retranslate()
 
     about->setText(tr("&About Marionette"));
     shortcuts->setText(tr("&Keyboard Shortcuts"));
+    pose->retranslate();
 
     // Tooltips repeat the text and show the shortcut (toolbar buttons have no other hint).
-    for (QAction *a : std::as_const(m_actions)) {
+    for (QAction *a : allActions()) {
         QString text = a->text().remove(QLatin1Char('&')).remove(QStringLiteral("…"));
         if (!a->shortcut().isEmpty())
             text = tr("%1 (%2)").arg(text, a->shortcut().toString(QKeySequence::NativeText));

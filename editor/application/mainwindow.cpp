@@ -5,6 +5,8 @@
 #include "editor/application/mainactions.h"
 #include "editor/application/meshmenu.h"
 #include "editor/application/modellingcontroller.h"
+#include "editor/application/poseactions.h"
+#include "editor/application/poseworkspace.h"
 #include "editor/application/preferences.h"
 #include "editor/application/preferencesdialog.h"
 #include "editor/application/samplecontent.h"
@@ -48,6 +50,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -71,6 +74,7 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_selection = new SelectionController(m_state, this);
     m_weights = new WeightsController(m_state, this);
     m_modelling = new ModellingController(m_state, this);
+    m_posing = new PoseWorkspace(m_state, m_prompts, this);
     // No file given: the editor opens on the built-in sample humanoid.
     m_document->resetContent(SampleContent::make());
 
@@ -97,12 +101,17 @@ MainWindow::MainWindow(LanguageManager *languages, QWidget *parent)
     m_toolLabel->setObjectName(QStringLiteral("toolLabel"));
     m_selectionLabel = new QLabel(this);
     m_selectionLabel->setObjectName(QStringLiteral("selectionLabel"));
+    m_modeLabel = new QLabel(this);
+    m_modeLabel->setObjectName(QStringLiteral("modeLabel"));
+    m_modeLabel->setStyleSheet(QStringLiteral("QLabel { color: #fb8c00; font-weight: bold; }"));
+    m_modeLabel->hide();
     statusBar()->addWidget(m_hoverLabel, 1);
     m_autosaveLabel = new QLabel(this);
     m_autosaveLabel->setObjectName(QStringLiteral("autosaveLabel"));
     m_autosaveLabel->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
     m_autosaveLabel->setVisible(false);
     statusBar()->addPermanentWidget(m_autosaveLabel);
+    statusBar()->addPermanentWidget(m_modeLabel);
     statusBar()->addPermanentWidget(m_selectionLabel);
     statusBar()->addPermanentWidget(m_toolLabel);
 
@@ -171,7 +180,13 @@ void MainWindow::createDocks()
         return d;
     };
     m_outlinerDock = dock(m_outliner, "outlinerDock");
-    m_inspectorDock = dock(m_inspector, "inspectorDock");
+    m_inspectorDock = dock(m_inspector, "inspectorDock", true);
+    // The inspector scrolls vertically (the pose rows make it tall) but never sideways.
+    if (auto *area = qobject_cast<QScrollArea *>(m_inspectorDock->widget())) {
+        area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        area->setMinimumWidth(m_inspector->minimumSizeHint().width() +
+                              area->verticalScrollBar()->sizeHint().width());
+    }
     m_historyDock = dock(m_historyPanel, "historyDock");
     m_referenceDock = dock(m_referencePanel, "referenceDock");
     m_weightsDock = dock(m_weightsPanel, "weightsDock", true);
@@ -180,11 +195,15 @@ void MainWindow::createDocks()
     m_groupsDock = dock(m_groupsPanel, "groupsDock");
     m_materialsDock = dock(m_materialsPanel, "materialsDock", true);
     m_uvDock = dock(m_uvEditor, "uvEditorDock");
+    m_posing->createPanels(m_actions,
+                           [&dock](QWidget *panel, const char *name) { return dock(panel, name); });
+    addDockWidget(Qt::BottomDockWidgetArea, m_posing->timelineDock());
     addDockWidget(Qt::LeftDockWidgetArea, m_outlinerDock);
     addDockWidget(Qt::RightDockWidgetArea, m_inspectorDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_inspectorDock, m_historyDock, Qt::Vertical);
     tabifyDockWidget(m_historyDock, m_referenceDock);
+    tabifyDockWidget(m_referenceDock, m_posing->dhDock());
     // Rigging: the weights and the brush sit with the joint inspector.
     tabifyDockWidget(m_inspectorDock, m_weightsDock);
     tabifyDockWidget(m_weightsDock, m_brushDock);
@@ -305,13 +324,16 @@ void MainWindow::connectActions()
     connect(a->ignoreBackFaces, &QAction::toggled, m_state, &EditorState::setIgnoreBackFaces);
     connect(a->toolSelect, &QAction::triggered, this, [this] { activateTool(m_selectTool); });
     connect(a->toolMove, &QAction::triggered, this, [this] { activateTool(moveToolForMode()); });
-    connect(a->toolRotate, &QAction::triggered, this, [this] { activateTool(m_rotateTool); });
+    // One Rotate action (E): joints in pose mode, the mesh selection otherwise.
+    connect(a->toolRotate, &QAction::triggered, this, [this] { activateTool(rotateToolForMode()); });
     connect(a->toolScale, &QAction::triggered, this, [this] { activateTool(m_scaleTool); });
     connect(a->toolVertex, &QAction::triggered, this, [this] { activateTool(m_vertexTool); });
     connect(a->toolFace, &QAction::triggered, this, [this] { activateTool(m_faceTool); });
     connect(a->toolPrimitive, &QAction::triggered, this, [this] { activateTool(m_primitiveTool); });
     for (QAction *tool : {a->toolRotate, a->toolScale})
         connect(tool, &QAction::triggered, this, [this] {
+            if (m_state->poseMode())
+                return; // the joint inspector holds the pose's numbers
             m_transformDock->show();
             m_transformDock->raise();
         });
@@ -333,6 +355,7 @@ void MainWindow::connectActions()
     connect(m_weights, &WeightsController::message, this,
             [this](const QString &message) { statusBar()->showMessage(message, 6000); });
     connect(a->toolPaint, &QAction::triggered, this, [this] { m_brushDock->raise(); });
+    connectPoseActions();
     connect(a->about, &QAction::triggered, this, &MainWindow::showAbout);
     connect(a->shortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
 }
@@ -374,11 +397,12 @@ void MainWindow::connectState()
         m_actions->toolSelect->setChecked(tool == m_selectTool);
         m_actions->toolMove->setChecked(tool == m_moveTool || tool == m_moveMeshTool);
         m_actions->toolPaint->setChecked(tool == m_paintTool);
-        m_actions->toolRotate->setChecked(tool == m_rotateTool);
+        m_actions->toolRotate->setChecked(tool == m_rotateTool || tool == m_posing->rotateTool());
         m_actions->toolScale->setChecked(tool == m_scaleTool);
         m_actions->toolVertex->setChecked(tool == m_vertexTool);
         m_actions->toolFace->setChecked(tool == m_faceTool);
         m_actions->toolPrimitive->setChecked(tool == m_primitiveTool);
+        m_actions->toolLimits->setChecked(tool == m_posing->limitsTool());
         updateToolText();
     });
     // Tools put what they are doing (a drag in progress, ...) in the state's status message.
@@ -427,6 +451,18 @@ AbstractTool *MainWindow::moveToolForMode() const
     return m_state->selectionMode() == SelectionMode::Joints ? m_moveTool : m_moveMeshTool;
 }
 
+AbstractTool *MainWindow::rotateToolForMode() const
+{
+    return m_state->poseMode() ? m_posing->rotateTool() : m_rotateTool;
+}
+
+void MainWindow::updateRotateActionText()
+{
+    const AbstractTool *rotate = rotateToolForMode();
+    m_actions->toolRotate->setText(rotate->name());
+    m_actions->toolRotate->setStatusTip(rotate->statusText());
+}
+
 void MainWindow::showPrimitiveDialog()
 {
     PrimitiveRequest request = m_modelling->primitive();
@@ -436,6 +472,31 @@ void MainWindow::showPrimitiveDialog()
         return;
     m_modelling->setPrimitive(dialog.request());
     m_modelling->addPrimitive(dialog.request());
+}
+
+void MainWindow::connectPoseActions()
+{
+    m_posing->connectActions(m_actions, [this](AbstractTool *tool) { activateTool(tool); });
+    connect(m_state, &EditorState::poseModeChanged, this, &MainWindow::poseModeChanged);
+    connect(m_posing, &PoseWorkspace::message, this,
+            [this](const QString &message) { statusBar()->showMessage(message, 6000); });
+    poseModeChanged(m_state->poseMode());
+}
+
+void MainWindow::poseModeChanged(bool on)
+{
+    m_actions->pose->poseMode->setChecked(on);
+    m_actions->toolMove->setEnabled(!on);
+    updateRotateActionText();
+    m_modeLabel->setVisible(on);
+    m_modeLabel->setText(tr("Pose mode"));
+    // Entering pose mode takes the Rotate tool (unless the limits are being edited); leaving it
+    // gives the rest pose's Move tool its place back.
+    AbstractTool *rotate = m_posing->rotateTool();
+    if (on && m_state->activeTool() != m_posing->limitsTool())
+        activateTool(rotate);
+    else if (!on && m_state->activeTool() == rotate)
+        activateTool(moveToolForMode());
 }
 
 bool MainWindow::openFile(const QString &path)
@@ -634,12 +695,10 @@ void MainWindow::retranslateUi()
     m_deleteJointTip = m_actions->deleteJoint->statusTip();
     m_actions->toolSelect->setText(m_selectTool->name());
     m_actions->toolMove->setText(m_moveTool->name());
-    m_actions->toolRotate->setText(m_rotateTool->name());
     m_actions->toolScale->setText(m_scaleTool->name());
     m_actions->toolVertex->setText(m_vertexTool->name());
     m_actions->toolFace->setText(m_faceTool->name());
     m_actions->toolPrimitive->setText(m_primitiveTool->name());
-    m_actions->toolRotate->setStatusTip(m_rotateTool->statusText());
     m_actions->toolScale->setStatusTip(m_scaleTool->statusText());
     m_actions->toolVertex->setStatusTip(m_vertexTool->statusText());
     m_actions->toolFace->setStatusTip(m_faceTool->statusText());
@@ -652,6 +711,9 @@ void MainWindow::retranslateUi()
     m_actions->toolPaint->setStatusTip(m_paintTool->statusText());
     m_actions->toolSelect->setStatusTip(m_selectTool->statusText());
     m_actions->toolMove->setStatusTip(m_moveTool->statusText());
+    m_posing->retranslate(m_actions);
+    updateRotateActionText();
+    m_modeLabel->setText(tr("Pose mode"));
     m_outlinerDock->setWindowTitle(tr("Skeleton"));
     m_inspectorDock->setWindowTitle(tr("Joint"));
     m_historyDock->setWindowTitle(tr("History"));

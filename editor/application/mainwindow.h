@@ -27,6 +27,7 @@ class UvEditorPanel;
 class TransformTool;
 class MainActions;
 class OutlinerPanel;
+class PoseWorkspace;
 class RecentFiles;
 class ReferenceImagesPanel;
 class SelectionController;
@@ -70,6 +71,8 @@ public:
     GroupsPanel *groupsPanel() const { return m_groupsPanel; }
     MaterialsPanel *materialsPanel() const { return m_materialsPanel; }
     UvEditorPanel *uvEditor() const { return m_uvEditor; }
+    /// Pose mode's controllers, tools and panels.
+    PoseWorkspace *posing() const { return m_posing; }
     WeightsPanel *weightsPanel() const { return m_weightsPanel; }
     BrushPanel *brushPanel() const { return m_brushPanel; }
     Autosave *autosave() const { return m_autosave; }
@@ -128,7 +131,13 @@ private:
     void activateTool(AbstractTool *tool);
     /// The Move action's tool: joints in joint mode, the mesh selection otherwise.
     AbstractTool *moveToolForMode() const;
+    /// The Rotate action's tool: joints in pose mode, the mesh selection otherwise.
+    AbstractTool *rotateToolForMode() const;
+    void updateRotateActionText();
     void showPrimitiveDialog();
+    /// Pose mode on or off: the Rotate tool takes the Move tool's place, and back.
+    void poseModeChanged(bool on);
+    void connectPoseActions();
     void showPreferences();
     void showShortcuts();
     void showAbout();
@@ -186,6 +195,8 @@ private:
     AbstractTool *m_primitiveTool;
     /// The Delete action's joint-mode texts (it deletes the mesh selection in the other modes).
     QString m_deleteJointText, m_deleteJointTip;
+    PoseWorkspace *m_posing;
+    QLabel *m_modeLabel;
 };
 
 } // namespace marionette

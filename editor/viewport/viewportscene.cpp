@@ -3,6 +3,7 @@
 #include "geometryentity.h"
 #include "gridentity.h"
 #include "meshentity.h"
+#include "posegizmos.h"
 #include "referenceplanes.h"
 #include "selectionoverlay.h"
 #include "skeletonentity.h"
@@ -116,6 +117,10 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     m_mesh = new MeshEntity(layers.mesh, layers.wireframe, m_root);
     m_skeleton = new SkeletonEntity(layers.skeleton, m_root);
     m_selection = new SelectionOverlay(layers.wireframe, m_root);
+    std::array<Qt3DRender::QLayer *, kViewCount> overlayLayers{};
+    for (ViewKind view : kViews)
+        overlayLayers[viewIndex(view)] = m_frameGraph->view(view).overlay;
+    m_gizmos = new PoseGizmos(overlayLayers, layers.overlay, m_root);
     m_window->setRootEntity(m_root);
 
     m_navigationTimer = new QTimer(m_container);
@@ -150,6 +155,14 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     connect(state, &EditorState::cursor3dChanged, this, [this] {
         for (ViewKind view : kViews)
             updateCursorMark(view);
+    });
+    const auto gizmos = [this] { updateGizmos(); };
+    connect(state, &EditorState::selectionChanged, this, gizmos);
+    connect(state, &EditorState::gizmosChanged, this, gizmos);
+    connect(state, &EditorState::dhFramesChanged, this, gizmos);
+    connect(state, &EditorState::reachCloudChanged, this, [this] {
+        m_gizmos->updateReachCloud(*m_state);
+        m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
     });
     m_window->resize(widget->size().isEmpty() ? QSize(800, 600) : widget->size());
     relayout();
@@ -194,6 +207,8 @@ void ViewportScene::documentChanged(const ChangeEvent &event)
     if (!everything && event.touches(ChangeEvent::Materials) &&
         !event.touches(ChangeEvent::MeshTopology))
         updateSurface();
+    if (everything || event.touchesAny(ChangeEvent::kJointParts))
+        updateGizmos();
     if (everything || event.touches(ChangeEvent::ReferenceImages))
         m_references->sync(m_document ? m_document->referenceImages()
                                       : std::vector<ReferenceImage>{});
@@ -218,6 +233,10 @@ void ViewportScene::meshChanged(const ChangeEvent &event)
     } else {
         if (event.touches(ChangeEvent::MeshGeometry))
             m_mesh->updateGeometry(arrays);
+        // A pose being dragged re-skins every frame: a big mesh shows its navigation proxy
+        // meanwhile (the same vertex buffers, fewer triangles), full quality once it rests.
+        if (event.touches(ChangeEvent::Pose) && m_document && m_document->isInteracting())
+            noteNavigation();
         if (event.touches(ChangeEvent::Weights))
             updateWeightColors(event.vertices, event.vertices.empty());
     }
@@ -252,7 +271,7 @@ void ViewportScene::updateWeightColors(std::span<const int> vertices, bool all)
         changed.reserve(vertices.size());
         for (int v : vertices)
             changed.push_back(static_cast<size_t>(v) < weights.size() ? weights[v]
-                                                                       : SkinInfluences{});
+                                                                      : SkinInfluences{});
         m_heatMap.update(vertices, changed);
     }
     m_heatJoint = joint;
@@ -325,6 +344,19 @@ void ViewportScene::updateSurface()
 int ViewportScene::texturedPartCount() const
 {
     return m_state->shadingMode() == ShadingMode::Textured ? m_mesh->surfacePartCount() : 0;
+}
+
+void ViewportScene::updateGizmos()
+{
+    for (ViewKind view : kViews)
+        m_gizmos->update(*m_state, view, gizmoView(view));
+    m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
+}
+
+void ViewportScene::updateGizmos(ViewKind view)
+{
+    m_gizmos->update(*m_state, view, gizmoView(view));
+    m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
 }
 
 void ViewportScene::updateShading()
@@ -410,6 +442,15 @@ Eigen::Matrix4d ViewportScene::viewProjection(ViewKind view) const
     return camera(view).viewProjection(aspect(view));
 }
 
+GizmoView ViewportScene::gizmoView(ViewKind view) const
+{
+    const QRect r = m_rects[viewIndex(view)];
+    GizmoView g;
+    g.viewProjection = viewProjection(view);
+    g.size = Eigen::Vector2d(std::max(r.width(), 1), std::max(r.height(), 1));
+    return g;
+}
+
 void ViewportScene::cameraChanged(ViewKind view)
 {
     const ViewCamera &cam = camera(view);
@@ -438,6 +479,8 @@ void ViewportScene::updateViewDecorations(ViewKind view)
     m_grids[i]->setEnabled(m_gridVisible);
     m_huds[i]->update(camera(view), r.size());
     updateCursorMark(view);
+    if (m_gizmos)
+        updateGizmos(view);
 }
 
 void ViewportScene::updateCursorMark(ViewKind view)
