@@ -214,20 +214,36 @@ Comandos:
         <translation>Pruebe &apos;marionette --help&apos;.</translation>
     </message>
     <message>
-        <source>Shading: solid, wireframe, solid-wireframe or xray.</source>
-        <translation>Sombreado: solid, wireframe, solid-wireframe o xray.</translation>
-    </message>
-    <message>
-        <source>Unknown shading &apos;%1&apos; (expected solid, wireframe, solid-wireframe or xray).</source>
-        <translation>Sombreado desconocido &apos;%1&apos; (se espera solid, wireframe, solid-wireframe o xray).</translation>
-    </message>
-    <message>
         <source>Colour the mesh by the weights of &lt;joint&gt; (joint or H-Anim name; &quot;influences&quot;: by influence count).</source>
         <translation>Colorear la malla según los pesos de &lt;joint&gt; (nombre de articulación o nombre H-Anim; &quot;influences&quot;: según el número de influencias).</translation>
     </message>
     <message>
         <source>--weights needs a joint name.</source>
         <translation>--weights necesita un nombre de articulación.</translation>
+    </message>
+    <message>
+        <source>Shading: solid, wireframe, solid-wireframe, xray or textured.</source>
+        <translation>Sombreado: solid, wireframe, solid-wireframe, xray o textured.</translation>
+    </message>
+    <message>
+        <source>Pose the skeleton from &lt;pose.json&gt; ({&quot;angles_deg&quot;: {joint: [x, y, z]}}, the format of marionette-cli pose) before rendering.</source>
+        <translation>Poner el esqueleto en la pose de &lt;pose.json&gt; ({&quot;angles_deg&quot;: {joint: [x, y, z]}}, el formato de marionette-cli pose) antes de representar.</translation>
+    </message>
+    <message>
+        <source>Draw the limit gizmo of &lt;joint&gt; (joint or H-Anim name).</source>
+        <translation>Dibujar el gizmo de límites de &lt;joint&gt; (nombre de articulación o nombre H-Anim).</translation>
+    </message>
+    <message>
+        <source>Unknown shading &apos;%1&apos; (expected solid, wireframe, solid-wireframe, xray or textured).</source>
+        <translation>Sombreado desconocido &apos;%1&apos; (se esperaba solid, wireframe, solid-wireframe, xray o textured).</translation>
+    </message>
+    <message>
+        <source>--pose needs a file name.</source>
+        <translation>--pose necesita un nombre de archivo.</translation>
+    </message>
+    <message>
+        <source>--limits needs a joint name.</source>
+        <translation>--limits necesita un nombre de articulación.</translation>
     </message>
 </context>
 <context>
@@ -262,6 +278,17 @@ Comandos:
             <numerusform>%n vértice con los pesos redondeados a porcentajes enteros, como los guarda MS3D</numerusform>
             <numerusform>%n vértices con los pesos redondeados a porcentajes enteros, como los guarda MS3D</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>DhChain</name>
+    <message>
+        <source>Select the chain&apos;s joints first.</source>
+        <translation>Seleccione antes las articulaciones de la cadena.</translation>
+    </message>
+    <message>
+        <source>%1 is not below %2: there is no chain from %2 to %1</source>
+        <translation>%1 no está por debajo de %2: no hay ninguna cadena de %2 a %1</translation>
     </message>
 </context>
 <context>
@@ -1102,6 +1129,25 @@ Comandos:
     <message>
         <source>marionette-cli: note: %1: the target was not reached (out of reach, or blocked by the limits or pins); the closest pose found is %2 away</source>
         <translation>marionette-cli: nota: %1: no se ha alcanzado el objetivo (fuera de alcance o bloqueado por los límites o las fijaciones); la pose más cercana encontrada está a %2</translation>
+    </message>
+</context>
+<context>
+    <name>IkDrag</name>
+    <message>
+        <source>The joint to drag does not exist.</source>
+        <translation>La articulación que arrastrar no existe.</translation>
+    </message>
+    <message>
+        <source>%1 is a root: nothing above it can move it.</source>
+        <translation>%1 es una raíz: nada por encima de ella puede moverla.</translation>
+    </message>
+    <message>
+        <source>The skeleton cannot be solved: %1</source>
+        <translation>No se puede resolver el esqueleto: %1</translation>
+    </message>
+    <message>
+        <source>Nothing above %1 may move (a pinned joint or the chain length).</source>
+        <translation>Nada por encima de %1 se puede mover (una articulación fijada o la longitud de la cadena).</translation>
     </message>
 </context>
 <context>
@@ -3206,6 +3252,29 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>PoseFile</name>
+    <message>
+        <source>not JSON: %1 at offset %2</source>
+        <translation>no es JSON: %1 en la posición %2</translation>
+    </message>
+    <message>
+        <source>expected a JSON object with an &quot;angles_deg&quot; object</source>
+        <translation>se esperaba un objeto JSON con un objeto &quot;angles_deg&quot;</translation>
+    </message>
+    <message>
+        <source>unknown joint &apos;%1&apos;</source>
+        <translation>articulación desconocida &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: angles must be 1 to 3 numbers (degrees)</source>
+        <translation>articulación &apos;%1&apos;: los ángulos deben ser de 1 a 3 números (grados)</translation>
+    </message>
+    <message>
+        <source>joint &apos;%1&apos;: an angle is not a finite number</source>
+        <translation>articulación &apos;%1&apos;: un ángulo no es un número finito</translation>
+    </message>
+</context>
+<context>
     <name>PoseJson</name>
     <message>
         <source>expected a JSON object with an &quot;angles_deg&quot; object</source>
@@ -4257,6 +4326,52 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>marionette::AnimationController</name>
+    <message numerus="yes">
+        <source>Set %n keys at frame %1</source>
+        <translation>
+            <numerusform>Insertar %n clave en el fotograma %1</numerusform>
+            <numerusform>Insertar %n claves en el fotograma %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No keys at frame %1.</source>
+        <translation>No hay claves en el fotograma %1.</translation>
+    </message>
+    <message>
+        <source>Delete keys at frame %1</source>
+        <translation>Eliminar las claves del fotograma %1</translation>
+    </message>
+    <message>
+        <source>Set the frame count to %1</source>
+        <translation>Fijar el número de fotogramas en %1</translation>
+    </message>
+    <message>
+        <source>Set the frame rate to %1 fps</source>
+        <translation>Fijar la frecuencia de fotogramas en %1 fps</translation>
+    </message>
+    <message>
+        <source>Store pose %1</source>
+        <translation>Guardar la pose %1</translation>
+    </message>
+    <message>
+        <source>Stored pose %1 at frame %2.</source>
+        <translation>Pose %1 guardada en el fotograma %2.</translation>
+    </message>
+    <message>
+        <source>There is no pose called %1.</source>
+        <translation>No hay ninguna pose llamada %1.</translation>
+    </message>
+    <message>
+        <source>Set keys first: there is nothing to play.</source>
+        <translation>Inserte antes claves: no hay nada que reproducir.</translation>
+    </message>
+    <message>
+        <source>Finish the current drag first.</source>
+        <translation>Termine antes el arrastre actual.</translation>
+    </message>
+</context>
+<context>
     <name>marionette::Autosave</name>
     <message>
         <source>Cannot create the recovery folder %1.</source>
@@ -4399,6 +4514,66 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>marionette::DhPanel</name>
+    <message>
+        <source>Select the chain&apos;s end joint (and its first joint) first.</source>
+        <translation>Seleccione antes la articulación final de la cadena (y su primera articulación).</translation>
+    </message>
+    <message>
+        <source>No chain: select a chain&apos;s joints and use Pose ▸ DH Chain from Selection.</source>
+        <translation>No hay cadena: seleccione las articulaciones de una cadena y use Pose ▸ Cadena DH a partir de la selección.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Chain %1 → %2: %n links</source>
+        <translation>
+            <numerusform>Cadena %1 → %2: %n eslabón</numerusform>
+            <numerusform>Cadena %1 → %2: %n eslabones</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>fixed</source>
+        <translation>fija</translation>
+    </message>
+    <message>
+        <source>T = A1…An:
+%1
+FK of %2 in the frame of %3&apos;s parent (largest difference %4):
+%5</source>
+        <translation>T = A1…An:
+%1
+Cinemática directa de %2 en el sistema de referencia del padre de %3 (diferencia máxima %4):
+%5</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>Eje</translation>
+    </message>
+    <message>
+        <source>θ (°)</source>
+        <translation>θ (°)</translation>
+    </message>
+    <message>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <source>a</source>
+        <translation>a</translation>
+    </message>
+    <message>
+        <source>α (°)</source>
+        <translation>α (°)</translation>
+    </message>
+    <message>
+        <source>q (°)</source>
+        <translation>q (°)</translation>
+    </message>
+</context>
+<context>
     <name>marionette::DofLimitsEditor</name>
     <message>
         <source>Minimum</source>
@@ -4431,6 +4606,85 @@ Comandos:
     <message>
         <source>No limit on this axis</source>
         <translation>Sin límite en este eje</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Euler box (X, Y, Z ranges)</source>
+        <translation>Caja de Euler (rangos en X, Y, Z)</translation>
+    </message>
+    <message>
+        <source>Swing-twist (cone and twist)</source>
+        <translation>Swing-twist (cono y torsión)</translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Bloquear</translation>
+    </message>
+    <message>
+        <source>The axis does not move (it holds 0°, or the bound nearest 0°)</source>
+        <translation>El eje no se mueve (se queda en 0° o en el límite más cercano a 0°)</translation>
+    </message>
+    <message>
+        <source>Presets</source>
+        <translation>Preajustes</translation>
+    </message>
+    <message>
+        <source>Limits from the paper&apos;s table or the H-Anim range-of-motion data</source>
+        <translation>Límites de la tabla del artículo o de los datos de rango de movimiento de H-Anim</translation>
+    </message>
+    <message>
+        <source>Paper&apos;s Table: This Joint</source>
+        <translation>Tabla del artículo: esta articulación</translation>
+    </message>
+    <message>
+        <source>Paper&apos;s Table: All Joints</source>
+        <translation>Tabla del artículo: todas las articulaciones</translation>
+    </message>
+    <message>
+        <source>H-Anim ROM Defaults: This Joint</source>
+        <translation>Rango de movimiento H-Anim por defecto: esta articulación</translation>
+    </message>
+    <message>
+        <source>H-Anim ROM Defaults: All Joints</source>
+        <translation>Rango de movimiento H-Anim por defecto: todas las articulaciones</translation>
+    </message>
+    <message>
+        <source>Mirror to Other Side</source>
+        <translation>Reflejar en el otro lado</translation>
+    </message>
+    <message>
+        <source>Give the l_/r_ partner these limits, mirrored across X</source>
+        <translation>Dar estos límites a la pareja l_/r_, reflejados respecto a X</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::FaceTool</name>
+    <message>
+        <source>Face</source>
+        <translation>Cara</translation>
+    </message>
+    <message>
+        <source>Face: click the second vertex (Esc starts over)</source>
+        <translation>Cara: haga clic en el segundo vértice (Esc vuelve a empezar)</translation>
+    </message>
+    <message>
+        <source>Face: click the third vertex (Esc starts over)</source>
+        <translation>Cara: haga clic en el tercer vértice (Esc vuelve a empezar)</translation>
+    </message>
+    <message>
+        <source>Face: click three vertices to make a triangle facing the view</source>
+        <translation>Cara: haga clic en tres vértices para crear un triángulo orientado hacia la vista</translation>
+    </message>
+    <message>
+        <source>No vertex there: click closer to a vertex</source>
+        <translation>No hay ningún vértice ahí: haga clic más cerca de un vértice</translation>
+    </message>
+    <message>
+        <source>That vertex is already a corner of this face: a face needs three distinct vertices</source>
+        <translation>Ese vértice ya es una esquina de esta cara: una cara necesita tres vértices distintos</translation>
     </message>
 </context>
 <context>
@@ -4763,6 +5017,85 @@ Comandos:
     </message>
 </context>
 <context>
+    <name>marionette::GroupsPanel</name>
+    <message>
+        <source>(none)</source>
+        <translation>(ninguno)</translation>
+    </message>
+    <message>
+        <source>The group is hidden: tick Visible to select its faces.</source>
+        <translation>El grupo está oculto: marque Visible para seleccionar sus caras.</translation>
+    </message>
+    <message>
+        <source>Select the faces of the new group first (Ctrl+3).</source>
+        <translation>Seleccione antes las caras del nuevo grupo (Ctrl+3).</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>Grupo</translation>
+    </message>
+    <message>
+        <source>Triangles</source>
+        <translation>Triángulos</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation>Material</translation>
+    </message>
+    <message>
+        <source>Visible</source>
+        <translation>Visible</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Comment</source>
+        <translation>Comentario</translation>
+    </message>
+    <message>
+        <source>At most 31 Latin-1 characters (what MS3D stores)</source>
+        <translation>Como mucho 31 caracteres Latin-1 (lo que guarda MS3D)</translation>
+    </message>
+    <message>
+        <source>Select</source>
+        <translation>Seleccionar</translation>
+    </message>
+    <message>
+        <source>Select the group&apos;s faces</source>
+        <translation>Seleccionar las caras del grupo</translation>
+    </message>
+    <message>
+        <source>Regroup</source>
+        <translation>Reagrupar</translation>
+    </message>
+    <message>
+        <source>Make a new group of the selected faces</source>
+        <translation>Crear un grupo nuevo con las caras seleccionadas</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Dividir</translation>
+    </message>
+    <message>
+        <source>Split the group into its connected parts</source>
+        <translation>Dividir el grupo en sus partes conectadas</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplicar</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Delete the group with its faces</source>
+        <translation>Eliminar el grupo con sus caras</translation>
+    </message>
+</context>
+<context>
     <name>marionette::JointInspector</name>
     <message>
         <source>Name</source>
@@ -4827,6 +5160,69 @@ Comandos:
     <message>
         <source>(none: a root)</source>
         <translation>(ninguno: una raíz)</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>The preset has no limits for %1.</source>
+        <translation>El preajuste no tiene límites para %1.</translation>
+    </message>
+    <message>
+        <source>Apply the paper&apos;s limits</source>
+        <translation>Aplicar los límites del artículo</translation>
+    </message>
+    <message>
+        <source>Apply H-Anim ROM limits</source>
+        <translation>Aplicar los límites de rango de movimiento H-Anim</translation>
+    </message>
+    <message>
+        <source>This joint has no l_/r_ partner.</source>
+        <translation>Esta articulación no tiene pareja l_/r_.</translation>
+    </message>
+    <message>
+        <source>Mirror limits</source>
+        <translation>Reflejar los límites</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::LimitsTool</name>
+    <message>
+        <source>Edit limits</source>
+        <translation>Editar límites</translation>
+    </message>
+    <message>
+        <source>Drag a handle of the limit gizmo to move that limit (Ctrl: 5° steps); the joint shows the pose at the limit while you drag; Esc cancels</source>
+        <translation>Arrastre un tirador del gizmo de límites para mover ese límite (Ctrl: pasos de 5°); mientras arrastra, la articulación muestra la pose en el límite; Esc cancela</translation>
+    </message>
+    <message>
+        <source>%1: minimum %2°</source>
+        <translation>%1: mínimo %2°</translation>
+    </message>
+    <message>
+        <source>%1: %2 minimum %3°</source>
+        <translation>%1: mínimo de %2 %3°</translation>
+    </message>
+    <message>
+        <source>%1: maximum %2°</source>
+        <translation>%1: máximo %2°</translation>
+    </message>
+    <message>
+        <source>%1: %2 maximum %3°</source>
+        <translation>%1: máximo de %2 %3°</translation>
+    </message>
+    <message>
+        <source>%1: twist minimum %2°</source>
+        <translation>%1: mínimo de torsión %2°</translation>
+    </message>
+    <message>
+        <source>%1: twist maximum %2°</source>
+        <translation>%1: máximo de torsión %2°</translation>
+    </message>
+    <message>
+        <source>%1: swing towards %2 %3°</source>
+        <translation>%1: balanceo hacia %2 %3°</translation>
     </message>
 </context>
 <context>
@@ -5227,6 +5623,154 @@ Comandos:
         <source>&amp;Weights</source>
         <translation>P&amp;esos</translation>
     </message>
+    <message>
+        <source>&amp;Textured</source>
+        <translation>&amp;Texturizado</translation>
+    </message>
+    <message>
+        <source>Draw the mesh with its materials&apos; colours and textures</source>
+        <translation>Dibujar la malla con los colores y las texturas de sus materiales</translation>
+    </message>
+    <message>
+        <source>Across &amp;X</source>
+        <translation>Respecto a &amp;X</translation>
+    </message>
+    <message>
+        <source>Across &amp;Y</source>
+        <translation>Respecto a &amp;Y</translation>
+    </message>
+    <message>
+        <source>Across &amp;Z</source>
+        <translation>Respecto a &amp;Z</translation>
+    </message>
+    <message>
+        <source>Along &amp;X</source>
+        <translation>A lo largo de &amp;X</translation>
+    </message>
+    <message>
+        <source>Along &amp;Y</source>
+        <translation>A lo largo de &amp;Y</translation>
+    </message>
+    <message>
+        <source>Along &amp;Z</source>
+        <translation>A lo largo de &amp;Z</translation>
+    </message>
+    <message>
+        <source>&amp;Align to Sketch Plane</source>
+        <translation>&amp;Alinear con el plano del boceto</translation>
+    </message>
+    <message>
+        <source>Put the selection into the plane of the front, side or top view under the cursor, through the 3D cursor</source>
+        <translation>Llevar la selección al plano de la vista frontal, lateral o superior bajo el cursor, pasando por el cursor 3D</translation>
+    </message>
+    <message>
+        <source>Add &amp;Primitive…</source>
+        <translation>Añadir &amp;primitiva…</translation>
+    </message>
+    <message>
+        <source>Add a sphere, geosphere, box, cylinder or plane</source>
+        <translation>Añadir una esfera, geoesfera, caja, cilindro o plano</translation>
+    </message>
+    <message>
+        <source>&amp;Cursor to Selection</source>
+        <translation>&amp;Cursor a la selección</translation>
+    </message>
+    <message>
+        <source>&amp;Extrude</source>
+        <translation>&amp;Extruir</translation>
+    </message>
+    <message>
+        <source>Pull the selected faces out by the distance of the Transform panel, with walls along their border</source>
+        <translation>Extruir las caras seleccionadas la distancia indicada en el panel Transformar, con paredes a lo largo de su borde</translation>
+    </message>
+    <message>
+        <source>&amp;Duplicate</source>
+        <translation>&amp;Duplicar</translation>
+    </message>
+    <message>
+        <source>De&amp;lete Selection</source>
+        <translation>E&amp;liminar la selección</translation>
+    </message>
+    <message>
+        <source>Delete the selected vertices or faces</source>
+        <translation>Eliminar los vértices o las caras seleccionados</translation>
+    </message>
+    <message>
+        <source>&amp;Weld Together</source>
+        <translation>&amp;Soldar</translation>
+    </message>
+    <message>
+        <source>S&amp;nap Together</source>
+        <translation>&amp;Juntar</translation>
+    </message>
+    <message>
+        <source>&amp;Unweld</source>
+        <translation>Sepa&amp;rar</translation>
+    </message>
+    <message>
+        <source>&amp;Reverse Winding</source>
+        <translation>&amp;Invertir el sentido</translation>
+    </message>
+    <message>
+        <source>&amp;Turn Edge</source>
+        <translation>&amp;Girar arista</translation>
+    </message>
+    <message>
+        <source>Turn the edge shared by the two selected faces</source>
+        <translation>Girar la arista que comparten las dos caras seleccionadas</translation>
+    </message>
+    <message>
+        <source>Subdivide in &amp;4</source>
+        <translation>Subdividir en &amp;4</translation>
+    </message>
+    <message>
+        <source>Subdivide in &amp;3</source>
+        <translation>Subdividir en &amp;3</translation>
+    </message>
+    <message>
+        <source>Smooth &amp;All Normals</source>
+        <translation>Suavizar &amp;todas las normales</translation>
+    </message>
+    <message>
+        <source>&amp;Flat (0)</source>
+        <translation>&amp;Plano (0)</translation>
+    </message>
+    <message>
+        <source>Group &amp;%1</source>
+        <translation>Grupo &amp;%1</translation>
+    </message>
+    <message>
+        <source>From &amp;Front</source>
+        <translation>Desde la vista &amp;frontal</translation>
+    </message>
+    <message>
+        <source>From &amp;Side</source>
+        <translation>Desde la vista &amp;lateral</translation>
+    </message>
+    <message>
+        <source>From &amp;Top</source>
+        <translation>Desde la vista &amp;superior</translation>
+    </message>
+    <message>
+        <source>&amp;Mesh</source>
+        <translation>&amp;Malla</translation>
+    </message>
+    <message>
+        <source>&amp;Mirror</source>
+        <translation>Re&amp;flejar</translation>
+    </message>
+    <message>
+        <source>&amp;Flatten</source>
+        <translation>Apla&amp;nar</translation>
+    </message>
+    <message>
+        <source>Smoothing &amp;Group</source>
+        <translation>Grupo de s&amp;uavizado</translation>
+    </message>
+    <message>
+        <source>&amp;Project UVs from View</source>
+        <translation>Pr&amp;oyectar UV desde la vista</translation>
+    </message>
 </context>
 <context>
     <name>marionette::MainWindow</name>
@@ -5381,6 +5925,160 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
         <source>Brush</source>
         <translation>Pincel</translation>
     </message>
+    <message>
+        <source>Pose mode</source>
+        <translation>Modo pose</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Selected Vertices or Faces</source>
+        <translation>&amp;Eliminar los vértices o las caras seleccionados</translation>
+    </message>
+    <message>
+        <source>Delete the selected vertices or faces</source>
+        <translation>Eliminar los vértices o las caras seleccionados</translation>
+    </message>
+    <message>
+        <source>Transform</source>
+        <translation>Transformar</translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation>Grupos</translation>
+    </message>
+    <message>
+        <source>Materials</source>
+        <translation>Materiales</translation>
+    </message>
+    <message>
+        <source>Texture Coordinates</source>
+        <translation>Coordenadas de textura</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::MaterialsPanel</name>
+    <message>
+        <source>(none)</source>
+        <translation>(ninguno)</translation>
+    </message>
+    <message>
+        <source>Ambient Colour</source>
+        <translation>Color ambiente</translation>
+    </message>
+    <message>
+        <source>Diffuse Colour</source>
+        <translation>Color difuso</translation>
+    </message>
+    <message>
+        <source>Specular Colour</source>
+        <translation>Color especular</translation>
+    </message>
+    <message>
+        <source>Emissive Colour</source>
+        <translation>Color emisivo</translation>
+    </message>
+    <message>
+        <source>Choose Texture</source>
+        <translation>Elegir textura</translation>
+    </message>
+    <message>
+        <source>Choose Alpha Map</source>
+        <translation>Elegir mapa alfa</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg *.bmp *.tga *.gif)</source>
+        <translation>Imágenes (*.png *.jpg *.jpeg *.bmp *.tga *.gif)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>%1 is a folder, not an image: choose an image file.</source>
+        <translation>%1 es una carpeta, no una imagen: elija un archivo de imagen.</translation>
+    </message>
+    <message>
+        <source>%1 does not exist.</source>
+        <translation>%1 no existe.</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>Nuevo</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Ambient</source>
+        <translation>Ambiente</translation>
+    </message>
+    <message>
+        <source>Diffuse</source>
+        <translation>Difuso</translation>
+    </message>
+    <message>
+        <source>Specular</source>
+        <translation>Especular</translation>
+    </message>
+    <message>
+        <source>Emissive</source>
+        <translation>Emisivo</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <source>Shininess</source>
+        <translation>Brillo</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacidad</translation>
+    </message>
+    <message>
+        <source>MS3D&apos;s transparency: 1 is opaque, 0 invisible</source>
+        <translation>La transparencia de MS3D: 1 es opaco, 0 invisible</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation>Textura</translation>
+    </message>
+    <message>
+        <source>Alpha map</source>
+        <translation>Mapa alfa</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::ModellingController</name>
+    <message>
+        <source>Select vertices or faces first (Select menu, Ctrl+2 or Ctrl+3).</source>
+        <translation>Seleccione antes vértices o caras (menú Selección, Ctrl+2 o Ctrl+3).</translation>
+    </message>
+    <message>
+        <source>Select at least %1 vertices first.</source>
+        <translation>Seleccione antes al menos %1 vértices.</translation>
+    </message>
+    <message>
+        <source>Select faces first (Ctrl+3, then click or drag).</source>
+        <translation>Seleccione antes caras (Ctrl+3 y luego haga clic o arrastre).</translation>
+    </message>
+    <message>
+        <source>Select %1 faces first.</source>
+        <translation>Seleccione antes %1 caras.</translation>
+    </message>
+    <message>
+        <source>Select the two faces that share the edge to turn.</source>
+        <translation>Seleccione las dos caras que comparten la arista que girar.</translation>
+    </message>
 </context>
 <context>
     <name>marionette::MoveJointTool</name>
@@ -5470,6 +6168,374 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     </message>
 </context>
 <context>
+    <name>marionette::PoseActions</name>
+    <message>
+        <source>&amp;Pose Mode</source>
+        <translation>&amp;Modo pose</translation>
+    </message>
+    <message>
+        <source>Pose the skeleton (Rotate tool, IK) instead of editing its rest pivots; the pose stays when you leave</source>
+        <translation>Poner el esqueleto en pose (herramienta Rotar, IK) en lugar de editar sus pivotes de reposo; la pose se mantiene al salir</translation>
+    </message>
+    <message>
+        <source>Respect &amp;Limits</source>
+        <translation>Respetar los &amp;límites</translation>
+    </message>
+    <message>
+        <source>Keep posed angles within each joint&apos;s DOF limits</source>
+        <translation>Mantener los ángulos de pose dentro de los límites de grados de libertad de cada articulación</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Selected Joints</source>
+        <translation>&amp;Restablecer las articulaciones seleccionadas</translation>
+    </message>
+    <message>
+        <source>Reset &amp;All Joints</source>
+        <translation>Restablecer &amp;todas las articulaciones</translation>
+    </message>
+    <message>
+        <source>&amp;Copy Pose</source>
+        <translation>&amp;Copiar la pose</translation>
+    </message>
+    <message>
+        <source>Copy the pose of the selected joints (all joints when none)</source>
+        <translation>Copiar la pose de las articulaciones seleccionadas (de todas si no hay ninguna)</translation>
+    </message>
+    <message>
+        <source>&amp;Paste Pose</source>
+        <translation>&amp;Pegar la pose</translation>
+    </message>
+    <message>
+        <source>Paste Pose &amp;Mirrored</source>
+        <translation>Pegar la pose refle&amp;jada</translation>
+    </message>
+    <message>
+        <source>Paste the copied pose onto the other side (l_ and r_ swapped, mirrored across X)</source>
+        <translation>Pegar la pose copiada en el otro lado (l_ y r_ intercambiados, reflejada respecto a X)</translation>
+    </message>
+    <message>
+        <source>Pi&amp;n Joint (IK)</source>
+        <translation>Fijar la &amp;articulación (IK)</translation>
+    </message>
+    <message>
+        <source>IK keeps the current joint where it is</source>
+        <translation>La IK mantiene la articulación actual donde está</translation>
+    </message>
+    <message>
+        <source>Pin &amp;Feet (IK)</source>
+        <translation>Fijar los p&amp;ies (IK)</translation>
+    </message>
+    <message>
+        <source>IK keeps the ankles in place unless you drag a foot</source>
+        <translation>La IK mantiene los tobillos en su sitio salvo que arrastre un pie</translation>
+    </message>
+    <message>
+        <source>Ran&amp;dom Pose</source>
+        <translation>Pose al&amp;eatoria</translation>
+    </message>
+    <message>
+        <source>Pose the selected joints (all when none) at random within their limits; each use takes the next seed</source>
+        <translation>Poner las articulaciones seleccionadas (todas si no hay ninguna) en una pose aleatoria dentro de sus límites; cada uso toma la semilla siguiente</translation>
+    </message>
+    <message>
+        <source>Range of Motion &amp;Preview…</source>
+        <translation>&amp;Vista previa del rango de movimiento…</translation>
+    </message>
+    <message>
+        <source>Play one motion of the current joint from its minimum to its maximum and back</source>
+        <translation>Reproducir un movimiento de la articulación actual desde su mínimo hasta su máximo y vuelta</translation>
+    </message>
+    <message>
+        <source>Range of Motion to &amp;Keys…</source>
+        <translation>Ran&amp;go de movimiento a claves…</translation>
+    </message>
+    <message>
+        <source>Write the sweep of one motion of the current joint as keyframes</source>
+        <translation>Escribir el barrido de un movimiento de la articulación actual como fotogramas clave</translation>
+    </message>
+    <message>
+        <source>Show Reac&amp;h Envelope</source>
+        <translation>Mostrar la envolvente de alca&amp;nce</translation>
+    </message>
+    <message>
+        <source>Draw where the current joint can reach: random poses of its chain within the limits</source>
+        <translation>Dibujar hasta dónde llega la articulación actual: poses aleatorias de su cadena dentro de los límites</translation>
+    </message>
+    <message>
+        <source>Reach Envelope as Voxel &amp;Hull</source>
+        <translation>Envolvente de alcance en vó&amp;xeles</translation>
+    </message>
+    <message>
+        <source>Draw the reach envelope as the voxel hull of its samples instead of the point cloud</source>
+        <translation>Dibujar la envolvente de alcance como la envolvente de vóxeles de sus muestras en lugar de la nube de puntos</translation>
+    </message>
+    <message>
+        <source>DH C&amp;hain from Selection</source>
+        <translation>Cadena &amp;DH a partir de la selección</translation>
+    </message>
+    <message>
+        <source>Show the Denavit-Hartenberg table of the chain from the first selected joint to the last</source>
+        <translation>Mostrar la tabla de Denavit-Hartenberg de la cadena que va de la primera articulación seleccionada a la última</translation>
+    </message>
+    <message>
+        <source>Hide DH &amp;Frames</source>
+        <translation>&amp;Ocultar los sistemas de referencia DH</translation>
+    </message>
+    <message>
+        <source>&amp;Set Key</source>
+        <translation>&amp;Insertar clave</translation>
+    </message>
+    <message>
+        <source>Key the selected joints&apos; pose at the current frame</source>
+        <translation>Insertar una clave con la pose de las articulaciones seleccionadas en el fotograma actual</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Key</source>
+        <translation>&amp;Eliminar clave</translation>
+    </message>
+    <message>
+        <source>Remove the selected joints&apos; keys at the current frame</source>
+        <translation>Quitar las claves de las articulaciones seleccionadas en el fotograma actual</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>&amp;Reproducir</translation>
+    </message>
+    <message>
+        <source>Play the animation (stopping puts the pose back)</source>
+        <translation>Reproducir la animación (al detenerla se recupera la pose)</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation>Fotograma &amp;siguiente</translation>
+    </message>
+    <message>
+        <source>P&amp;revious Frame</source>
+        <translation>Fotograma &amp;anterior</translation>
+    </message>
+    <message>
+        <source>&amp;Limit Gizmo</source>
+        <translation>&amp;Gizmo de límites</translation>
+    </message>
+    <message>
+        <source>Draw the current joint&apos;s DOF limits in the views</source>
+        <translation>Dibujar en las vistas los límites de grados de libertad de la articulación actual</translation>
+    </message>
+    <message>
+        <source>Limit Gizmos of All &amp;Joints</source>
+        <translation>Gizmos de límites de todas las &amp;articulaciones</translation>
+    </message>
+    <message>
+        <source>P&amp;ose</source>
+        <translation>P&amp;ose</translation>
+    </message>
+    <message>
+        <source>&amp;Keyframes</source>
+        <translation>&amp;Fotogramas clave</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PoseController</name>
+    <message>
+        <source>Angle</source>
+        <translation>Ángulo</translation>
+    </message>
+    <message>
+        <source>Swing u</source>
+        <translation>Balanceo u</translation>
+    </message>
+    <message>
+        <source>Swing v</source>
+        <translation>Balanceo v</translation>
+    </message>
+    <message>
+        <source>Twist</source>
+        <translation>Torsión</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <source>Select the joints to reset first.</source>
+        <translation>Seleccione antes las articulaciones que restablecer.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Copied the pose of %n joints.</source>
+        <translation>
+            <numerusform>Se ha copiado la pose de %n articulación.</numerusform>
+            <numerusform>Se ha copiado la pose de %n articulaciones.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Copy a pose first.</source>
+        <translation>Copie antes una pose.</translation>
+    </message>
+    <message>
+        <source>None of the copied joints is in this skeleton.</source>
+        <translation>Ninguna de las articulaciones copiadas está en este esqueleto.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Random pose of %n joints (seed %1).</source>
+        <translation>
+            <numerusform>Pose aleatoria de %n articulación (semilla %1).</numerusform>
+            <numerusform>Pose aleatoria de %n articulaciones (semilla %1).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select a joint first.</source>
+        <translation>Seleccione antes una articulación.</translation>
+    </message>
+    <message>
+        <source>%1 has no motion to sweep (fixed or locked).</source>
+        <translation>%1 no tiene ningún movimiento que barrer (es fija o está bloqueada).</translation>
+    </message>
+    <message>
+        <source>Range of Motion</source>
+        <translation>Rango de movimiento</translation>
+    </message>
+    <message>
+        <source>Which motion of %1 should be swept from its minimum to its maximum and back?</source>
+        <translation>¿Qué movimiento de %1 se debe barrer desde su mínimo hasta su máximo y vuelta?</translation>
+    </message>
+    <message>
+        <source>%1 has no such motion to sweep.</source>
+        <translation>%1 no tiene ese movimiento que barrer.</translation>
+    </message>
+    <message>
+        <source>Finish the current drag or playback first.</source>
+        <translation>Termine antes el arrastre o la reproducción actual.</translation>
+    </message>
+    <message>
+        <source>Playing the range of motion of %1.</source>
+        <translation>Reproduciendo el rango de movimiento de %1.</translation>
+    </message>
+    <message>
+        <source>Key range of motion of %1</source>
+        <translation>Insertar claves del rango de movimiento de %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Keyed %n frames of %1 from frame %2.</source>
+        <translation>
+            <numerusform>Se ha insertado %n fotograma clave de %1 desde el fotograma %2.</numerusform>
+            <numerusform>Se han insertado %n fotogramas clave de %1 desde el fotograma %2.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Select the joint whose reach to show.</source>
+        <translation>Seleccione la articulación cuyo alcance quiere mostrar.</translation>
+    </message>
+    <message>
+        <source>No reach envelope for %1: %2</source>
+        <translation>No hay envolvente de alcance para %1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reach of %1: voxel hull of %n random poses, %2 (cubic units).</source>
+        <translation>
+            <numerusform>Alcance de %1: envolvente de vóxeles de %n pose aleatoria, %2 (unidades cúbicas).</numerusform>
+            <numerusform>Alcance de %1: envolvente de vóxeles de %n poses aleatorias, %2 (unidades cúbicas).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Reach of %1: %n random poses within the limits.</source>
+        <translation>
+            <numerusform>Alcance de %1: %n pose aleatoria dentro de los límites.</numerusform>
+            <numerusform>Alcance de %1: %n poses aleatorias dentro de los límites.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PoseEditor</name>
+    <message>
+        <source>Angle</source>
+        <translation>Ángulo</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <source>Pinned (IK keeps it in place)</source>
+        <translation>Fijada (la IK la mantiene en su sitio)</translation>
+    </message>
+    <message>
+        <source>IK chain length</source>
+        <translation>Longitud de la cadena IK</translation>
+    </message>
+    <message>
+        <source>up to a pin</source>
+        <translation>hasta una fijación</translation>
+    </message>
+    <message>
+        <source>How many joints above the dragged one IK may turn</source>
+        <translation>Cuántas articulaciones por encima de la arrastrada puede girar la IK</translation>
+    </message>
+    <message>
+        <source>Pose angle in degrees (within the limits while Respect Limits is on)</source>
+        <translation>Ángulo de pose en grados (dentro de los límites mientras Respetar los límites esté activado)</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PoseTool</name>
+    <message>
+        <source>Rotate joint</source>
+        <translation>Rotar articulación</translation>
+    </message>
+    <message>
+        <source>Drag a ring to turn the joint about that axis (Ctrl: 5° steps), the outer ring to turn it freely; drag a hand or foot (Alt: any joint) to pose its chain by IK; Esc cancels</source>
+        <translation>Arrastre un anillo para girar la articulación alrededor de ese eje (Ctrl: pasos de 5°) o el anillo exterior para girarla libremente; arrastre una mano o un pie (Alt: cualquier articulación) para poner su cadena en pose por IK; Esc cancela</translation>
+    </message>
+    <message numerus="yes">
+        <source>IK %1: %n joints follow, target reached</source>
+        <translation>
+            <numerusform>IK %1: sigue %n articulación, objetivo alcanzado</numerusform>
+            <numerusform>IK %1: siguen %n articulaciones, objetivo alcanzado</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>IK %1: %n joints, %2 from the target (out of reach: best effort)</source>
+        <translation>
+            <numerusform>IK %1: %n articulación, a %2 del objetivo (fuera de alcance: mejor aproximación)</numerusform>
+            <numerusform>IK %1: %n articulaciones, a %2 del objetivo (fuera de alcance: mejor aproximación)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Rotating %1: %2°</source>
+        <translation>Rotando %1: %2°</translation>
+    </message>
+    <message>
+        <source>Rotating %1: x %2°, y %3°, z %4°</source>
+        <translation>Rotando %1: x %2°, y %3°, z %4°</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PoseWorkspace</name>
+    <message>
+        <source>Timeline</source>
+        <translation>Línea de tiempo</translation>
+    </message>
+    <message>
+        <source>DH Chain</source>
+        <translation>Cadena DH</translation>
+    </message>
+</context>
+<context>
     <name>marionette::PreferencesDialog</name>
     <message>
         <source>Preferences</source>
@@ -5498,6 +6564,112 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     <message>
         <source>Unsaved work is written to a recovery file this often; after a crash Marionette offers to recover it</source>
         <translation>El trabajo sin guardar se escribe en un archivo de recuperación con esta frecuencia; tras un fallo, Marionette ofrece recuperarlo</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PrimitiveDialog</name>
+    <message>
+        <source>Add Primitive</source>
+        <translation>Añadir primitiva</translation>
+    </message>
+    <message>
+        <source>Sphere</source>
+        <translation>Esfera</translation>
+    </message>
+    <message>
+        <source>GeoSphere</source>
+        <translation>Geoesfera</translation>
+    </message>
+    <message>
+        <source>Box</source>
+        <translation>Caja</translation>
+    </message>
+    <message>
+        <source>Cylinder</source>
+        <translation>Cilindro</translation>
+    </message>
+    <message>
+        <source>Plane</source>
+        <translation>Plano</translation>
+    </message>
+    <message>
+        <source>Primitive</source>
+        <translation>Primitiva</translation>
+    </message>
+    <message>
+        <source>Slices (around)</source>
+        <translation>Segmentos (alrededor)</translation>
+    </message>
+    <message>
+        <source>Stacks (pole to pole)</source>
+        <translation>Anillos (de polo a polo)</translation>
+    </message>
+    <message>
+        <source>Subdivisions</source>
+        <translation>Subdivisiones</translation>
+    </message>
+    <message>
+        <source>8 vertices, 12 triangles, flat sides.</source>
+        <translation>8 vértices, 12 triángulos, caras planas.</translation>
+    </message>
+    <message>
+        <source>Caps</source>
+        <translation>Tapas</translation>
+    </message>
+    <message>
+        <source>Sides</source>
+        <translation>Lados</translation>
+    </message>
+    <message>
+        <source>Stacks</source>
+        <translation>Anillos</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Frontal</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lateral</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Divisions</source>
+        <translation>Divisiones</translation>
+    </message>
+    <message>
+        <source>Facing</source>
+        <translation>Orientación</translation>
+    </message>
+    <message>
+        <source>Centre</source>
+        <translation>Centro</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Tamaño</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::PrimitiveTool</name>
+    <message>
+        <source>Primitive</source>
+        <translation>Primitiva</translation>
+    </message>
+    <message>
+        <source>Drag a rectangle in the front, side or top view to make the primitive of Mesh &gt; Add Primitive there</source>
+        <translation>Arrastre un rectángulo en la vista frontal, lateral o superior para crear ahí la primitiva de Malla &gt; Añadir primitiva</translation>
+    </message>
+    <message>
+        <source>Drag primitives out in the front, side or top view</source>
+        <translation>Crear primitivas arrastrando en la vista frontal, lateral o superior</translation>
+    </message>
+    <message>
+        <source>Drag a larger rectangle to make a primitive</source>
+        <translation>Arrastre un rectángulo más grande para crear una primitiva</translation>
     </message>
 </context>
 <context>
@@ -5691,6 +6863,280 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     <message>
         <source>Inserted %1: %2</source>
         <translation>Insertada %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::SwingTwistEditor</name>
+    <message>
+        <source>Twist</source>
+        <translation>Torsión</translation>
+    </message>
+    <message>
+        <source>Turn about the bone: minimum and maximum</source>
+        <translation>Giro alrededor del hueso: mínimo y máximo</translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Bloquear</translation>
+    </message>
+    <message>
+        <source>Lock the swing (the bone keeps its direction)</source>
+        <translation>Bloquear el balanceo (el hueso mantiene su dirección)</translation>
+    </message>
+    <message>
+        <source>Swing +u</source>
+        <translation>Balanceo +u</translation>
+    </message>
+    <message>
+        <source>Swing +v</source>
+        <translation>Balanceo +v</translation>
+    </message>
+    <message>
+        <source>Swing −u</source>
+        <translation>Balanceo −u</translation>
+    </message>
+    <message>
+        <source>Swing −v</source>
+        <translation>Balanceo −v</translation>
+    </message>
+    <message>
+        <source>Largest swing of the bone in this direction (0° to 180°)</source>
+        <translation>Balanceo máximo del hueso en esta dirección (de 0° a 180°)</translation>
+    </message>
+    <message>
+        <source>Bone (twist) axis %1, swing axis u %2</source>
+        <translation>Eje del hueso (torsión) %1, eje de balanceo u %2</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::TimelinePanel</name>
+    <message numerus="yes">
+        <source>%n keys</source>
+        <translation>
+            <numerusform>%n clave</numerusform>
+            <numerusform>%n claves</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>of</source>
+        <translation>de</translation>
+    </message>
+    <message>
+        <source>fps</source>
+        <translation>fps</translation>
+    </message>
+    <message>
+        <source>Current frame: drag to scrub</source>
+        <translation>Fotograma actual: arrastre para recorrer la animación</translation>
+    </message>
+    <message>
+        <source>Frame count</source>
+        <translation>Número de fotogramas</translation>
+    </message>
+    <message>
+        <source>Frames per second</source>
+        <translation>Fotogramas por segundo</translation>
+    </message>
+    <message>
+        <source>Keys at the current frame (all joints)</source>
+        <translation>Claves en el fotograma actual (todas las articulaciones)</translation>
+    </message>
+    <message>
+        <source>Pose name</source>
+        <translation>Nombre de la pose</translation>
+    </message>
+    <message>
+        <source>Pose library: pick a stored pose to go to its frame, or type a name and press Store</source>
+        <translation>Biblioteca de poses: elija una pose guardada para ir a su fotograma, o escriba un nombre y pulse Guardar</translation>
+    </message>
+    <message>
+        <source>Store</source>
+        <translation>Guardar</translation>
+    </message>
+    <message>
+        <source>Store every joint&apos;s pose under this name (a frame of the timeline)</source>
+        <translation>Guardar la pose de todas las articulaciones con este nombre (un fotograma de la línea de tiempo)</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::TransformPanel</name>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <source>Move by</source>
+        <translation>Mover en</translation>
+    </message>
+    <message>
+        <source>Rotate by (°)</source>
+        <translation>Rotar (°)</translation>
+    </message>
+    <message>
+        <source>Scale by</source>
+        <translation>Escalar por</translation>
+    </message>
+    <message>
+        <source>3D cursor</source>
+        <translation>Cursor 3D</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Aplicar</translation>
+    </message>
+    <message>
+        <source>To Selection</source>
+        <translation>A la selección</translation>
+    </message>
+    <message>
+        <source>Move the 3D cursor to the centre of the selection</source>
+        <translation>Mover el cursor 3D al centro de la selección</translation>
+    </message>
+    <message>
+        <source>Pivot</source>
+        <translation>Pivote</translation>
+    </message>
+    <message>
+        <source>Selection centre</source>
+        <translation>Centro de la selección</translation>
+    </message>
+    <message>
+        <source>Origin</source>
+        <translation>Origen</translation>
+    </message>
+    <message>
+        <source>Snap to grid, step</source>
+        <translation>Ajustar a la cuadrícula, paso</translation>
+    </message>
+    <message>
+        <source>Extrude by</source>
+        <translation>Extruir</translation>
+    </message>
+    <message>
+        <source>Along normals</source>
+        <translation>Según las normales</translation>
+    </message>
+    <message>
+        <source>Towards the view</source>
+        <translation>Hacia la vista</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::TransformTool</name>
+    <message>
+        <source>Move</source>
+        <translation>Mover</translation>
+    </message>
+    <message>
+        <source>Rotate</source>
+        <translation>Rotar</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escalar</translation>
+    </message>
+    <message>
+        <source>Drag in any view to move the selected vertices or faces; Esc cancels</source>
+        <translation>Arrastre en cualquier vista para mover los vértices o las caras seleccionados; Esc cancela</translation>
+    </message>
+    <message>
+        <source>Drag around the pivot to rotate the selection about the view&apos;s axis; Esc cancels</source>
+        <translation>Arrastre alrededor del pivote para rotar la selección alrededor del eje de la vista; Esc cancela</translation>
+    </message>
+    <message>
+        <source>Drag away from the pivot to enlarge the selection, towards it to shrink it; Esc cancels</source>
+        <translation>Arrastre alejándose del pivote para agrandar la selección, o hacia él para encogerla; Esc cancela</translation>
+    </message>
+    <message>
+        <source>Nothing to transform: select vertices (Ctrl+2) or faces (Ctrl+3) first</source>
+        <translation>Nada que transformar: seleccione antes vértices (Ctrl+2) o caras (Ctrl+3)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Moving %n vertices by (%1, %2, %3)</source>
+        <translation>
+            <numerusform>Moviendo %n vértice en (%1, %2, %3)</numerusform>
+            <numerusform>Moviendo %n vértices en (%1, %2, %3)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Rotating %n vertices by %1°</source>
+        <translation>
+            <numerusform>Rotando %n vértice %1°</numerusform>
+            <numerusform>Rotando %n vértices %1°</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Scaling %n vertices by %1</source>
+        <translation>
+            <numerusform>Escalando %n vértice por %1</numerusform>
+            <numerusform>Escalando %n vértices por %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n vertices</source>
+        <translation>
+            <numerusform>Mover %n vértice</numerusform>
+            <numerusform>Mover %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Rotate %n vertices</source>
+        <translation>
+            <numerusform>Rotar %n vértice</numerusform>
+            <numerusform>Rotar %n vértices</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Scale %n vertices</source>
+        <translation>
+            <numerusform>Escalar %n vértice</numerusform>
+            <numerusform>Escalar %n vértices</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>marionette::UvEditorPanel</name>
+    <message>
+        <source>Select faces (Ctrl+3) to edit their texture coordinates.</source>
+        <translation>Seleccione caras (Ctrl+3) para editar sus coordenadas de textura.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n faces: drag to move, scale or rotate their texture coordinates.</source>
+        <translation>
+            <numerusform>%n cara: arrastre para mover, escalar o rotar sus coordenadas de textura.</numerusform>
+            <numerusform>%n caras: arrastre para mover, escalar o rotar sus coordenadas de textura.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>Mover</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escalar</translation>
+    </message>
+    <message>
+        <source>Rotate</source>
+        <translation>Rotar</translation>
+    </message>
+</context>
+<context>
+    <name>marionette::VertexTool</name>
+    <message>
+        <source>Vertex</source>
+        <translation>Vértice</translation>
+    </message>
+    <message>
+        <source>Click in a view to put a vertex there, at the depth of the 3D cursor</source>
+        <translation>Haga clic en una vista para poner ahí un vértice, a la profundidad del cursor 3D</translation>
     </message>
 </context>
 <context>

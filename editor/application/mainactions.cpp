@@ -130,7 +130,7 @@ MainActions::MainActions(QMainWindow *window) : QObject(window), m_window(window
     toolScale = make("actionToolScale", "tool-scale", QKeySequence(Qt::Key_R));
     toolVertex = make("actionToolVertex", "select-vertices", QKeySequence(Qt::Key_V));
     toolFace = make("actionToolFace", "select-faces", QKeySequence(Qt::Key_T));
-    toolPrimitive = make("actionToolPrimitive", nullptr, QKeySequence(QStringLiteral("Shift+P")));
+    toolPrimitive = make("actionToolPrimitive", nullptr, QKeySequence(Qt::Key_C));
     toolLimits = make("actionToolLimits", "tool-limits", QKeySequence(Qt::Key_D));
     toolGroup = new QActionGroup(this);
     for (QAction *a : {toolSelect, toolMove, toolPaint, toolRotate, toolScale, toolVertex, toolFace,
