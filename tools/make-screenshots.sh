@@ -19,4 +19,9 @@ run() {
 run --screenshot "$out/editor-window.png" --window --size 1400x880
 run --screenshot "$out/quad-xray.png" --view quad --shading xray --size 1200x760
 run --screenshot "$out/perspective-wireframe.png" --view perspective --shading solid-wireframe --size 600x760
+run --screenshot "$out/weights-heatmap.png" --view front --size 700x900 --weights l_hip
+pose=$(mktemp --suffix=.json)
+trap 'rm -f "$pose"' EXIT
+echo '{"angles_deg":{"l_shoulder":[0,0,50],"l_elbow":[-60,0,0],"r_hip":[-35,0,0],"r_knee":[50,0,0]}}' >"$pose"
+run --screenshot "$out/pose-limits.png" --view quad --size 1200x900 --pose "$pose" --limits l_elbow
 echo "make-screenshots: wrote $(ls "$out" | tr '\n' ' ')"
