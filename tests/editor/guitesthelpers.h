@@ -30,6 +30,7 @@
 #include <QtTest>
 
 #include <functional>
+#include <memory>
 #include <optional>
 
 namespace marionette::testing {
@@ -277,6 +278,33 @@ inline void keepScreenshot(MainWindow &window, const QString &name)
     QVERIFY(!image.isNull());
     if (!dir.isEmpty())
         image.save(QDir(dir).filePath(name));
+}
+
+/// Opens the real main window on the sample humanoid as the tool tests use it: 1500 × 950, the
+/// front view maximised and framed, one frame rendered; `prompts` records its dialogs. Call from
+/// a test's init().
+inline void openFrontViewWindow(std::unique_ptr<MainWindow> &window,
+                                std::unique_ptr<PromptRecorder> &prompts)
+{
+    window = std::make_unique<MainWindow>();
+    prompts = std::make_unique<PromptRecorder>(window->prompts());
+    window->resize(1500, 950);
+    window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    window->viewport()->maximiseView(ViewKind::Front);
+    window->viewport()->frameAll();
+    QVERIFY(!window->viewport()->captureFrame().isNull());
+}
+
+/// The counterpart of openFrontViewWindow() for a test's cleanup(): no dialog may have come
+/// that the test did not expect; then the window goes.
+inline void closeCheckedWindow(std::unique_ptr<MainWindow> &window,
+                               std::unique_ptr<PromptRecorder> &prompts)
+{
+    const QStringList unexpected = prompts ? prompts->unexpected : QStringList();
+    prompts.reset();
+    window.reset();
+    QVERIFY2(unexpected.isEmpty(), qPrintable(unexpected.join('\n')));
 }
 
 } // namespace marionette::testing

@@ -22,23 +22,8 @@ private Q_SLOTS:
         QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
     }
 
-    void init()
-    {
-        m_window = std::make_unique<MainWindow>();
-        m_prompts = std::make_unique<PromptRecorder>(m_window->prompts());
-        m_window->resize(1500, 950);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        m_window->viewport()->maximiseView(ViewKind::Front);
-        m_window->viewport()->frameAll();
-        QVERIFY(!m_window->viewport()->captureFrame().isNull());
-    }
-
-    void cleanup()
-    {
-        QVERIFY2(m_prompts->unexpected.isEmpty(), qPrintable(m_prompts->unexpected.join('\n')));
-        m_window.reset();
-    }
+    void init() { openFrontViewWindow(m_window, m_prompts); }
+    void cleanup() { closeCheckedWindow(m_window, m_prompts); }
 
     void poseModeTogglesFromToolbarAndKey()
     {
