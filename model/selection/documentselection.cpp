@@ -3,6 +3,7 @@
 #include "model/document.h"
 #include "model/documentedit.h"
 #include "model/meshproperties.h"
+#include "model/modelling/groupoperations.h"
 
 #include <algorithm>
 
@@ -15,14 +16,17 @@ template <typename Flag> bool isSelected(Flag flags)
     return (flags & DocumentSelection::kSelectedFlag) != 0;
 }
 
-/// Applies `op` for `items` to `flags`; true when a flag changed.
+/// Applies `op` for `items` to `flags`; true when a flag changed. Hidden items (their own MS3D
+/// flag, or `blocked`: in a hidden group) are never selected.
 template <typename Flag>
-bool combine(std::vector<Flag> &flags, std::span<const int> items, size_t count, SelectionOp op)
+bool combine(std::vector<Flag> &flags, std::span<const int> items, size_t count, SelectionOp op,
+             const std::vector<char> &blocked)
 {
     bool changed = false;
     auto set = [&](size_t i, bool on) {
         const Flag before = flags[i];
-        const bool selectable = (before & DocumentSelection::kHiddenFlag) == 0;
+        const bool selectable =
+            (before & DocumentSelection::kHiddenFlag) == 0 && (i >= blocked.size() || !blocked[i]);
         flags[i] = on && selectable ? Flag(before | DocumentSelection::kSelectedFlag)
                                     : Flag(before & ~DocumentSelection::kSelectedFlag);
         changed = changed || flags[i] != before;
@@ -81,6 +85,52 @@ void syncDuplicates(const Mesh &mesh, std::vector<std::uint8_t> &flags)
         flags[v] = std::uint8_t((flags[v] & ~DocumentSelection::kSelectedFlag) |
                                 (flags[s] & DocumentSelection::kSelectedFlag));
     }
+}
+
+/// Faces in a group the Groups panel hid (MS3D group flag 2): what the views do not draw, so
+/// clicks, boxes and Select All do not take them. Empty when no group is hidden.
+std::vector<char> facesInHiddenGroups(const DocumentContent &content)
+{
+    const bool anyHidden = std::any_of(content.groups.begin(), content.groups.end(),
+                                       [](const MeshGroup &g) { return g.flags & kGroupHidden; });
+    if (!anyHidden)
+        return {};
+    const std::span<const int> faceGroup = meshprops::faceGroup(content.mesh);
+    std::vector<char> blocked(content.mesh.n_faces(), 0);
+    for (size_t f = 0; f < blocked.size() && f < faceGroup.size(); ++f) {
+        const int g = faceGroup[f];
+        blocked[f] = g >= 0 && static_cast<size_t>(g) < content.groups.size() &&
+                     (content.groups[g].flags & kGroupHidden);
+    }
+    return blocked;
+}
+
+/// Source vertices whose every face is in a hidden group (loose vertices stay selectable).
+std::vector<char> verticesOnlyInHiddenGroups(const DocumentContent &content)
+{
+    const std::vector<char> hiddenFaces = facesInHiddenGroups(content);
+    if (hiddenFaces.empty())
+        return {};
+    const Mesh &mesh = content.mesh;
+    const int sources = meshprops::sourceVertexCount(mesh);
+    const std::span<const int> source = meshprops::sourceVertex(mesh);
+    std::vector<char> used(sources, 0), visible(sources, 0);
+    for (const auto fh : mesh.faces()) {
+        for (const auto vh : mesh.fv_range(fh)) {
+            int v = vh.idx();
+            if (v >= sources && static_cast<size_t>(v) < source.size())
+                v = source[v];
+            if (v < 0 || v >= sources)
+                continue;
+            used[v] = 1;
+            if (!hiddenFaces[fh.idx()])
+                visible[v] = 1;
+        }
+    }
+    std::vector<char> blocked(sources, 0);
+    for (int v = 0; v < sources; ++v)
+        blocked[v] = used[v] && !visible[v];
+    return blocked;
 }
 
 std::vector<int> allIndices(size_t count)
@@ -150,7 +200,8 @@ bool DocumentSelection::selectVertices(Document &document, std::span<const int> 
     // Computed on a copy: an unchanged selection notifies nobody.
     std::vector<std::uint8_t> flags = copyFlags(meshprops::vertexFlags(mesh), mesh.n_vertices());
     const size_t sources = std::min<size_t>(meshprops::sourceVertexCount(mesh), flags.size());
-    if (!combine(flags, toSourceVertices(mesh, vertices), sources, op))
+    if (!combine(flags, toSourceVertices(mesh, vertices), sources, op,
+                 verticesOnlyInHiddenGroups(document.content())))
         return false;
     syncDuplicates(mesh, flags);
     write(document, &flags, nullptr);
@@ -161,7 +212,7 @@ bool DocumentSelection::selectFaces(Document &document, std::span<const int> fac
 {
     const Mesh &mesh = document.mesh();
     std::vector<std::uint16_t> flags = copyFlags(meshprops::faceFlags(mesh), mesh.n_faces());
-    if (!combine(flags, faces, flags.size(), op))
+    if (!combine(flags, faces, flags.size(), op, facesInHiddenGroups(document.content())))
         return false;
     write(document, nullptr, &flags);
     return true;

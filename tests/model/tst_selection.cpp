@@ -10,6 +10,7 @@
 #include "model/io/ms3dformat.h"
 #include "model/meshbuilder.h"
 #include "model/meshproperties.h"
+#include "model/modelling/groupoperations.h"
 #include "model/selection/documentselection.h"
 #include "model/selection/selectionqueries.h"
 
@@ -111,6 +112,7 @@ private Q_SLOTS:
     void selectionIsNotAnUndoStepNorAModification();
     void cornerCopiesFollowTheirVertex();
     void hiddenElementsStayUnselected();
+    void hiddenGroupsStayUnselected();
     void selectionSurvivesMs3dRoundTrip();
     void growShrinkLinked();
     void facesGrowShrinkAndConversions();
@@ -190,6 +192,33 @@ void TestSelection::hiddenElementsStayUnselected()
     QCOMPARE(int(meshprops::vertexFlags(doc->mesh())[4]), int(DocumentSelection::kHiddenFlag));
     QVERIFY(DocumentSelection::selectAllFaces(*doc));
     QCOMPARE(DocumentSelection::selectedFaceCount(doc->mesh()), 7);
+}
+
+void TestSelection::hiddenGroupsStayUnselected()
+{
+    // Issue 9 §3: a group hidden in the Groups panel is not drawn, so no click, box or Select
+    // All may take its faces, nor the vertices only those faces use.
+    auto doc = std::make_unique<Document>();
+    DocumentContent content;
+    content.mesh = twoIslands();
+    content.groups = {MeshGroup{}, MeshGroup{}};
+    content.groups[0].name = QStringLiteral("shown");
+    content.groups[1].name = QStringLiteral("hidden");
+    content.groups[1].flags = kGroupHidden;
+    meshprops::faceGroup(content.mesh)[1] = 1;
+    doc->resetContent(std::move(content));
+    QVERIFY(DocumentSelection::selectAllFaces(*doc));
+    QCOMPARE(DocumentSelection::selectedFaces(doc->mesh()), std::vector<int>{0});
+    QVERIFY(DocumentSelection::selectAllVertices(*doc));
+    QCOMPARE(DocumentSelection::selectedVertices(doc->mesh()), (std::vector<int>{0, 1, 2}));
+    const std::vector<int> hiddenFace{1};
+    QVERIFY(!DocumentSelection::selectFaces(*doc, hiddenFace, SelectionOp::Add));
+    // Shown again, it can be selected.
+    DocumentContent shown = doc->content();
+    shown.groups[1].flags = 0;
+    doc->resetContent(std::move(shown));
+    QVERIFY(DocumentSelection::selectFaces(*doc, hiddenFace, SelectionOp::Add));
+    QVERIFY(DocumentSelection::isFaceSelected(doc->mesh(), 1));
 }
 
 void TestSelection::selectionSurvivesMs3dRoundTrip()
