@@ -4572,6 +4572,36 @@ Cinemática directa de %2 en el sistema de referencia del padre de %3 (diferenci
         <source>q (°)</source>
         <translation>q (°)</translation>
     </message>
+    <message>
+        <source>T = A1…An of the edited chain (from the frame of %1&apos;s parent; the skeleton is unchanged):
+%2</source>
+        <translation>T = A1…An de la cadena editada (desde el sistema de referencia del padre de %1; el esqueleto no cambia):
+%2</translation>
+    </message>
+    <message>
+        <source>link %1</source>
+        <translation>eslabón %1</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number: link %2 keeps its value.</source>
+        <translation>«%1» no es un número: el eslabón %2 conserva su valor.</translation>
+    </message>
+    <message>
+        <source>Edit as a robot chain</source>
+        <translation>Editar como cadena de robot</translation>
+    </message>
+    <message>
+        <source>Edit θ, d, a, α and q yourself, add and remove links: T and the frames follow the table; the skeleton is not changed</source>
+        <translation>Edite θ, d, a, α y q usted mismo, añada y quite eslabones: T y los sistemas de referencia siguen la tabla; el esqueleto no cambia</translation>
+    </message>
+    <message>
+        <source>Add Link</source>
+        <translation>Añadir eslabón</translation>
+    </message>
+    <message>
+        <source>Remove Link</source>
+        <translation>Quitar eslabón</translation>
+    </message>
 </context>
 <context>
     <name>marionette::DofLimitsEditor</name>

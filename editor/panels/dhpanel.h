@@ -6,7 +6,9 @@
 
 #include <optional>
 
+class QCheckBox;
 class QLabel;
+class QPushButton;
 class QTableWidget;
 
 namespace marionette {
@@ -19,7 +21,9 @@ struct ChangeEvent;
 /// θ, d, a and α of every link with its joint value q in the current pose and the joint and
 /// axis that drive it, then T = A_1…A_n next to the end joint's FK in the root's parent frame
 /// (they agree). The link frames are drawn in the views (EditorState::setDhFrames()) and follow
-/// the pose. Read-only: the table is derived from the joints.
+/// the pose. The table is derived from the joints; "Edit as a robot chain" detaches it from
+/// them: θ, d, a, α and q become editable, links can be added and removed, and T and the frames
+/// follow the table (from the root's parent frame). The skeleton is never changed by it.
 class DhPanel : public QWidget
 {
     Q_OBJECT
@@ -37,6 +41,11 @@ public:
 
     const std::optional<DhChain> &chain() const { return m_chain; }
     QTableWidget *table() const { return m_table; }
+    /// Robot-chain editing on or off (off derives the table from the joints again).
+    void setRobotMode(bool on);
+    bool robotMode() const { return m_robot; }
+    void addRobotLink();
+    void removeRobotLink();
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -44,6 +53,11 @@ protected:
 private:
     void documentChanged(const ChangeEvent &event);
     void refresh();
+    /// A robot-mode cell edited: the table value, T and the frames follow (a bad number is put
+    /// back with a message).
+    void cellEdited(int row, int column);
+    /// T and the frames of the robot chain from its links and q.
+    void recomputeRobotChain();
     void retranslateUi();
 
     EditorState *m_state;
@@ -52,6 +66,12 @@ private:
     QLabel *m_title;
     QTableWidget *m_table;
     QLabel *m_matrices;
+    QCheckBox *m_robotMode;
+    QPushButton *m_addLink;
+    QPushButton *m_removeLink;
+    QLabel *m_problem;
+    bool m_robot = false;
+    bool m_filling = false; // refresh() is writing the cells
 };
 
 } // namespace marionette

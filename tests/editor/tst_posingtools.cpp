@@ -3,6 +3,15 @@
 // `marionette --screenshot --pose --limits`.
 #include "posingtesthelpers.h"
 
+#include "editor/panels/dhpanel.h"
+
+#include <QCheckBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+
+#include <cmath>
+
 using namespace marionette;
 using namespace marionette::testing;
 
@@ -156,6 +165,75 @@ private Q_SLOTS:
         keepScreenshot(w, QStringLiteral("posing-dh.png"));
         action(w, "actionDhClear")->trigger();
         QVERIFY(w.editorState()->dhFrames().empty());
+    }
+
+    void dhTableEditsAsARobotChain()
+    {
+        // Issue 8 §7: the table can be edited for a robot-style chain; T follows the table (the
+        // seed paper's A_i, written out here independently), the skeleton stays as it was.
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const QByteArray before = doc->fingerprint();
+        w.editorState()->selectJoint(jointByHanim(*doc, "l_radiocarpal"));
+        w.editorState()->selectJoint(jointByHanim(*doc, "l_shoulder"), true);
+        action(w, "actionDhChain")->trigger();
+        DhPanel *panel = w.posing()->dhPanel();
+        QVERIFY(panel->chain());
+        auto *robot = panel->findChild<QCheckBox *>(QStringLiteral("dhRobotMode"));
+        QVERIFY(robot && robot->isEnabled() && robot->isVisible());
+        const QPoint box(8, robot->height() / 2); // the check box itself, not the row's end
+        QTest::mouseClick(robot, Qt::LeftButton, {}, box);
+        QVERIFY(panel->robotMode());
+        // Down to two links: θ1 = 90°, a1 = 0.3; d2 = 0.2, α2 = -90°, q2 = 30°.
+        auto *remove = panel->findChild<QPushButton *>(QStringLiteral("dhRemoveLink"));
+        while (panel->table()->rowCount() > 2)
+            QTest::mouseClick(remove, Qt::LeftButton);
+        QTableWidget *table = panel->table();
+        const auto type = [&](int row, int column, const QString &text) {
+            table->setCurrentCell(row, column);
+            table->editItem(table->item(row, column));
+            QWidget *editor = table->viewport()->focusWidget();
+            QVERIFY(editor);
+            QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+            QTest::keyClicks(editor, text);
+            QTest::keyClick(editor, Qt::Key_Return);
+            QCoreApplication::processEvents();
+        };
+        for (int row = 0; row < 2; ++row)
+            for (int column : {2, 3, 4, 5, 6})
+                type(row, column, QStringLiteral("0"));
+        type(0, 2, QStringLiteral("90"));
+        type(0, 4, QStringLiteral("0.3"));
+        type(1, 3, QStringLiteral("0.2"));
+        type(1, 5, QStringLiteral("-90"));
+        type(1, 6, QStringLiteral("30"));
+        QCOMPARE(table->item(1, 6)->text(), QStringLiteral("30.00"));
+        QCOMPARE(table->item(0, 4)->text(), QStringLiteral("0.3000"));
+        const auto paperA = [](double theta, double d, double a, double alpha) {
+            const double ct = std::cos(theta), st = std::sin(theta);
+            const double ca = std::cos(alpha), sa = std::sin(alpha);
+            Eigen::Matrix4d m;
+            m << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0, sa, ca, d, 0, 0,
+                0, 1;
+            return m;
+        };
+        const double deg = M_PI / 180.0;
+        const Eigen::Matrix4d expected =
+            paperA(90 * deg, 0, 0.3, 0) * paperA(30 * deg, 0.2, 0, -90 * deg);
+        QVERIFY2((panel->chain()->t - expected).cwiseAbs().maxCoeff() < 1e-9,
+                 qPrintable(panel->findChild<QLabel *>(QStringLiteral("dhMatrices"))->text()));
+        QCOMPARE(w.editorState()->dhFrames().size(), size_t(3));
+        // A bad number is put back with a message; nothing else changes.
+        type(0, 3, QStringLiteral("abc"));
+        QVERIFY(panel->findChild<QLabel *>(QStringLiteral("dhProblem"))->isVisible());
+        QVERIFY((panel->chain()->t - expected).cwiseAbs().maxCoeff() < 1e-9);
+        // The skeleton was never touched; leaving the mode derives the table again.
+        QCOMPARE(doc->fingerprint(), before);
+        QCOMPARE(doc->undoStack()->count(), 0);
+        QTest::mouseClick(robot, Qt::LeftButton, {}, box);
+        QVERIFY(!panel->robotMode());
+        QVERIFY(table->rowCount() >= 6);
+        QVERIFY((panel->chain()->t - panel->chain()->fk).cwiseAbs().maxCoeff() < 1e-9);
     }
 
     void randomPoseRangeOfMotionAndReachStayWithinTheLimits()
