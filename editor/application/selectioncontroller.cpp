@@ -100,9 +100,9 @@ void SelectionController::grow()
             *document, grownVertices(mesh, DocumentSelection::selectedVertices(mesh)),
             SelectionOp::Replace);
     else if (m_state->selectionMode() == SelectionMode::Faces)
-        DocumentSelection::selectFaces(
-            *document, grownFaces(mesh, DocumentSelection::selectedFaces(mesh)),
-            SelectionOp::Replace);
+        DocumentSelection::selectFaces(*document,
+                                       grownFaces(mesh, DocumentSelection::selectedFaces(mesh)),
+                                       SelectionOp::Replace);
 }
 
 void SelectionController::shrink()
@@ -116,9 +116,9 @@ void SelectionController::shrink()
             *document, shrunkVertices(mesh, DocumentSelection::selectedVertices(mesh)),
             SelectionOp::Replace);
     else if (m_state->selectionMode() == SelectionMode::Faces)
-        DocumentSelection::selectFaces(
-            *document, shrunkFaces(mesh, DocumentSelection::selectedFaces(mesh)),
-            SelectionOp::Replace);
+        DocumentSelection::selectFaces(*document,
+                                       shrunkFaces(mesh, DocumentSelection::selectedFaces(mesh)),
+                                       SelectionOp::Replace);
 }
 
 void SelectionController::selectLinked()
@@ -132,9 +132,9 @@ void SelectionController::selectLinked()
             *document, linkedVertices(mesh, DocumentSelection::selectedVertices(mesh)),
             SelectionOp::Replace);
     else if (m_state->selectionMode() == SelectionMode::Faces)
-        DocumentSelection::selectFaces(
-            *document, linkedFaces(mesh, DocumentSelection::selectedFaces(mesh)),
-            SelectionOp::Replace);
+        DocumentSelection::selectFaces(*document,
+                                       linkedFaces(mesh, DocumentSelection::selectedFaces(mesh)),
+                                       SelectionOp::Replace);
 }
 
 bool SelectionController::selectByJoint(double threshold)

@@ -75,8 +75,8 @@ void BrushPanel::changeEvent(QEvent *event)
 
 void BrushPanel::retranslateUi()
 {
-    const QString labels[] = {tr("Radius"), tr("Strength"), tr("Weight"), tr("Spacing"),
-                              tr("Falloff"), tr("Mode")};
+    const QString labels[] = {tr("Radius"),  tr("Strength"), tr("Weight"),
+                              tr("Spacing"), tr("Falloff"),  tr("Mode")};
     for (int row = 0; row < 6; ++row) {
         if (auto *label =
                 qobject_cast<QLabel *>(m_form->itemAt(row, QFormLayout::LabelRole)->widget()))

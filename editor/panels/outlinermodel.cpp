@@ -74,8 +74,7 @@ void OutlinerModel::rebuild()
 
 void OutlinerModel::onDocumentChanged(const ChangeEvent &event)
 {
-    if (event.touchesAny(ChangeEvent::Weights | ChangeEvent::MeshTopology |
-                         ChangeEvent::Hierarchy))
+    if (event.touchesAny(ChangeEvent::Weights | ChangeEvent::MeshTopology | ChangeEvent::Hierarchy))
         m_recount->start();
     if (event.touches(ChangeEvent::Hierarchy)) {
         beginResetModel();

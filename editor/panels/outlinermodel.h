@@ -17,10 +17,10 @@ class EditorState;
 struct ChangeEvent;
 
 /// The rig as a tree (by parent) for the outliner: columns joint name, H-Anim name, vertex count
-/// and weight lock, an icon per joint type. Editing a name renames the joint (RenameJointCommand); editing the H-Anim
-/// name sets it (SetJointPropertiesCommand); dropping joints on another reparents them
-/// (ReparentJointCommand; cycles refused), on the empty area makes them roots. Every edit is
-/// one undo step; refusals are reported through editRefused().
+/// and weight lock, an icon per joint type. Editing a name renames the joint (RenameJointCommand);
+/// editing the H-Anim name sets it (SetJointPropertiesCommand); dropping joints on another
+/// reparents them (ReparentJointCommand; cycles refused), on the empty area makes them roots. Every
+/// edit is one undo step; refusals are reported through editRefused().
 class OutlinerModel : public QAbstractItemModel
 {
     Q_OBJECT

@@ -34,8 +34,8 @@ EditMeshCommand::EditMeshCommand(Document *document, MeshEditResult result)
 
 std::size_t EditMeshCommand::memoryUsage() const
 {
-    std::size_t bytes = DocumentCommand::memoryUsage() +
-                        (m_vertices.capacity() + m_faces.capacity()) * sizeof(int);
+    std::size_t bytes =
+        DocumentCommand::memoryUsage() + (m_vertices.capacity() + m_faces.capacity()) * sizeof(int);
     if (m_part)
         bytes += meshMemoryUsage(m_part->mesh) + m_part->groups.size() * sizeof(MeshGroup) +
                  m_part->materials.size() * sizeof(Material);

@@ -30,7 +30,6 @@ protected:
     void apply(DocumentEdit &edit) override;
 
 private:
-
     // The mesh part the document does not hold: the edit before redo, the old one after.
     std::unique_ptr<MeshPart> m_part;
     std::unique_ptr<GeometryPatch> m_geometry;

@@ -48,8 +48,7 @@ RemoveJointCommand::RemoveJointCommand(Document *document, JointId joint)
     // animation stays the same in world space.
     const Animation &animation = document->content().animation;
     const std::vector<JointId> children = rig.children(joint);
-    const Animation reexpressed =
-        reexpressedForHierarchy(animation, rig, m_rig, children);
+    const Animation reexpressed = reexpressedForHierarchy(animation, rig, m_rig, children);
     m_hadKeys = !(reexpressed == animation);
     if (m_hadKeys) {
         m_animation = reexpressed;

@@ -252,9 +252,9 @@ bool OpenMeshSoupBuilder::build(const OpenMeshPolygonSoup &soup, const QString &
             std::array<OpenMesh::Vec3f, 3> normals;
             bool allNormals = true;
             for (int k = 0; k < 3; ++k)
-                allNormals = cornerNormal(c[k], trianglePolygon[t], &normals[k],
-                                          &report->invalidNormals) &&
-                             allNormals;
+                allNormals =
+                    cornerNormal(c[k], trianglePolygon[t], &normals[k], &report->invalidNormals) &&
+                    allNormals;
             fileNormals[t] = allNormals;
             const int v[3] = {soup.cornerVertex[c[0]], soup.cornerVertex[c[1]],
                               soup.cornerVertex[c[2]]};
