@@ -17,6 +17,11 @@ function(marionette_add_qtest name)
     MARIONETTE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(ARG_PCH)
     marionette_use_pch(${name} ${ARG_PCH} TEST)
+    # Every test includes its own moc ("tst_x.moc"), so AUTOMOC's mocs_compilation.cpp is empty;
+    # with the precompiled header it still took about 2 s per test (3 minutes of a clean build).
+    set_source_files_properties(
+      "${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp"
+      TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   set(env "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
   if(ARG_GUI)

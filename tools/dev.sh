@@ -112,17 +112,15 @@ case "$cmd" in
     status=0
     (cd build/release && ctest --output-on-failure -j "$jobs" --timeout 600) || status=1
     if [ "${SKIP_ASAN:-0}" != 1 ]; then
-      # What meets hostile input (file readers, the damaged-file corpus, JSON through the CLI,
-      # caller buffers in kinematics) runs once more under AddressSanitizer + UBSan. Only these
-      # suites are built in the asan preset: the whole tree twice would not fit CI's time.
-      asan_tests=(
-        tst_ms3dreader tst_ms3dcorpus tst_ms3dformat tst_ms3dweights tst_ms3dwriter
-        tst_openmeshformat tst_openmeshhostile tst_gltfhostile tst_openmeshgroups tst_openmeshtriangulation
-        tst_openmeshlogcapture tst_ms3dfit tst_deformedmesh tst_commandsequence
-        tst_clifk tst_clidh tst_skeletonjson tst_cli_info tst_cli_convert
-        tst_skeleton tst_doflimits tst_localtoworldjob tst_skinningjob tst_dhtable tst_ikjob
-      )
-      build asan --target marionette-cli "${asan_tests[@]}"
+      # The kinematics jobs, which work on caller buffers, run once more under AddressSanitizer
+      # + UBSan (the asan preset). The file readers, JSON and the Marionette block already ran
+      # under ASan + UBSan above, in the fuzz smoke tests (clang, label "fuzz"); building the
+      # whole model a third time with sanitizers would not fit CI's 45 minutes.
+      asan_tests=()
+      for f in tests/kinematics/tst_*.cpp; do
+        asan_tests+=("$(basename "$f" .cpp)")
+      done
+      build asan --target "${asan_tests[@]}"
       regex="^($(IFS='|'; echo "${asan_tests[*]}"))\$"
       (cd build/asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j "$jobs" \
          -R "$regex" --timeout 900) || status=1
