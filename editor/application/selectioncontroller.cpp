@@ -89,52 +89,42 @@ void SelectionController::invert()
     }
 }
 
-void SelectionController::grow()
+namespace {
+
+using SelectionQuery = std::vector<int> (*)(const Mesh &, std::span<const int>);
+
+/// Replaces the vertex or face selection (whichever mode is on) by what `onVertices` or
+/// `onFaces` makes of it; joint mode has nothing to change.
+void replaceSelectionBy(EditorState *state, SelectionQuery onVertices, SelectionQuery onFaces)
 {
-    Document *document = m_state->document();
+    Document *document = state->document();
     if (!document)
         return;
     const Mesh &mesh = document->mesh();
-    if (m_state->selectionMode() == SelectionMode::Vertices)
+    if (state->selectionMode() == SelectionMode::Vertices)
         DocumentSelection::selectVertices(
-            *document, grownVertices(mesh, DocumentSelection::selectedVertices(mesh)),
+            *document, onVertices(mesh, DocumentSelection::selectedVertices(mesh)),
             SelectionOp::Replace);
-    else if (m_state->selectionMode() == SelectionMode::Faces)
-        DocumentSelection::selectFaces(*document,
-                                       grownFaces(mesh, DocumentSelection::selectedFaces(mesh)),
-                                       SelectionOp::Replace);
+    else if (state->selectionMode() == SelectionMode::Faces)
+        DocumentSelection::selectFaces(
+            *document, onFaces(mesh, DocumentSelection::selectedFaces(mesh)), SelectionOp::Replace);
+}
+
+} // namespace
+
+void SelectionController::grow()
+{
+    replaceSelectionBy(m_state, grownVertices, grownFaces);
 }
 
 void SelectionController::shrink()
 {
-    Document *document = m_state->document();
-    if (!document)
-        return;
-    const Mesh &mesh = document->mesh();
-    if (m_state->selectionMode() == SelectionMode::Vertices)
-        DocumentSelection::selectVertices(
-            *document, shrunkVertices(mesh, DocumentSelection::selectedVertices(mesh)),
-            SelectionOp::Replace);
-    else if (m_state->selectionMode() == SelectionMode::Faces)
-        DocumentSelection::selectFaces(*document,
-                                       shrunkFaces(mesh, DocumentSelection::selectedFaces(mesh)),
-                                       SelectionOp::Replace);
+    replaceSelectionBy(m_state, shrunkVertices, shrunkFaces);
 }
 
 void SelectionController::selectLinked()
 {
-    Document *document = m_state->document();
-    if (!document)
-        return;
-    const Mesh &mesh = document->mesh();
-    if (m_state->selectionMode() == SelectionMode::Vertices)
-        DocumentSelection::selectVertices(
-            *document, linkedVertices(mesh, DocumentSelection::selectedVertices(mesh)),
-            SelectionOp::Replace);
-    else if (m_state->selectionMode() == SelectionMode::Faces)
-        DocumentSelection::selectFaces(*document,
-                                       linkedFaces(mesh, DocumentSelection::selectedFaces(mesh)),
-                                       SelectionOp::Replace);
+    replaceSelectionBy(m_state, linkedVertices, linkedFaces);
 }
 
 bool SelectionController::selectByJoint(double threshold)
