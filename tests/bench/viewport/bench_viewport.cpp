@@ -70,6 +70,7 @@
 #endif
 
 #include <memory>
+#include <string>
 
 using namespace marionette;
 
@@ -105,6 +106,25 @@ QString writeLargestRig(const QTemporaryDir &dir, QString *error)
         return {};
     }
     return path;
+}
+
+/// writeLargestRig() read back as a document's content; false with `problem` when either fails.
+bool readLargestRig(const QTemporaryDir &dir, QString *path, DocumentContent *content,
+                    std::string *problem)
+{
+    QString written;
+    *path = writeLargestRig(dir, &written);
+    if (path->isEmpty()) {
+        *problem = written.toStdString();
+        return false;
+    }
+    IoError error;
+    QStringList warnings;
+    if (!FormatRegistry::readFile(*path, content, &error, &warnings)) {
+        *problem = error.message().toStdString();
+        return false;
+    }
+    return true;
 }
 
 void BM_OpenToFirstFrame(benchmark::State &state)
@@ -206,14 +226,10 @@ BENCHMARK(BM_OpenObjToFirstFrame)
 void BM_PaintStrokeFrame(benchmark::State &state)
 {
     QTemporaryDir dir;
-    QString problem;
-    const QString path = writeLargestRig(dir, &problem);
+    QString path;
     DocumentContent content;
-    IoError error;
-    QStringList warnings;
-    if (path.isEmpty() || !FormatRegistry::readFile(path, &content, &error, &warnings)) {
-        state.SkipWithError(path.isEmpty() ? problem.toStdString().c_str()
-                                           : error.message().toStdString().c_str());
+    if (std::string problem; !readLargestRig(dir, &path, &content, &problem)) {
+        state.SkipWithError(problem.c_str());
         return;
     }
     if (int(content.mesh.n_vertices()) != state.range(0)) {
@@ -275,17 +291,10 @@ BENCHMARK(BM_PaintStrokeFrame)
 void BM_MoveSelectionFrame(benchmark::State &state)
 {
     QTemporaryDir dir;
-    QString problem;
-    const QString path = writeLargestRig(dir, &problem);
-    if (path.isEmpty()) {
-        state.SkipWithError(problem.toStdString().c_str());
-        return;
-    }
+    QString path;
     DocumentContent content;
-    IoError error;
-    QStringList warnings;
-    if (!FormatRegistry::readFile(path, &content, &error, &warnings)) {
-        state.SkipWithError(error.message().toStdString().c_str());
+    if (std::string problem; !readLargestRig(dir, &path, &content, &problem)) {
+        state.SkipWithError(problem.c_str());
         return;
     }
     Document document;
