@@ -844,6 +844,10 @@ Comandos:
         <source>the model is too large for a .glb file (4 GB)</source>
         <translation>el modelo es demasiado grande para un archivo .glb (4 GB)</translation>
     </message>
+    <message>
+        <source>joint &apos;%1&apos; lies beyond the range of 32-bit floats</source>
+        <translation>la articulación &apos;%1&apos; queda fuera del rango de los números de coma flotante de 32 bits</translation>
+    </message>
 </context>
 <context>
     <name>HanimTemplate</name>

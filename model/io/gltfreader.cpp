@@ -15,6 +15,7 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include <cmath>
 #include <cstring>
 
 namespace marionette {
@@ -277,6 +278,8 @@ bool readGltf(const QByteArray &bytes, const QString &path, const GltfReadOption
     if (!graph.build(model, &problem))
         return fail(problem);
 
+    // Read into a content of its own: a refusal below leaves `out` as it was.
+    DocumentContent read;
     QStringList found;
     bool done = false;
     const QJsonObject extras = fromGltfValue(model.asset.extras).toObject();
@@ -284,7 +287,7 @@ bool readGltf(const QByteArray &bytes, const QString &path, const GltfReadOption
         GltfProjectData data;
         if (decodeGltfProjectData(extras.value(QStringLiteral("marionette")).toObject(), &data,
                                   &problem, &found) &&
-            importGltfProject(model, data, out, &problem, &found)) {
+            importGltfProject(model, data, &read, &problem, &found)) {
             done = true;
         } else {
             found << Text::tr(
@@ -293,8 +296,22 @@ bool readGltf(const QByteArray &bytes, const QString &path, const GltfReadOption
                          .arg(problem);
         }
     }
-    if (!done && !importGltfScene(model, graph, out, &problem, &found))
+    if (!done && !importGltfScene(model, graph, &read, &problem, &found))
         return fail(problem);
+    // Every skin needs its joints' inverse bind matrices in 32-bit floats: a joint placed beyond
+    // that range (offsets adding up past 3.4e38) could be neither drawn nor saved (found by
+    // fuzz_gltfreader).
+    const std::vector<Eigen::Matrix4d> rest = read.rig.restWorldMatrices();
+    for (size_t i = 0; i < rest.size(); ++i) {
+        const Eigen::Matrix4d inverse = rest[i].inverse();
+        for (int k = 0; k < 16; ++k) {
+            if (!std::isfinite(float(rest[i].data()[k])) ||
+                !std::isfinite(float(inverse.data()[k])))
+                return fail(Text::tr("joint '%1' lies beyond the range of 32-bit floats")
+                                .arg(read.rig.joints()[i].name));
+        }
+    }
+    *out = std::move(read);
     if (warnings) {
         *warnings << found;
         *warnings << ms3dLimitWarnings(*out);

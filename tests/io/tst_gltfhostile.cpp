@@ -152,6 +152,18 @@ private Q_SLOTS:
             << QByteArray(json(t)).replace("{\"mesh\":0}",
                                            "{\"mesh\":0,\"translation\":[1e999,0,0]}")
             << "number";
+        // Found by fuzz_gltfreader: finite node translations whose sum leaves float range, so
+        // the joint's inverse bind matrix could not be written.
+        QTest::newRow("joint beyond float range")
+            << json(
+                   with(with(with(t, {"nodes"},
+                                  QJsonArray{QJsonObject{{"mesh", 0}, {"skin", 0}},
+                                             QJsonObject{{"translation", QJsonArray{3e38, 0, 0}},
+                                                         {"children", QJsonArray{2}}},
+                                             QJsonObject{{"translation", QJsonArray{3e38, 0, 0}}}}),
+                             {"skins"}, QJsonArray{QJsonObject{{"joints", QJsonArray{1, 2}}}}),
+                        {"scenes", "0", "nodes"}, QJsonArray{0, 1}))
+            << "32-bit floats";
         QByteArray deep(100000, '[');
         QTest::newRow("deep JSON")
             << QByteArray(json(t)).replace("\"asset\"", "\"extras\":" + deep + ",\"asset\"")
