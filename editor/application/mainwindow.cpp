@@ -325,7 +325,8 @@ void MainWindow::connectActions()
     connect(a->toolSelect, &QAction::triggered, this, [this] { activateTool(m_selectTool); });
     connect(a->toolMove, &QAction::triggered, this, [this] { activateTool(moveToolForMode()); });
     // One Rotate action (E): joints in pose mode, the mesh selection otherwise.
-    connect(a->toolRotate, &QAction::triggered, this, [this] { activateTool(rotateToolForMode()); });
+    connect(a->toolRotate, &QAction::triggered, this,
+            [this] { activateTool(rotateToolForMode()); });
     connect(a->toolScale, &QAction::triggered, this, [this] { activateTool(m_scaleTool); });
     connect(a->toolVertex, &QAction::triggered, this, [this] { activateTool(m_vertexTool); });
     connect(a->toolFace, &QAction::triggered, this, [this] { activateTool(m_faceTool); });
