@@ -33,7 +33,7 @@ endif()
 
 set(MARIONETTE_QT_COMPONENTS Core Gui Concurrent Test LinguistTools)
 if(MARIONETTE_BUILD_EDITOR)
-  list(APPEND MARIONETTE_QT_COMPONENTS Widgets 3DCore 3DRender 3DExtras 3DInput)
+  list(APPEND MARIONETTE_QT_COMPONENTS Widgets 3DCore 3DRender 3DExtras 3DInput 3DLogic)
 endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS ${MARIONETTE_QT_COMPONENTS})
 find_package(OpenMesh REQUIRED)           # no version file: no version argument

@@ -25,7 +25,7 @@ marionette_use_pch(marionette_editor_core model)
 add_library(marionette_viewport STATIC ${MARIONETTE_VIEWPORT_SOURCES})
 target_link_libraries(marionette_viewport
   PUBLIC marionette_editor_core Qt6::Widgets Qt6::3DCore Qt6::3DRender Qt6::3DExtras
-         Qt6::3DInput
+         Qt6::3DInput Qt6::3DLogic
   PRIVATE marionette_warnings)
 marionette_use_pch(marionette_viewport editor)
 

@@ -19,7 +19,9 @@ int main(int argc, char *argv[])
     marionette::Application::setIdentity();
 
     marionette::LanguageManager languages;
-    languages.setLanguage(marionette::Preferences::load().language);
+    const marionette::Preferences preferences = marionette::Preferences::load();
+    languages.setLanguage(preferences.language);
+    marionette::setViewportAntialiasing(preferences.antialiasing);
 
     marionette::CommandLineOptions options;
     QString message;
@@ -37,8 +39,13 @@ int main(int argc, char *argv[])
         break;
     }
 
-    if (options.screenshot())
+    if (options.screenshot()) {
+        // A picture is made once and kept: smooth edges even on a software renderer, where
+        // the editor leaves them off for speed, unless the user turned them off.
+        if (preferences.antialiasing == marionette::Antialiasing::Automatic)
+            marionette::setViewportAntialiasing(marionette::Antialiasing::On);
         return marionette::ScreenshotRenderer::run(options);
+    }
 
     marionette::MainWindow window(&languages);
     // --view and --shading also choose how the editor's views start.

@@ -6599,6 +6599,30 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
         <source>Unsaved work is written to a recovery file this often; after a crash Marionette offers to recover it</source>
         <translation>El trabajo sin guardar se escribe en un archivo de recuperación con esta frecuencia; tras un fallo, Marionette ofrece recuperarlo</translation>
     </message>
+    <message>
+        <source>Smooth edges</source>
+        <translation>Bordes suavizados</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automático</translation>
+    </message>
+    <message>
+        <source>On</source>
+        <translation>Activado</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Desactivado</translation>
+    </message>
+    <message>
+        <source>Multisampling in the 3D views. Automatic leaves it off on a software OpenGL renderer, where it makes every frame much slower. This computer&apos;s renderer: %1. Takes effect the next time Marionette starts.</source>
+        <translation>Multimuestreo en las vistas 3D. En automático queda desactivado con un renderizador OpenGL por software, donde hace mucho más lento cada fotograma. Renderizador de este equipo: %1. Se aplica la próxima vez que se inicie Marionette.</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
+    </message>
 </context>
 <context>
     <name>marionette::PrimitiveDialog</name>

@@ -6,6 +6,33 @@
 
 namespace marionette {
 
+namespace {
+
+// How the antialiasing choice is written in the settings file.
+QString antialiasingKey(Antialiasing mode)
+{
+    switch (mode) {
+    case Antialiasing::On:
+        return QStringLiteral("on");
+    case Antialiasing::Off:
+        return QStringLiteral("off");
+    case Antialiasing::Automatic:
+        break;
+    }
+    return QStringLiteral("auto");
+}
+
+Antialiasing antialiasingFromKey(const QString &key)
+{
+    if (key == QLatin1String("on"))
+        return Antialiasing::On;
+    if (key == QLatin1String("off"))
+        return Antialiasing::Off;
+    return Antialiasing::Automatic; // "auto", missing or anything a hand edit left
+}
+
+} // namespace
+
 Preferences Preferences::load()
 {
     QSettings settings;
@@ -15,6 +42,8 @@ Preferences Preferences::load()
         settings.value(QStringLiteral("preferences/autosaveMinutes"), prefs.autosaveMinutes)
             .toInt(),
         0, 120);
+    prefs.antialiasing =
+        antialiasingFromKey(settings.value(QStringLiteral("preferences/antialiasing")).toString());
     return prefs;
 }
 
@@ -23,6 +52,7 @@ void Preferences::save() const
     QSettings settings;
     settings.setValue(QStringLiteral("preferences/language"), language);
     settings.setValue(QStringLiteral("preferences/autosaveMinutes"), autosaveMinutes);
+    settings.setValue(QStringLiteral("preferences/antialiasing"), antialiasingKey(antialiasing));
 }
 
 int Preferences::autosaveIntervalMs() const

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "editor/viewport/viewportantialiasing.h"
+
 #include <QString>
 
 namespace marionette {
@@ -11,6 +13,8 @@ struct Preferences
     QString language;
     /// Minutes between autosaves to the recovery file; 0 turns autosave off.
     int autosaveMinutes = 3;
+    /// Multisampled edges in the 3D views; read when a window's views are made (at start).
+    Antialiasing antialiasing = Antialiasing::Automatic;
 
     static Preferences load();
     void save() const;

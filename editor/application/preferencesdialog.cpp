@@ -14,7 +14,8 @@ namespace marionette {
 
 PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *parent)
     : QDialog(parent), m_language(new QComboBox(this)), m_autosave(new QSpinBox(this)),
-      m_languageLabel(new QLabel(this)), m_autosaveLabel(new QLabel(this)),
+      m_antialiasing(new QComboBox(this)), m_languageLabel(new QLabel(this)),
+      m_autosaveLabel(new QLabel(this)), m_antialiasingLabel(new QLabel(this)),
       m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this))
 {
     setObjectName(QStringLiteral("preferencesDialog"));
@@ -26,10 +27,16 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *pa
     m_language->setCurrentIndex(std::max(0, m_language->findData(preferences.language)));
     m_autosave->setRange(0, 120);
     m_autosave->setValue(preferences.autosaveMinutes);
+    m_antialiasing->setObjectName(QStringLiteral("antialiasingBox"));
+    for (Antialiasing mode : {Antialiasing::Automatic, Antialiasing::On, Antialiasing::Off})
+        m_antialiasing->addItem(QString(), int(mode));
+    m_antialiasing->setCurrentIndex(
+        std::max(0, m_antialiasing->findData(int(preferences.antialiasing))));
 
     auto *form = new QFormLayout;
     form->addRow(m_languageLabel, m_language);
     form->addRow(m_autosaveLabel, m_autosave);
+    form->addRow(m_antialiasingLabel, m_antialiasing);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addStretch(1);
@@ -44,6 +51,7 @@ Preferences PreferencesDialog::preferences() const
     Preferences prefs;
     prefs.language = m_language->currentData().toString();
     prefs.autosaveMinutes = m_autosave->value();
+    prefs.antialiasing = Antialiasing(m_antialiasing->currentData().toInt());
     return prefs;
 }
 
@@ -58,6 +66,16 @@ void PreferencesDialog::retranslateUi()
     m_autosave->setToolTip(
         tr("Unsaved work is written to a recovery file this often; after a crash Marionette "
            "offers to recover it"));
+    m_antialiasingLabel->setText(tr("Smooth edges"));
+    m_antialiasing->setItemText(0, tr("Automatic"));
+    m_antialiasing->setItemText(1, tr("On"));
+    m_antialiasing->setItemText(2, tr("Off"));
+    const QString renderer = openGlRendererName();
+    m_antialiasing->setToolTip(
+        tr("Multisampling in the 3D views. Automatic leaves it off on a software OpenGL "
+           "renderer, where it makes every frame much slower. This computer's renderer: %1. "
+           "Takes effect the next time Marionette starts.")
+            .arg(renderer.isEmpty() ? tr("unknown") : renderer));
 }
 
 void PreferencesDialog::changeEvent(QEvent *event)

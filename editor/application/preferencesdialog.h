@@ -11,7 +11,8 @@ class QSpinBox;
 
 namespace marionette {
 
-/// Edit the preferences: interface language (applied live) and the autosave interval.
+/// Edit the preferences: interface language (applied live), the autosave interval and smooth
+/// edges in the 3D views (from the next start).
 class PreferencesDialog : public QDialog
 {
     Q_OBJECT
@@ -24,6 +25,7 @@ public:
 
     QComboBox *languageBox() const { return m_language; }
     QSpinBox *autosaveBox() const { return m_autosave; }
+    QComboBox *antialiasingBox() const { return m_antialiasing; }
     QDialogButtonBox *buttons() const { return m_buttons; }
 
 protected:
@@ -34,8 +36,10 @@ private:
 
     QComboBox *m_language;
     QSpinBox *m_autosave;
+    QComboBox *m_antialiasing;
     QLabel *m_languageLabel;
     QLabel *m_autosaveLabel;
+    QLabel *m_antialiasingLabel;
     QDialogButtonBox *m_buttons;
 };
 

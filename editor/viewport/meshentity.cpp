@@ -59,6 +59,7 @@ template <typename T> QByteArray bytesOf(const T *data, std::size_t count)
 MeshEntity::MeshEntity(Qt3DRender::QLayer *solidLayer, Qt3DRender::QLayer *wireLayer,
                        Qt3DCore::QNode *parent)
     : Qt3DCore::QEntity(parent), m_solid(new Qt3DCore::QEntity(this)),
+      m_solidOutward(new Qt3DCore::QEntity(this)), m_solidInward(new Qt3DCore::QEntity(this)),
       m_proxy(new Qt3DCore::QEntity(this)), m_wire(new Qt3DCore::QEntity(this))
 {
     m_solidRenderer = new Qt3DRender::QGeometryRenderer(m_solid);
@@ -83,6 +84,21 @@ MeshEntity::MeshEntity(Qt3DRender::QLayer *solidLayer, Qt3DRender::QLayer *wireL
     m_solid->addComponent(m_solidRenderer);
     m_solid->addComponent(m_solidMaterial);
     m_solid->addComponent(solidLayer);
+    // The closed parts: the same geometry and index buffer, their own ranges of it.
+    m_outwardMaterial = vm::createLit(vm::LitStyle::SolidOutward, kClay, 1.0f, m_solidOutward);
+    m_inwardMaterial = vm::createLit(vm::LitStyle::SolidInward, kClay, 1.0f, m_solidInward);
+    m_outwardRenderer = new Qt3DRender::QGeometryRenderer(m_solidOutward);
+    m_inwardRenderer = new Qt3DRender::QGeometryRenderer(m_solidInward);
+    for (auto [entity, renderer, material] :
+         {std::tuple{m_solidOutward, m_outwardRenderer, m_outwardMaterial},
+          std::tuple{m_solidInward, m_inwardRenderer, m_inwardMaterial}}) {
+        renderer->setGeometry(m_solidGeometry);
+        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+        entity->addComponent(renderer);
+        entity->addComponent(material);
+        entity->addComponent(solidLayer);
+        entity->setEnabled(false);
+    }
     m_surface = new TexturedSurface(m_positions, m_normals, m_colors, solidLayer, this);
 
     // The navigation proxy: same vertex buffers, its own (coarse) triangle list.
@@ -139,6 +155,7 @@ void MeshEntity::setMesh(const MeshArrays &mesh)
 
     if (m_hiddenFaces.size() != m_triangleCount)
         m_hiddenFaces.clear();
+    m_closed.analyse(std::span(mesh.vertexPositions.data(), m_vertexCount * 3), m_triangles);
     uploadTriangleIndices();
     const uint elements = uint(m_soup ? m_triangles.size() : m_vertexCount);
     for (QAttribute *a : m_solidVertexAttributes)
@@ -169,37 +186,71 @@ void MeshEntity::setMesh(const MeshArrays &mesh)
 
 void MeshEntity::uploadTriangleIndices()
 {
-    // The soup draws unindexed unless some faces are hidden (an MS3D hidden group); the indexed
-    // layout draws its vertex triangles, less the hidden ones.
-    std::vector<std::uint32_t> indices;
+    // The soup draws unindexed unless some faces are hidden (an MS3D hidden group) or some
+    // parts draw one-sided; the indexed layout draws its vertex triangles, less the hidden
+    // ones. Indexed, the triangles come in three ranges: two-sided, outward, inward.
+    using Culling = ClosedSurfaces::Culling;
+    const std::span<const Culling> culling = m_closed.culling();
+    const bool oneSided =
+        culling.size() == m_triangleCount &&
+        std::any_of(culling.begin(), culling.end(), [](Culling c) { return c != Culling::None; });
     const bool hiding = !m_hiddenFaces.empty();
-    if (m_soup && hiding) {
-        for (std::size_t t = 0; t < m_triangleCount; ++t) {
-            if (!m_hiddenFaces[t])
-                indices.insert(indices.end(), {std::uint32_t(3 * t), std::uint32_t(3 * t + 1),
-                                               std::uint32_t(3 * t + 2)});
-        }
-    } else if (!m_soup) {
-        for (std::size_t t = 0; t < m_triangleCount; ++t) {
-            if (!hiding || !m_hiddenFaces[t])
-                indices.insert(indices.end(), m_triangles.begin() + 3 * t,
-                               m_triangles.begin() + 3 * t + 3);
-        }
-    }
-    const bool indexed = !m_soup || hiding;
-    if (!indexed) {
+    m_indexed = !m_soup || hiding || oneSided;
+    m_rangeCounts = {};
+    if (!m_indexed) {
+        m_rangeCounts[0] = m_triangles.size();
         m_triangleIndexAttribute->setCount(0);
         if (m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
             m_solidGeometry->removeAttribute(m_triangleIndexAttribute);
         m_triangleIndices->setData({});
-        m_solidRenderer->setVertexCount(int(m_triangles.size()));
+        applyVisibility();
         return;
+    }
+    std::vector<std::uint32_t> indices;
+    indices.reserve(m_triangles.size());
+    for (Culling range : {Culling::None, Culling::Back, Culling::Front}) {
+        const std::size_t before = indices.size();
+        for (std::size_t t = 0; t < m_triangleCount; ++t) {
+            if ((hiding && m_hiddenFaces[t]) || (oneSided ? culling[t] : Culling::None) != range)
+                continue;
+            if (m_soup)
+                indices.insert(indices.end(), {std::uint32_t(3 * t), std::uint32_t(3 * t + 1),
+                                               std::uint32_t(3 * t + 2)});
+            else
+                indices.insert(indices.end(), m_triangles.begin() + 3 * t,
+                               m_triangles.begin() + 3 * t + 3);
+        }
+        m_rangeCounts[std::size_t(range)] = indices.size() - before;
     }
     m_triangleIndices->setData(bytesOf(indices.data(), indices.size()));
     m_triangleIndexAttribute->setCount(uint(indices.size()));
     if (!m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
         m_solidGeometry->addAttribute(m_triangleIndexAttribute);
-    m_solidRenderer->setVertexCount(int(indices.size()));
+    applyVisibility();
+}
+
+void MeshEntity::applyIndexRanges(bool split)
+{
+    // Split: each entity its own range; otherwise the first draws them all, two-sided.
+    const std::size_t total = m_rangeCounts[0] + m_rangeCounts[1] + m_rangeCounts[2];
+    m_solidRenderer->setIndexBufferByteOffset(0);
+    m_solidRenderer->setVertexCount(int(split ? m_rangeCounts[0] : total));
+    m_outwardRenderer->setIndexBufferByteOffset(int(m_rangeCounts[0] * sizeof(std::uint32_t)));
+    m_outwardRenderer->setVertexCount(int(m_rangeCounts[1]));
+    m_inwardRenderer->setIndexBufferByteOffset(
+        int((m_rangeCounts[0] + m_rangeCounts[1]) * sizeof(std::uint32_t)));
+    m_inwardRenderer->setVertexCount(int(m_rangeCounts[2]));
+}
+
+void MeshEntity::setOneSidedDrawing(bool allowed)
+{
+    m_oneSidedAllowed = allowed;
+    applyVisibility();
+}
+
+std::size_t MeshEntity::oneSidedTriangleCount() const
+{
+    return (m_rangeCounts[1] + m_rangeCounts[2]) / 3;
 }
 
 void MeshEntity::setHiddenFaces(std::vector<std::uint8_t> hidden)
@@ -221,6 +272,9 @@ void MeshEntity::updateGeometry(const MeshArrays &mesh)
         return;
     }
     uploadPositions(mesh);
+    // A mirror or a negative scale turns a closed part inside out: its culled side follows.
+    if (m_closed.reorient(std::span(mesh.vertexPositions.data(), m_vertexCount * 3), m_triangles))
+        uploadTriangleIndices();
 }
 
 void MeshEntity::uploadPositions(const MeshArrays &mesh)
@@ -388,7 +442,16 @@ void MeshEntity::applyVisibility()
     const bool coarse = m_navigating && m_proxyTriangleCount > 0;
     const bool textured = any && m_shading == ShadingMode::Textured && m_soup;
     m_surface->setEnabled(textured);
-    m_solid->setEnabled(any && !coarse && !textured);
+    // One-sided closed parts in the opaque modes only: X-ray and the hidden-line wireframe show
+    // what is behind the nearest surface, so every face stays two-sided there.
+    const bool solidShown = any && !coarse && !textured;
+    const bool split =
+        solidShown && m_indexed &&
+        (m_shading == ShadingMode::Solid || m_shading == ShadingMode::SolidWireframe);
+    applyIndexRanges(split);
+    m_solid->setEnabled(solidShown && (!split || m_rangeCounts[0] > 0));
+    m_solidOutward->setEnabled(split && m_rangeCounts[1] > 0);
+    m_solidInward->setEnabled(split && m_rangeCounts[2] > 0);
     m_proxy->setEnabled(any && coarse);
     m_wire->setEnabled(wire && !coarse);
 }

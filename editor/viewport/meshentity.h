@@ -1,5 +1,7 @@
 #pragma once
 
+#include "closedsurfaces.h"
+
 #include "editor/application/editorstate.h"
 #include "editor/application/posedmesh.h"
 
@@ -7,6 +9,7 @@
 #include <QImage>
 #include <Qt3DCore/QEntity>
 
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <span>
@@ -31,6 +34,10 @@ struct SurfacePart;
 /// The document's skinned mesh: a triangle entity (solid or X-ray material) and a line entity
 /// (wireframe) sharing one dynamic position buffer updated with QBuffer::setData on every pose
 /// change, plus a per-vertex RGBA colour buffer (white; the weights display will fill it).
+///
+/// In the solid modes the closed parts of the mesh draw one-sided (ClosedSurfaces says which):
+/// one index buffer holds the two-sided triangles, then those drawn with back faces culled,
+/// then those with front faces culled, and three entities draw its three ranges.
 ///
 /// Layout: up to kSoupTriangleLimit triangles the buffers are an unindexed triangle soup so
 /// MS3D's per-corner normals (hard edges) show exactly; above it (big imported scans) they are
@@ -81,6 +88,10 @@ public:
     bool isEmpty() const { return m_triangleCount == 0; }
     std::size_t triangleCount() const { return m_triangleCount; }
     bool usesTriangleSoup() const { return m_soup; }
+    /// Triangles the solid modes draw with one side culled (closed parts): for tests.
+    std::size_t oneSidedTriangleCount() const;
+    /// Off: every triangle two-sided, as before closed parts were found (tests compare the two).
+    void setOneSidedDrawing(bool allowed);
     /// Bounds of the current (posed) positions; empty box without a mesh.
     Eigen::AlignedBox3d bounds() const { return m_bounds; }
 
@@ -88,16 +99,21 @@ private:
     void uploadPositions(const MeshArrays &mesh);
     void uploadColors();
     void uploadTriangleIndices();
+    void applyIndexRanges(bool split);
     void ensureWireframe();
     void applyVisibility();
     static void useMaterial(Qt3DCore::QEntity *entity, Qt3DRender::QMaterial *wanted,
                             std::initializer_list<Qt3DRender::QMaterial *> all);
 
-    Qt3DCore::QEntity *m_solid;
+    Qt3DCore::QEntity *m_solid;        // two-sided triangles (all of them outside Solid modes)
+    Qt3DCore::QEntity *m_solidOutward; // closed parts, back faces culled
+    Qt3DCore::QEntity *m_solidInward;  // closed parts wound inside out, front faces culled
     Qt3DCore::QEntity *m_proxy;
     Qt3DCore::QEntity *m_wire;
     TexturedSurface *m_surface;
     Qt3DRender::QGeometryRenderer *m_solidRenderer;
+    Qt3DRender::QGeometryRenderer *m_outwardRenderer;
+    Qt3DRender::QGeometryRenderer *m_inwardRenderer;
     Qt3DRender::QGeometryRenderer *m_wireRenderer;
     Qt3DRender::QGeometryRenderer *m_proxyRenderer;
     Qt3DCore::QBuffer *m_proxyIndices;
@@ -114,6 +130,8 @@ private:
     Qt3DCore::QAttribute *m_edgeIndexAttribute;
     Qt3DCore::QGeometry *m_solidGeometry;
     Qt3DRender::QMaterial *m_solidMaterial;
+    Qt3DRender::QMaterial *m_outwardMaterial;
+    Qt3DRender::QMaterial *m_inwardMaterial;
     Qt3DRender::QMaterial *m_xrayMaterial;
     Qt3DRender::QMaterial *m_depthMaterial;
     Qt3DRender::QMaterial *m_wireMaterial;       // on the solid surface
@@ -132,6 +150,11 @@ private:
     std::vector<std::uint8_t> m_hiddenFaces;   // per triangle, empty = none hidden
     std::vector<float> m_scratch;              // soup gather buffer, reused
     Eigen::AlignedBox3d m_bounds;
+    ClosedSurfaces m_closed;
+    bool m_indexed = false;
+    bool m_oneSidedAllowed = true;
+    // Index counts of the three ranges: two-sided, outward (cull back), inward (cull front).
+    std::array<std::size_t, 3> m_rangeCounts{};
 };
 
 } // namespace marionette

@@ -22,7 +22,7 @@ SelectionOverlay::SelectionOverlay(Qt3DRender::QLayer *layer, Qt3DCore::QNode *p
     // Unselected vertices: small and faint, so a dense mesh stays readable.
     m_dots->addComponent(viewportmaterials::createMarker(QColor(25, 28, 34, 120), 2.0f, m_dots));
     m_selectedDots->addComponent(
-        viewportmaterials::createMarker(QColor(255, 150, 40), 6.0f, m_selectedDots));
+        viewportmaterials::createMarker(QColor(255, 150, 40), 4.0f, m_selectedDots));
     m_faces->addComponent(
         viewportmaterials::createMarker(QColor(255, 140, 30, 110), 1.0f, m_faces));
     for (GeometryEntity *e : {m_dots, m_selectedDots, m_faces}) {

@@ -37,14 +37,11 @@ in vec3 vertexNormal;
 in vec4 vertexColor;
 uniform mat4 modelViewProjection;
 uniform mat3 modelViewNormal;
-uniform mat3 modelNormalMatrix;
 out vec3 eyeNormal;
-out vec3 worldNormal;
 out vec4 color;
 void main()
 {
     eyeNormal = modelViewNormal * vertexNormal;
-    worldNormal = modelNormalMatrix * vertexNormal;
     color = vertexColor;
     gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
 }
@@ -52,16 +49,18 @@ void main()
 
 const char *kLitFragment = R"(#version 330 core
 in vec3 eyeNormal;
-in vec3 worldNormal;
 in vec4 color;
 uniform vec4 baseColor;
 uniform float alpha;
+uniform mat4 viewMatrix;
 out vec4 fragColor;
 void main()
 {
     vec3 n = normalize(eyeNormal);
-    vec3 w = normalize(worldNormal);
-    if (!gl_FrontFacing) { n = -n; w = -w; }
+    if (!gl_FrontFacing)
+        n = -n;
+    // The world's up in eye space (the camera's view matrix is a rotation and a shift).
+    float up = dot(n, normalize(mat3(viewMatrix)[1]));
     const vec3 key = normalize(vec3(0.45, 0.65, 0.62));
     const vec3 fill = normalize(vec3(-0.7, 0.1, 0.45));
     const vec3 viewer = vec3(0.0, 0.0, 1.0);
@@ -69,7 +68,7 @@ void main()
     float diffuse = 0.78 * max(dot(n, key), 0.0) + 0.28 * max(dot(n, fill), 0.0);
     vec3 sky = vec3(0.46, 0.48, 0.52);
     vec3 ground = vec3(0.20, 0.19, 0.18);
-    vec3 ambient = mix(ground, sky, 0.5 + 0.5 * w.y);
+    vec3 ambient = mix(ground, sky, 0.5 + 0.5 * up);
     float specular = 0.18 * pow(max(dot(n, normalize(key + viewer)), 0.0), 40.0);
     float rim = 0.16 * pow(1.0 - max(dot(n, viewer), 0.0), 3.0);
     vec3 lit = albedo * (ambient + diffuse) + vec3(specular + rim);
@@ -171,15 +170,12 @@ in vec4 vertexColor;
 in vec2 vertexTexCoord;
 uniform mat4 modelViewProjection;
 uniform mat3 modelViewNormal;
-uniform mat3 modelNormalMatrix;
 out vec3 eyeNormal;
-out vec3 worldNormal;
 out vec4 color;
 out vec2 texCoord;
 void main()
 {
     eyeNormal = modelViewNormal * vertexNormal;
-    worldNormal = modelNormalMatrix * vertexNormal;
     color = vertexColor;
     texCoord = vertexTexCoord;
     gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
@@ -188,13 +184,13 @@ void main()
 
 const char *kTexturedLitFragment = R"(#version 330 core
 in vec3 eyeNormal;
-in vec3 worldNormal;
 in vec4 color;
 in vec2 texCoord;
 uniform vec4 baseColor;
 uniform float alpha;
 uniform float useTexture;
 uniform sampler2D image;
+uniform mat4 viewMatrix;
 out vec4 fragColor;
 void main()
 {
@@ -209,14 +205,16 @@ void main()
     if (a < 0.04)
         discard;
     vec3 n = normalize(eyeNormal);
-    vec3 w = normalize(worldNormal);
-    if (!gl_FrontFacing) { n = -n; w = -w; }
+    if (!gl_FrontFacing)
+        n = -n;
+    // The world's up in eye space (the camera's view matrix is a rotation and a shift).
+    float up = dot(n, normalize(mat3(viewMatrix)[1]));
     const vec3 key = normalize(vec3(0.45, 0.65, 0.62));
     const vec3 fill = normalize(vec3(-0.7, 0.1, 0.45));
     const vec3 viewer = vec3(0.0, 0.0, 1.0);
     vec3 albedo = baseColor.rgb * color.rgb * texel.rgb;
     float diffuse = 0.72 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, fill), 0.0);
-    vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.55, 0.56, 0.58), 0.5 + 0.5 * w.y);
+    vec3 ambient = mix(vec3(0.30, 0.29, 0.28), vec3(0.55, 0.56, 0.58), 0.5 + 0.5 * up);
     float specular = 0.10 * pow(max(dot(n, normalize(key + viewer)), 0.0), 40.0);
     fragColor = vec4(albedo * (ambient + diffuse) + vec3(specular), a);
 }
@@ -296,13 +294,19 @@ QMaterial *createLit(LitStyle style, const QColor &baseColor, float alpha, Qt3DC
     auto *colour = new QParameter(QStringLiteral("baseColor"), toVector(baseColor));
     auto *opacity = new QParameter(QStringLiteral("alpha"), alpha);
     switch (style) {
-    case LitStyle::Solid: {
+    case LitStyle::Solid:
+    case LitStyle::SolidOutward:
+    case LitStyle::SolidInward: {
         auto *offset = new QPolygonOffset;
         offset->setScaleFactor(1.0f);
         offset->setDepthSteps(1.0f);
-        return material({pass(kLitVertex, kLitFragment,
-                              {depthTest(QDepthTest::Less), cull(QCullFace::NoCulling), offset})},
-                        {colour, opacity}, parent);
+        const QCullFace::CullingMode culling = style == LitStyle::SolidOutward ? QCullFace::Back
+                                               : style == LitStyle::SolidInward
+                                                   ? QCullFace::Front
+                                                   : QCullFace::NoCulling;
+        return material(
+            {pass(kLitVertex, kLitFragment, {depthTest(QDepthTest::Less), cull(culling), offset})},
+            {colour, opacity}, parent);
     }
     case LitStyle::XRay: {
         auto *noColour = new QColorMask;
@@ -362,7 +366,11 @@ QMaterial *createFlat(FlatStyle style, const QColor &baseColor, Qt3DCore::QNode 
 
 QMaterial *createMarker(const QColor &baseColor, float pointSize, Qt3DCore::QNode *parent)
 {
-    std::vector<QRenderState *> states = alphaBlend();
+    // An opaque colour draws without blending: a software renderer then writes the marks
+    // without reading the frame back (all 65k selected vertices of a big rig cost 15 ms a
+    // frame blended).
+    std::vector<QRenderState *> states =
+        baseColor.alpha() == 255 ? std::vector<QRenderState *>{} : alphaBlend();
     states.push_back(cull(QCullFace::NoCulling));
     states.push_back(depthTest(QDepthTest::LessOrEqual));
     states.push_back(new QNoDepthMask);

@@ -24,6 +24,11 @@ namespace viewportmaterials {
 enum class LitStyle {
     /// Opaque, both faces, pushed back in depth so a wireframe on top shows.
     Solid,
+    /// Solid with back faces culled: closed surfaces wound counter-clockwise seen from outside.
+    SolidOutward,
+    /// Solid with front faces culled: closed surfaces wound inside out (lit as Solid lights
+    /// them, from the side that shows).
+    SolidInward,
     /// Translucent nearest surface only: a depth-only pass, then a blended colour pass.
     XRay,
     /// Opaque, back faces culled (skeleton, gizmos).

@@ -9,6 +9,7 @@
 #include "skeletonentity.h"
 #include "surfacedata.h"
 #include "viewhud.h"
+#include "viewportantialiasing.h"
 #include "viewportinput.h"
 #include "viewportmaterials.h"
 #include "viewportwidget.h"
@@ -80,7 +81,7 @@ ViewportScene::ViewportScene(EditorState *state, ViewportWidget *widget)
     : m_state(state), m_cameras{ViewCamera(ViewKind::Front), ViewCamera(ViewKind::Side),
                                 ViewCamera(ViewKind::Top), ViewCamera(ViewKind::Perspective)}
 {
-    m_window = new ViewportWindow;
+    m_window = new ViewportWindow(viewportSampleCount());
     m_container = QWidget::createWindowContainer(m_window, widget);
     m_container->setFocusPolicy(Qt::StrongFocus);
     m_container->setMinimumSize(64, 64);
@@ -339,6 +340,16 @@ void ViewportScene::updateSurface()
     // Queued: the first build runs while the views are being made, before anyone listens.
     if (!problems.isEmpty())
         QTimer::singleShot(0, this, [this, problems] { Q_EMIT textureProblems(problems); });
+}
+
+std::size_t ViewportScene::oneSidedTriangleCount() const
+{
+    return m_mesh->oneSidedTriangleCount();
+}
+
+void ViewportScene::setOneSidedDrawing(bool allowed)
+{
+    m_mesh->setOneSidedDrawing(allowed);
 }
 
 int ViewportScene::texturedPartCount() const
@@ -602,7 +613,8 @@ void ViewportScene::setHoverLabel(ViewKind view, const QString &text, const QPoi
 
 // --- Capture ----------------------------------------------------------------------------------
 
-QImage ViewportScene::captureNext(int timeoutMs)
+QImage ViewportScene::captureNext(int timeoutMs, const std::function<void()> &action,
+                                  const QRect &region)
 {
     QElapsedTimer timer;
     timer.start();
@@ -612,15 +624,20 @@ QImage ViewportScene::captureNext(int timeoutMs)
     if (!m_window->isExposed())
         return {};
 
-    Qt3DRender::QRenderCaptureReply *reply = m_frameGraph->capture()->requestCapture();
-    QEventLoop loop;
-    QTimer timeout;
-    timeout.setSingleShot(true);
-    connect(&timeout, &QTimer::timeout, &loop, &QEventLoop::quit);
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
-    timeout.start(std::max(1, timeoutMs - int(timer.elapsed())));
-    if (!reply->isComplete())
-        loop.exec();
+    Qt3DRender::QRenderCaptureReply *reply = region.isValid()
+                                                 ? m_frameGraph->capture()->requestCapture(region)
+                                                 : m_frameGraph->capture()->requestCapture();
+    if (action) {
+        m_window->holdFrames(true);
+        action();
+        m_window->holdFrames(false);
+    }
+    // Frame after frame until the capture comes back (the frame that draws it, then the one
+    // that delivers it); each frame waits for the render thread, so this does not spin.
+    while (!reply->isComplete() && timer.elapsed() < timeoutMs) {
+        m_window->requestFrame();
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    }
     QImage image;
     if (reply->isComplete())
         image = reply->image().convertToFormat(QImage::Format_RGB32);

@@ -16,6 +16,7 @@
 #include <QRect>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -108,11 +109,16 @@ public:
     /// Renders frames until one equals the one before (every shader, texture and buffer in
     /// use has arrived) and returns it (RGB32), or a null image after `timeoutMs`.
     QImage capture(int timeoutMs);
-    /// The next frame Qt3D draws, as it is (for timing).
-    QImage captureNext(int timeoutMs);
+    /// The next frame Qt3D draws, as it is (for timing); `action` runs once the capture is
+    /// asked for, and only `region` is read back when it is given (ViewportWidget::
+    /// captureNextFrame).
+    QImage captureNext(int timeoutMs, const std::function<void()> &action = {},
+                       const QRect &region = {});
     ViewportInput *input() const { return m_input.get(); }
     /// Parts the textured mode draws (0 outside it): for tests.
     int texturedPartCount() const;
+    std::size_t oneSidedTriangleCount() const;
+    void setOneSidedDrawing(bool allowed);
 
 Q_SIGNALS:
     /// Textures that could not be found or decoded, each reported once (naming the file).

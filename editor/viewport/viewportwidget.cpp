@@ -119,9 +119,10 @@ QImage ViewportWidget::captureFrame(int timeoutMs)
     return m_scene->capture(timeoutMs);
 }
 
-QImage ViewportWidget::captureNextFrame(int timeoutMs)
+QImage ViewportWidget::captureNextFrame(int timeoutMs, const std::function<void()> &action,
+                                        const QRect &region)
 {
-    return m_scene->captureNext(timeoutMs);
+    return m_scene->captureNext(timeoutMs, action, region);
 }
 
 QWindow *ViewportWidget::renderWindow() const
@@ -132,6 +133,16 @@ QWindow *ViewportWidget::renderWindow() const
 QRect ViewportWidget::viewRect(ViewKind view) const
 {
     return m_scene->viewRect(view);
+}
+
+std::size_t ViewportWidget::oneSidedTriangleCount() const
+{
+    return m_scene->oneSidedTriangleCount();
+}
+
+void ViewportWidget::setOneSidedDrawing(bool allowed)
+{
+    m_scene->setOneSidedDrawing(allowed);
 }
 
 int ViewportWidget::texturedPartCount() const

@@ -8,6 +8,7 @@
 #include <QRect>
 #include <QWidget>
 
+#include <functional>
 #include <memory>
 
 class QWindow;
@@ -67,8 +68,13 @@ public:
     /// frames in a row agree, so what was just changed (a new shader, texture or mesh) is in it.
     QImage captureFrame(int timeoutMs = 10000);
     /// Just the next frame Qt3D draws, even if it still lacks something Qt3D is preparing: for
-    /// timing frames (one frame per call).
-    QImage captureNextFrame(int timeoutMs = 10000);
+    /// timing frames (one frame per call). With `action` (a mouse move, say), the capture is
+    /// asked for first and the action runs next, so the frame returned is the first one that
+    /// shows what the action did, not one drawn after it. With a `region` (window pixels), only
+    /// that part is read back: a benchmark's proof that the frame is drawn, without the cost of
+    /// copying the whole window out of the renderer.
+    QImage captureNextFrame(int timeoutMs = 10000, const std::function<void()> &action = {},
+                            const QRect &region = {});
 
     /// The window Qt3D draws into (tests send mouse events to it) and a view's rectangle in it.
     QWindow *renderWindow() const;
@@ -77,6 +83,10 @@ public:
     Eigen::Matrix4d viewProjection(ViewKind view) const;
     /// Draws of the textured shading mode (one per visible group; 0 in other modes).
     int texturedPartCount() const;
+    /// Triangles the solid modes draw with one side culled (the mesh's closed parts): for tests.
+    std::size_t oneSidedTriangleCount() const;
+    /// Off: the mesh draws every triangle two-sided (tests compare the pictures).
+    void setOneSidedDrawing(bool allowed);
     /// The unit direction a view's camera looks along (model space).
     Eigen::Vector3d viewDirection(ViewKind view) const;
     /// Where a model-space point appears in the render window (pixels, origin top-left).

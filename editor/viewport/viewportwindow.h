@@ -1,10 +1,26 @@
 #pragma once
 
-#include <Qt3DExtras/Qt3DWindow>
+#include <QWindow>
 
 class QKeyEvent;
+class QTimer;
 class QMouseEvent;
 class QWheelEvent;
+
+namespace Qt3DCore {
+class QAspectEngine;
+class QCoreSettings;
+class QEntity;
+} // namespace Qt3DCore
+
+namespace Qt3DRender {
+class QFrameGraphNode;
+class QRenderSettings;
+} // namespace Qt3DRender
+
+namespace Qt3DInput {
+class QInputSettings;
+}
 
 namespace marionette {
 
@@ -30,13 +46,40 @@ public:
 
 /// The Qt3D window of the viewport (OpenGL 3.3+ core, on-demand rendering), forwarding input to
 /// a ViewportInputHandler.
-class ViewportWindow : public Qt3DExtras::Qt3DWindow
+///
+/// It owns its Qt3D aspect engine instead of deriving from Qt3DExtras::Qt3DWindow, for two
+/// things Qt3DWindow does not let a caller choose:
+/// - Multisampling. Qt3DWindow always asks for 4 samples; on a software renderer (llvmpipe, the
+///   usual OpenGL of virtual machines and remote desktops) that makes every frame of a
+///   65k-triangle rig about 2.5 times slower. See viewportantialiasing.h.
+/// - When frames happen. In Qt3D's automatic mode a frame starts on the engine's own tick, so a
+///   change waits for it and a frame capture arrives one frame later again. Here the engine runs
+///   in manual mode and FrameScheduler (in the .cpp) starts a frame as soon as the event loop is
+///   idle after a change, then keeps ticking while Qt3D still has work (uploads, captures).
+class ViewportWindow : public QWindow
 {
     Q_OBJECT
 
 public:
-    ViewportWindow();
+    /// `samples`: multisamples per pixel of the window's surface (0 = none).
+    explicit ViewportWindow(int samples);
+    ~ViewportWindow() override;
+
     void setInputHandler(ViewportInputHandler *handler) { m_handler = handler; }
+
+    /// The scene: parented to the window's own root, which carries the render and input
+    /// settings. Set once, before the window is shown.
+    void setRootEntity(Qt3DCore::QEntity *root);
+    void setActiveFrameGraph(Qt3DRender::QFrameGraphNode *frameGraph);
+    Qt3DRender::QRenderSettings *renderSettings() const { return m_renderSettings; }
+
+    /// Asks for a frame soon (the next time the event loop is idle). Anything that changes the
+    /// scene calls it through ViewportScene; Qt3D's own changes (a node property set from the
+    /// frontend) also post one through the scheduler's event filter.
+    void requestFrame();
+    /// While held, no frame starts (requests wait for the release): a test or benchmark that
+    /// runs an action and wants the first frame after all of it, not one in the middle.
+    void holdFrames(bool hold);
 
 Q_SIGNALS:
     /// Local files dropped on the 3D views (drops land on this window, not on the widgets
@@ -54,9 +97,22 @@ protected:
     void resizeEvent(QResizeEvent *event) override;
     void focusOutEvent(QFocusEvent *event) override;
     bool event(QEvent *event) override;
+    void showEvent(QShowEvent *event) override;
+    void exposeEvent(QExposeEvent *event) override;
 
 private:
+    void processFrame();
+
     ViewportInputHandler *m_handler = nullptr;
+    Qt3DCore::QAspectEngine *m_engine = nullptr;
+    Qt3DCore::QEntity *m_root = nullptr;
+    Qt3DRender::QRenderSettings *m_renderSettings = nullptr;
+    Qt3DInput::QInputSettings *m_inputSettings = nullptr;
+    Qt3DCore::QCoreSettings *m_coreSettings = nullptr;
+    QTimer *m_heartbeat = nullptr;
+    bool m_initialised = false;
+    bool m_framePending = false;
+    bool m_held = false;
 };
 
 } // namespace marionette

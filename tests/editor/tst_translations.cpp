@@ -101,9 +101,12 @@ private Q_SLOTS:
         answerNextDialog(&window, [&seen](QDialog *dialog) {
             auto *language = dialog->findChild<QComboBox *>(QStringLiteral("languageBox"));
             auto *autosave = dialog->findChild<QSpinBox *>(QStringLiteral("autosaveBox"));
-            QVERIFY(language && autosave);
+            auto *smooth = dialog->findChild<QComboBox *>(QStringLiteral("antialiasingBox"));
+            QVERIFY(language && autosave && smooth);
+            QCOMPARE(smooth->currentData().toInt(), int(Antialiasing::Automatic));
             language->setCurrentIndex(language->findData(QStringLiteral("es")));
             autosave->setValue(7);
+            smooth->setCurrentIndex(smooth->findData(int(Antialiasing::Off)));
             seen = true;
             dialog->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok)->click();
         });
@@ -111,11 +114,14 @@ private Q_SLOTS:
         QVERIFY(seen);
         QCOMPARE(menu(window, "menuFile")->title(), QStringLiteral("&Archivo"));
         QCOMPARE(Preferences::load().autosaveMinutes, 7);
+        QCOMPARE(Preferences::load().antialiasing, Antialiasing::Off);
         QCOMPARE(Preferences::load().language, QStringLiteral("es"));
         Preferences prefs = Preferences::load();
         prefs.language = QStringLiteral("en");
+        prefs.antialiasing = Antialiasing::Automatic;
         window.setPreferences(prefs);
         QCOMPARE(menu(window, "menuFile")->title(), QStringLiteral("&File"));
+        QCOMPARE(Preferences::load().antialiasing, Antialiasing::Automatic);
     }
 
     void fileErrorsFromTheModelAreTranslated()

@@ -29,8 +29,10 @@
 //                               meshoptimizer's meshopt_simplify (quadric collapses), 2
 //                               meshopt_simplifySloppy (its clustering). All keep the original
 //                               vertices, so any of them could draw from the skinned buffer.
-// Real (wall) time is reported: llvmpipe renders on other threads, CPU time of the main thread
-// would hide it.
+// Real (wall) time is reported: llvmpipe rasterises on other threads, CPU time of the main thread
+// would hide it. A timed frame asks for a capture, then makes the mouse move, and ends when the
+// first frame after the move has been drawn, shown and a 64-pixel square of it read back
+// (ViewportWidget::captureNextFrame with an action and a region).
 
 #include "../../model/generatedmeshes.h"
 
@@ -106,6 +108,14 @@ QString writeLargestRig(const QTemporaryDir &dir, QString *error)
         return {};
     }
     return path;
+}
+
+/// The part of each timed frame read back as proof that it was drawn: 64 pixels square around
+/// `centre`. The frame is drawn and shown whole either way; reading all of a 1500 × 950 window
+/// back (and converting it) cost about 8 ms of CPU a frame, which no user's frame pays.
+QRect proofRegion(const QPoint &centre)
+{
+    return QRect(centre - QPoint(32, 32), QSize(64, 64));
 }
 
 /// writeLargestRig() read back as a document's content; false with `problem` when either fails.
@@ -264,14 +274,15 @@ void BM_PaintStrokeFrame(benchmark::State &state)
     }
     QWindow *render = viewport->renderWindow();
     const QPoint centre = viewport->viewRect(ViewKind::Front).center();
+    const QRect proof = proofRegion(centre);
     QTest::mousePress(render, Qt::LeftButton, Qt::NoModifier, centre);
     int step = 0;
     for (auto _ : state) {
         ++step;
         // Back and forth over the mesh, 12 px a move: more than the spacing, one dab per move.
         const int offset = 12 * ((step % 40) < 20 ? step % 20 : 20 - step % 20) - 120;
-        QTest::mouseMove(render, centre + QPoint(offset, 0));
-        if (viewport->captureNextFrame(60000).isNull()) {
+        const auto move = [&] { QTest::mouseMove(render, centre + QPoint(offset, 0)); };
+        if (viewport->captureNextFrame(60000, move, proof).isNull()) {
             state.SkipWithError("no frame rendered");
             break;
         }
@@ -328,12 +339,15 @@ void BM_MoveSelectionFrame(benchmark::State &state)
     state.counters["idle_frame_ms"] = double(idle.elapsed()) / kIdleFrames;
     QWindow *window = viewport.renderWindow();
     const QPoint start = viewport.viewRect(ViewKind::Front).center();
+    const QRect proof = proofRegion(start);
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
     int step = 0;
     for (auto _ : state) {
         ++step;
-        QTest::mouseMove(window, start + QPoint(2 * (step % 80), step % 7));
-        if (viewport.captureNextFrame(60000).isNull()) {
+        const auto move = [&] {
+            QTest::mouseMove(window, start + QPoint(2 * (step % 80), step % 7));
+        };
+        if (viewport.captureNextFrame(60000, move, proof).isNull()) {
             state.SkipWithError("no frame rendered");
             break;
         }
@@ -378,12 +392,13 @@ void BM_OrbitFrame(benchmark::State &state)
     // draws, the capture waits for that frame.
     QWindow *window = viewport.renderWindow();
     const QPoint start = viewport.viewRect(ViewKind::Perspective).center();
+    const QRect proof = proofRegion(start);
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
     int step = 0;
     for (auto _ : state) {
         ++step;
-        QTest::mouseMove(window, start + QPoint(4 * (step % 60), 0));
-        if (viewport.captureNextFrame(60000).isNull()) {
+        const auto move = [&] { QTest::mouseMove(window, start + QPoint(4 * (step % 60), 0)); };
+        if (viewport.captureNextFrame(60000, move, proof).isNull()) {
             state.SkipWithError("no frame rendered");
             break;
         }
@@ -446,6 +461,7 @@ void BM_RotateDragFrame(benchmark::State &state)
                rect.topLeft();
     };
     QWindow *window = viewport.renderWindow();
+    const QRect proof = proofRegion(rect.center());
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, at(45.0));
     if (!tool.isDragging()) {
         state.SkipWithError("the press did not grab a ring");
@@ -454,8 +470,8 @@ void BM_RotateDragFrame(benchmark::State &state)
     int step = 0;
     for (auto _ : state) {
         ++step;
-        QTest::mouseMove(window, at(45.0 + 2.0 * (step % 60)));
-        if (viewport.captureNextFrame(60000).isNull()) {
+        const auto move = [&] { QTest::mouseMove(window, at(45.0 + 2.0 * (step % 60))); };
+        if (viewport.captureNextFrame(60000, move, proof).isNull()) {
             state.SkipWithError("no frame rendered");
             break;
         }
