@@ -7198,6 +7198,13 @@ Editor de modelado y rigging de agentes virtuales humanoides H-Anim: bocetos de 
     </message>
 </context>
 <context>
+    <name>marionette::ViewportScene</name>
+    <message>
+        <source>Textured shading draws meshes of up to %L1 triangles; this one has %L2, so it is shown solid.</source>
+        <translation>El sombreado con texturas dibuja mallas de hasta %L1 triángulos; esta tiene %L2, así que se muestra sólida.</translation>
+    </message>
+</context>
+<context>
     <name>marionette::WeightPaintTool</name>
     <message>
         <source>Paint weights</source>

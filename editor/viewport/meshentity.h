@@ -2,6 +2,8 @@
 
 #include "closedsurfaces.h"
 
+#include "viewportwidget.h"
+
 #include "editor/application/editorstate.h"
 #include "editor/application/posedmesh.h"
 
@@ -47,7 +49,7 @@ class MeshEntity : public Qt3DCore::QEntity
     Q_OBJECT
 
 public:
-    static constexpr std::size_t kSoupTriangleLimit = 400000;
+    static constexpr std::size_t kSoupTriangleLimit = ViewportWidget::kTexturedTriangleLimit;
 
     MeshEntity(Qt3DRender::QLayer *solidLayer, Qt3DRender::QLayer *wireLayer,
                Qt3DCore::QNode *parent = nullptr);

@@ -327,6 +327,11 @@ void ViewportScene::updateSurface()
         m_surfaceStale = true;
         return;
     }
+    if (!m_mesh->isEmpty() && !m_mesh->canDrawTextured()) {
+        reportSolidFallback();
+        m_surfaceStale = false;
+        return;
+    }
     SurfaceData data = buildSurfaceData(m_document->content(), m_document->filePath(), m_textures);
     // The drawn mesh has not caught up with the document yet (its change comes next): build
     // then, never parts that index past the buffers.
@@ -370,11 +375,25 @@ void ViewportScene::updateGizmos(ViewKind view)
     m_frameGraph->setOverlayEnabled(m_gizmos->hasContent());
 }
 
+void ViewportScene::reportSolidFallback()
+{
+    // The textured mode needs the per-corner layout, which a mesh above the soup limit does not
+    // have (it would take three times the memory): say so rather than look as if it worked.
+    const QString message =
+        tr("Textured shading draws meshes of up to %L1 triangles; this one has %L2, so it is "
+           "shown solid.")
+            .arg(qulonglong(MeshEntity::kSoupTriangleLimit))
+            .arg(qulonglong(m_mesh->triangleCount()));
+    QTimer::singleShot(0, this, [this, message] { Q_EMIT textureProblems({message}); });
+}
+
 void ViewportScene::updateShading()
 {
     const ShadingMode mode = m_state->shadingMode();
     if (mode == ShadingMode::Textured && m_surfaceStale)
         updateSurface();
+    else if (mode == ShadingMode::Textured && !m_mesh->isEmpty() && !m_mesh->canDrawTextured())
+        reportSolidFallback();
     m_mesh->setShading(mode);
     // The wireframe fills depth with the (invisible) surface to dim its hidden lines; the
     // skeleton must still show through it, as in X-ray.

@@ -141,6 +141,7 @@ private:
     /// The textured mode's UVs, textures and per-group draws (only while it is on; marked
     /// stale otherwise and built when it is switched on).
     void updateSurface();
+    void reportSolidFallback();
     void updateViewDecorations(ViewKind view);
     /// Puts the 3D cursor's mark where it shows in `view`.
     void updateCursorMark(ViewKind view);

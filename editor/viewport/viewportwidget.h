@@ -83,6 +83,9 @@ public:
     Eigen::Matrix4d viewProjection(ViewKind view) const;
     /// Draws of the textured shading mode (one per visible group; 0 in other modes).
     int texturedPartCount() const;
+    /// Above this many triangles the textured mode draws solid (and says so through
+    /// textureProblems): its per-corner buffers would take three times the memory.
+    static constexpr std::size_t kTexturedTriangleLimit = 400000;
     /// Triangles the solid modes draw with one side culled (the mesh's closed parts): for tests.
     std::size_t oneSidedTriangleCount() const;
     /// Off: the mesh draws every triangle two-sided (tests compare the pictures).

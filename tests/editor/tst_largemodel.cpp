@@ -8,6 +8,8 @@
 #include "editor/viewport/viewportwidget.h"
 #include "model/document.h"
 
+#include <QLocale>
+#include <QSignalSpy>
 #include <QTest>
 #include <QWindow>
 
@@ -33,6 +35,7 @@ class TestLargeModel : public QObject
 
 private Q_SLOTS:
     void largestMs3dSizedModelIsDrawn();
+    void texturedShadingSaysWhenAMeshIsTooBigForIt();
 };
 
 void TestLargeModel::largestMs3dSizedModelIsDrawn()
@@ -57,6 +60,41 @@ void TestLargeModel::largestMs3dSizedModelIsDrawn()
     QVERIFY(front.contains(middle.toPoint()));
     QVERIFY(channelDistance(frame.pixel(middle.toPoint()),
                             frame.pixel(front.topRight() + QPoint(-5, 40))) > 40);
+}
+
+void TestLargeModel::texturedShadingSaysWhenAMeshIsTooBigForIt()
+{
+    // 1,000 × 202 vertices: 402,000 triangles, above the per-corner layout's limit.
+    Document document;
+    DocumentContent content;
+    content.mesh = testmeshes::bodyTube(1000, 202);
+    QVERIFY(content.mesh.n_faces() > ViewportWidget::kTexturedTriangleLimit);
+    document.resetContent(std::move(content));
+    EditorState state;
+    state.setDocument(&document);
+    ViewportWidget viewport(&state);
+    viewport.resize(800, 600);
+    viewport.show();
+    QVERIFY(!viewport.captureFrame(30000).isNull());
+    QSignalSpy problems(&viewport, &ViewportWidget::textureProblems);
+    state.setShadingMode(ShadingMode::Textured);
+    QTRY_COMPARE(problems.count(), 1);
+    const QString message = problems.front().front().toStringList().join(QLatin1Char(' '));
+    QVERIFY2(message.contains(QLocale().toString(qulonglong(402000))) &&
+                 message.contains(QStringLiteral("solid")),
+             qPrintable(message));
+    // Still drawn (solid), and no textured parts.
+    QVERIFY(!viewport.captureFrame(30000).isNull());
+    QCOMPARE(viewport.texturedPartCount(), 0);
+    // A mesh under the limit says nothing.
+    problems.clear();
+    state.setShadingMode(ShadingMode::Solid);
+    DocumentContent small;
+    small.mesh = testmeshes::bodyTube(40, 20);
+    document.resetContent(std::move(small));
+    state.setShadingMode(ShadingMode::Textured);
+    QVERIFY(!viewport.captureFrame(30000).isNull());
+    QCOMPARE(problems.count(), 0);
 }
 
 QTEST_MAIN(TestLargeModel)
