@@ -155,7 +155,13 @@ void MeshEntity::setMesh(const MeshArrays &mesh)
 
     if (m_hiddenFaces.size() != m_triangleCount)
         m_hiddenFaces.clear();
-    m_closed.analyse(std::span(mesh.vertexPositions.data(), m_vertexCount * 3), m_triangles);
+    // Closed parts are looked for in the per-corner layout only: for a bigger mesh (a scan of
+    // millions of triangles) the search took 0.7 s of its first frame and as much memory again
+    // as its edges, so such a mesh draws two-sided, as it always did.
+    if (m_soup)
+        m_closed.analyse(std::span(mesh.vertexPositions.data(), m_vertexCount * 3), m_triangles);
+    else
+        m_closed.analyse({}, {});
     uploadTriangleIndices();
     const uint elements = uint(m_soup ? m_triangles.size() : m_vertexCount);
     for (QAttribute *a : m_solidVertexAttributes)

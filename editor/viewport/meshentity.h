@@ -37,7 +37,8 @@ struct SurfacePart;
 /// (wireframe) sharing one dynamic position buffer updated with QBuffer::setData on every pose
 /// change, plus a per-vertex RGBA colour buffer (white; the weights display will fill it).
 ///
-/// In the solid modes the closed parts of the mesh draw one-sided (ClosedSurfaces says which):
+/// In the solid modes the closed parts of the mesh draw one-sided (ClosedSurfaces says which;
+/// in the per-corner layout, see below):
 /// one index buffer holds the two-sided triangles, then those drawn with back faces culled,
 /// then those with front faces culled, and three entities draw its three ranges.
 ///

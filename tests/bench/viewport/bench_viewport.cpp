@@ -118,6 +118,25 @@ QRect proofRegion(const QPoint &centre)
     return QRect(centre - QPoint(32, 32), QSize(64, 64));
 }
 
+/// Renders until two frames in a row agree, like ViewportWidget::captureFrame, and returns how
+/// long after `since` the first of them was delivered: when the user saw the complete frame
+/// (the second one only proves it was complete). -1 when no frame came.
+double firstCompleteFrameMs(ViewportWidget &viewport, const QElapsedTimer &since, int timeoutMs)
+{
+    QImage previous = viewport.captureNextFrame(timeoutMs);
+    double previousAt = double(since.nsecsElapsed()) / 1e6;
+    while (!previous.isNull() && since.elapsed() < timeoutMs) {
+        QImage image = viewport.captureNextFrame(timeoutMs);
+        if (image.isNull())
+            break;
+        if (image == previous)
+            return previousAt;
+        previous = std::move(image);
+        previousAt = double(since.nsecsElapsed()) / 1e6;
+    }
+    return -1;
+}
+
 /// writeLargestRig() read back as a document's content; false with `problem` when either fails.
 bool readLargestRig(const QTemporaryDir &dir, QString *path, DocumentContent *content,
                     std::string *problem)
@@ -147,10 +166,10 @@ void BM_OpenToFirstFrame(benchmark::State &state)
         return;
     }
     for (auto _ : state) {
-        DocumentContent content;
+        auto content = std::make_unique<DocumentContent>(); // as FileLoader: no mesh copies
         IoError error;
         QStringList warnings;
-        if (!FormatRegistry::readFile(path, &content, &error, &warnings)) {
+        if (!FormatRegistry::readFile(path, content.get(), &error, &warnings)) {
             state.SkipWithError(error.message().toStdString().c_str());
             return;
         }
@@ -205,32 +224,51 @@ void BM_OpenObjToFirstFrame(benchmark::State &state)
             return;
         }
     }
+    QElapsedTimer phase;
+    double readMs = 0, documentMs = 0, viewsMs = 0;
     for (auto _ : state) {
-        DocumentContent content;
+        phase.start();
+        // As the editor opens a file (FileLoader): the content on the heap, handed over whole;
+        // a DocumentContent moved by value deep-copies its OpenMesh mesh (no move constructor).
+        auto content = std::make_unique<DocumentContent>();
         IoError error;
         QStringList warnings;
-        if (!FormatRegistry::readFile(path, &content, &error, &warnings)) {
+        if (!FormatRegistry::readFile(path, content.get(), &error, &warnings)) {
             state.SkipWithError(error.message().toStdString().c_str());
             return;
         }
+        const double read = double(phase.nsecsElapsed()) / 1e6;
         Document document;
         document.resetContent(std::move(content), path);
         EditorState editorState;
         editorState.setDocument(&document);
+        const double documented = double(phase.nsecsElapsed()) / 1e6;
         ViewportWidget viewport(&editorState);
         viewport.resize(1200, 900);
         viewport.show();
-        if (viewport.captureFrame(120000).isNull()) {
+        const double shown = firstCompleteFrameMs(viewport, phase, 120000);
+        if (shown < 0) {
             state.SkipWithError("no frame rendered");
             return;
         }
+        // The time is up to the frame the user saw, not the one that checked it.
+        state.SetIterationTime(shown / 1000.0);
+        readMs += read;
+        documentMs += documented - read;
+        viewsMs += shown - documented;
     }
+    // Where the time goes: the file read, the document and its posed mesh, the views up to
+    // their first complete frame.
+    const double runs = double(state.iterations());
+    state.counters["read_ms"] = readMs / runs;
+    state.counters["document_ms"] = documentMs / runs;
+    state.counters["views_ms"] = viewsMs / runs;
     state.counters["peak_rss_mb"] = peakResidentMiB();
 }
 BENCHMARK(BM_OpenObjToFirstFrame)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
+    ->UseManualTime()
     ->Iterations(1);
 
 void BM_PaintStrokeFrame(benchmark::State &state)
