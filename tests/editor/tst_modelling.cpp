@@ -1,8 +1,9 @@
 // Modelling in the real main window, as a person does it: the Move, Rotate and Scale tools
 // dragging a vertex or face selection (one undo step each, Escape cancels, weights stay), the
-// Transform panel's numbers, the Mesh menu (mirror, flatten, extrude, weld, delete, ...), the
-// Vertex and Face tools building a triangle over the front view, and the Primitives dialog
-// with its live validation. Refusals show the operation's message and change nothing.
+// Transform panel's numbers, the Mesh menu (mirror, flatten, extrude, weld, snap, turn edge,
+// align to sketch, delete, ...), the Vertex and Face tools building a triangle over the front
+// view, and the Primitives dialog (every kind, its live validation, an MS3D round trip). Refusals
+// show the operation's message and change nothing.
 
 #include "guitesthelpers.h"
 
@@ -11,6 +12,8 @@
 #include "editor/application/modellingcontroller.h"
 #include "editor/application/posedmesh.h"
 #include "editor/panels/transformpanel.h"
+#include "model/io/formatregistry.h"
+#include "model/io/ioerror.h"
 #include "model/meshproperties.h"
 #include "model/modelling/groupoperations.h"
 #include "model/selection/documentselection.h"
@@ -24,7 +27,10 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QUndoStack>
+
+#include <algorithm>
 
 using namespace marionette;
 using namespace marionette::testing;
@@ -390,6 +396,162 @@ private Q_SLOTS:
         drag(w.viewport()->renderWindow(), front.center(), front.center() + QPoint(80, 80));
         QCOMPARE(int(doc->content().groups.size()), groups + 2);
         QCOMPARE(doc->undoStack()->count(), 2);
+    }
+
+    void weldSnapTurnEdgeAndAlignFromTheMeshMenu()
+    {
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const Mesh &mesh = doc->mesh();
+
+        // Turn Edge: two faces that share an edge that can be flipped; the quad's other
+        // diagonal replaces it, as one undo step, the face count unchanged.
+        int faceA = -1;
+        int faceB = -1;
+        for (const auto eh : mesh.edges()) {
+            if (mesh.is_boundary(eh) || !mesh.is_flip_ok(eh))
+                continue;
+            faceA = mesh.face_handle(mesh.halfedge_handle(eh, 0)).idx();
+            faceB = mesh.face_handle(mesh.halfedge_handle(eh, 1)).idx();
+            break;
+        }
+        QVERIFY(faceA >= 0 && faceB >= 0);
+        auto cornersOf = [doc](int f) {
+            std::vector<int> v;
+            for (const auto vh : doc->mesh().fv_range(OpenMesh::FaceHandle(f)))
+                v.push_back(vh.idx());
+            std::sort(v.begin(), v.end());
+            return v;
+        };
+        action(w, "actionModeFaces")->trigger();
+        DocumentSelection::selectFaces(*doc, std::vector<int>{faceA, faceB}, SelectionOp::Replace);
+        const QByteArray beforeTurn = doc->fingerprint();
+        const std::vector<int> a0 = cornersOf(faceA);
+        const int faces = int(mesh.n_faces());
+        action(w, "actionTurnEdge")->trigger();
+        QVERIFY2(doc->undoStack()->count() == 1, qPrintable(w.statusBar()->currentMessage()));
+        QCOMPARE(int(doc->mesh().n_faces()), faces);
+        const std::vector<std::vector<int>> turned = [&] {
+            std::vector<std::vector<int>> all;
+            for (int f : DocumentSelection::selectedFaces(doc->mesh()))
+                all.push_back(cornersOf(f));
+            return all;
+        }();
+        QCOMPARE(int(turned.size()), 2);
+        QVERIFY(turned[0] != a0 && turned[1] != a0);
+        action(w, "actionUndo")->trigger();
+        DocumentSelection::selectFaces(*doc, std::vector<int>{faceA, faceB}, SelectionOp::Replace);
+        QCOMPARE(doc->fingerprint(), beforeTurn);
+
+        // Weld Together: a vertex unwelded into one copy per triangle, the copies welded back
+        // into one vertex, at their (shared) position.
+        action(w, "actionModeVertices")->trigger();
+        const int vertices = int(doc->mesh().n_vertices());
+        const int facesBefore = int(doc->mesh().n_faces());
+        DocumentSelection::selectVertices(*doc, std::vector<int>{7}, SelectionOp::Replace);
+        const Eigen::Vector3d where = point(*doc, 7);
+        action(w, "actionUnweld")->trigger();
+        QCOMPARE(doc->undoStack()->index(), 1); // the turn was undone: the unweld replaces it
+        const std::vector<int> copies = DocumentSelection::selectedVertices(doc->mesh());
+        QVERIFY(copies.size() >= 3);
+        QCOMPARE(int(doc->mesh().n_vertices()), vertices + int(copies.size()) - 1);
+        action(w, "actionWeld")->trigger();
+        QVERIFY2(doc->undoStack()->index() == 2, qPrintable(w.statusBar()->currentMessage()));
+        QCOMPARE(int(doc->mesh().n_vertices()), vertices);
+        QCOMPARE(int(doc->mesh().n_faces()), facesBefore);
+        const std::vector<int> welded = DocumentSelection::selectedVertices(doc->mesh());
+        QCOMPARE(int(welded.size()), 1);
+        QCOMPARE(point(*doc, welded.front()), where);
+        action(w, "actionUndo")->trigger();
+        action(w, "actionUndo")->trigger();
+        QCOMPARE(int(doc->mesh().n_vertices()), vertices);
+
+        // Snap Together: three vertices far apart (no triangle has two of them, or it would
+        // collapse and be refused) to their mean, still three vertices.
+        const int n = int(doc->mesh().n_faces());
+        const std::vector<int> three{cornersOf(0).front(), cornersOf(n / 3).front(),
+                                     cornersOf(2 * n / 3).front()};
+        DocumentSelection::selectVertices(*doc, three, SelectionOp::Replace);
+        const Eigen::Vector3d mean =
+            (point(*doc, three[0]) + point(*doc, three[1]) + point(*doc, three[2])) / 3.0;
+        const int before = int(doc->mesh().n_vertices());
+        action(w, "actionSnapTogether")->trigger();
+        QCOMPARE(int(doc->mesh().n_vertices()), before);
+        for (int v : three)
+            QVERIFY2((point(*doc, v) - mean).norm() < 1e-6,
+                     qPrintable(QStringLiteral("%1 off by %2; %3")
+                                    .arg(v)
+                                    .arg((point(*doc, v) - mean).norm())
+                                    .arg(w.statusBar()->currentMessage())));
+        action(w, "actionUndo")->trigger();
+
+        // Align to Sketch: the selection into the front sketch's plane through the 3D cursor
+        // (z = the cursor's z), the other coordinates kept.
+        w.editorState()->setCursor3d(Eigen::Vector3d(0, 0, 0.05));
+        const int one = three[0];
+        const Eigen::Vector3d p1 = point(*doc, one);
+        DocumentSelection::selectVertices(*doc, three, SelectionOp::Replace);
+        QTest::mouseMove(w.viewport()->renderWindow(),
+                         w.viewport()->viewRect(ViewKind::Front).center());
+        action(w, "actionAlignToSketch")->trigger();
+        for (int v : three)
+            QCOMPARE(float(point(*doc, v).z()), 0.05f);
+        QCOMPARE(point(*doc, one).x(), p1.x());
+        QCOMPARE(point(*doc, one).y(), p1.y());
+        action(w, "actionUndo")->trigger();
+        QCOMPARE(point(*doc, one), p1);
+    }
+
+    void primitiveDialogMakesEachKind_data()
+    {
+        QTest::addColumn<int>("kind"); // the dialog's list: sphere, geosphere, box, cylinder, plane
+        QTest::addColumn<QString>("group");
+        QTest::addColumn<int>("faces");
+        QTest::newRow("box") << 2 << "Box01" << 12;
+        QTest::newRow("cylinder") << 3 << "Cylinder01" << -1; // sides x stacks x 2 + caps
+        QTest::newRow("plane") << 4 << "Plane01" << 2;
+        QTest::newRow("geosphere") << 1 << "GeoSphere01" << 20 * 16;
+    }
+
+    void primitiveDialogMakesEachKind()
+    {
+        QFETCH(int, kind);
+        QFETCH(QString, group);
+        QFETCH(int, faces);
+        MainWindow &w = *m_window;
+        Document *doc = w.document();
+        const int before = int(doc->mesh().n_faces());
+        bool answered = false;
+        answerNextDialog(&w, [&](QDialog *dialog) {
+            auto *kinds = dialog->findChild<QComboBox *>(QStringLiteral("kind"));
+            QVERIFY(kinds);
+            kinds->setCurrentIndex(kind);
+            auto *ok = dialog->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok);
+            QVERIFY(ok->isEnabled());
+            answered = true;
+            QTest::mouseClick(ok, Qt::LeftButton);
+        });
+        action(w, "actionAddPrimitive")->trigger();
+        QVERIFY(answered);
+        QCOMPARE(doc->undoStack()->count(), 1);
+        QCOMPARE(doc->content().groups.back().name, group);
+        const int added = int(doc->mesh().n_faces()) - before;
+        if (faces >= 0)
+            QCOMPARE(added, faces);
+        else
+            QVERIFY(added >= 12 * 2 + 2 * 10); // 12 sides, one stack, two capped ends
+        // What it made saves to MS3D and reads back as the same document.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("primitive.ms3d"));
+        IoError error;
+        QStringList warnings;
+        QVERIFY2(FormatRegistry::writeFile(path, doc->content(), {}, &error, &warnings),
+                 qPrintable(error.message()));
+        DocumentContent back;
+        QVERIFY2(FormatRegistry::readFile(path, &back, &error, &warnings),
+                 qPrintable(error.message()));
+        QCOMPARE(int(back.mesh.n_faces()), int(doc->mesh().n_faces()));
+        QCOMPARE(back.groups.back().name, group);
     }
 
 private:
