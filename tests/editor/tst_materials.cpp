@@ -305,6 +305,27 @@ private Q_SLOTS:
                  qPrintable(QStringLiteral("%1 -> %2").arg(redBefore).arg(redAfter)));
         keepScreenshot(w, QStringLiteral("materials-panel.png"));
 
+        // An alpha map (MilkShape's: grey levels are opacity), all black: the textured faces
+        // become see-through, one undo step, the path kept relative like the texture's.
+        const QString alphaPath = dir.filePath(QStringLiteral("textures/clear.png"));
+        QImage clear(64, 64, QImage::Format_RGB32);
+        clear.fill(Qt::black);
+        QVERIFY(clear.save(alphaPath));
+        const int beforeAlpha = doc->undoStack()->count();
+        m_prompts->files.enqueue(alphaPath);
+        QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("materialAlphaMapChoose")),
+                          Qt::LeftButton);
+        QCOMPARE(doc->undoStack()->count(), beforeAlpha + 1);
+        QCOMPARE(doc->content().materials[m].alphaMap, QStringLiteral("textures/clear.png"));
+        const int redSeeThrough = skinRedPixels(w.viewport()->captureFrame());
+        QVERIFY2(redSeeThrough < redAfter / 4,
+                 qPrintable(QStringLiteral("%1 -> %2").arg(redAfter).arg(redSeeThrough)));
+        // Cleared: the faces show again.
+        QTest::mouseClick(panel->findChild<QPushButton *>(QStringLiteral("materialAlphaMapClear")),
+                          Qt::LeftButton);
+        QVERIFY(doc->content().materials[m].alphaMap.isEmpty());
+        QVERIFY(skinRedPixels(w.viewport()->captureFrame()) > redAfter / 2);
+
         // Rename: typed as MS3D stores it (31 characters at most), one step.
         auto *name = panel->findChild<QLineEdit *>(QStringLiteral("materialName"));
         name->setFocus();
