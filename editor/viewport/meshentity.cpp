@@ -209,7 +209,7 @@ void MeshEntity::uploadTriangleIndices()
         if (m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
             m_solidGeometry->removeAttribute(m_triangleIndexAttribute);
         m_triangleIndices->setData({});
-        applyVisibility();
+        applySolidRanges();
         return;
     }
     std::vector<std::uint32_t> indices;
@@ -232,7 +232,7 @@ void MeshEntity::uploadTriangleIndices()
     m_triangleIndexAttribute->setCount(uint(indices.size()));
     if (!m_solidGeometry->attributes().contains(m_triangleIndexAttribute))
         m_solidGeometry->addAttribute(m_triangleIndexAttribute);
-    applyVisibility();
+    applySolidRanges();
 }
 
 void MeshEntity::applyIndexRanges(bool split)
@@ -448,18 +448,26 @@ void MeshEntity::applyVisibility()
     const bool coarse = m_navigating && m_proxyTriangleCount > 0;
     const bool textured = any && m_shading == ShadingMode::Textured && m_soup;
     m_surface->setEnabled(textured);
+    applySolidRanges();
+    m_proxy->setEnabled(any && coarse);
+    m_wire->setEnabled(wire && !coarse);
+}
+
+void MeshEntity::applySolidRanges()
+{
+    const bool any = m_visible && m_triangleCount > 0;
+    const bool coarse = m_navigating && m_proxyTriangleCount > 0;
+    const bool textured = any && m_shading == ShadingMode::Textured && m_soup;
     // One-sided closed parts in the opaque modes only: X-ray and the hidden-line wireframe show
     // what is behind the nearest surface, so every face stays two-sided there.
     const bool solidShown = any && !coarse && !textured;
     const bool split =
-        solidShown && m_indexed &&
+        solidShown && m_indexed && m_oneSidedAllowed &&
         (m_shading == ShadingMode::Solid || m_shading == ShadingMode::SolidWireframe);
     applyIndexRanges(split);
     m_solid->setEnabled(solidShown && (!split || m_rangeCounts[0] > 0));
     m_solidOutward->setEnabled(split && m_rangeCounts[1] > 0);
     m_solidInward->setEnabled(split && m_rangeCounts[2] > 0);
-    m_proxy->setEnabled(any && coarse);
-    m_wire->setEnabled(wire && !coarse);
 }
 
 } // namespace marionette

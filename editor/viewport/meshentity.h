@@ -103,6 +103,9 @@ private:
     void uploadColors();
     void uploadTriangleIndices();
     void applyIndexRanges(bool split);
+    /// Which of the three solid entities draw, and their index ranges (after new indices or a
+    /// mode change).
+    void applySolidRanges();
     void ensureWireframe();
     void applyVisibility();
     static void useMaterial(Qt3DCore::QEntity *entity, Qt3DRender::QMaterial *wanted,

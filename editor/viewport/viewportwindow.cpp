@@ -52,9 +52,8 @@ ViewportWindow::ViewportWindow(int samples)
     m_engine->setRunMode(Qt3DCore::QAspectEngine::Manual);
     m_inputSettings->setEventSource(this);
     // No bounding volumes: the views hit-test with their own code (Qt3D's picking is
-    // deprecated) and draw without frustum culling, so nothing reads them. Computing them
-    // re-read every changed position buffer, and their results, posted back to the scene,
-    // made Qt3D draw every edited frame twice.
+    // deprecated) and draw without frustum culling, so nothing reads them, and computing them
+    // re-read every changed position buffer (a pass over all vertices per edit).
     m_coreSettings->setBoundingVolumesEnabled(false);
 
     m_heartbeat = new QTimer(this);
@@ -66,8 +65,8 @@ ViewportWindow::ViewportWindow(int samples)
 
 ViewportWindow::~ViewportWindow()
 {
-    // The engine first: its render thread still draws to this window's surface. Once shown, the
-    // engine owns the root (a shared pointer) and deletes it.
+    // The engine first: its renderer still holds this window's surface. Once shown, the engine
+    // owns the root (a shared pointer) and deletes it.
     delete m_engine;
     if (!m_initialised)
         delete m_root;

@@ -54,8 +54,10 @@ public:
 ///   65k-triangle rig about 2.5 times slower. See viewportantialiasing.h.
 /// - When frames happen. In Qt3D's automatic mode a frame starts on the engine's own tick, so a
 ///   change waits for it and a frame capture arrives one frame later again. Here the engine runs
-///   in manual mode and FrameScheduler (in the .cpp) starts a frame as soon as the event loop is
-///   idle after a change, then keeps ticking while Qt3D still has work (uploads, captures).
+///   in manual mode: input (and requestFrame()) starts a frame as soon as the event loop is
+///   free, and a heartbeat 16 ms after the last frame covers every other change and Qt3D's own
+///   unfinished work (uploads, textures, captures). Idle, a frame draws nothing (on-demand
+///   policy); the editor then uses under 1 % of a core.
 class ViewportWindow : public QWindow
 {
     Q_OBJECT
@@ -73,9 +75,9 @@ public:
     void setActiveFrameGraph(Qt3DRender::QFrameGraphNode *frameGraph);
     Qt3DRender::QRenderSettings *renderSettings() const { return m_renderSettings; }
 
-    /// Asks for a frame soon (the next time the event loop is idle). Anything that changes the
-    /// scene calls it through ViewportScene; Qt3D's own changes (a node property set from the
-    /// frontend) also post one through the scheduler's event filter.
+    /// Asks for a frame soon (queued, so the rest of the current change lands in it). Input
+    /// events ask for one themselves; other changes are drawn by the next heartbeat at the
+    /// latest.
     void requestFrame();
     /// While held, no frame starts (requests wait for the release): a test or benchmark that
     /// runs an action and wants the first frame after all of it, not one in the middle.

@@ -171,6 +171,25 @@ int coverageDifference(const QImage &a, const QImage &b, const QImage &backgroun
     return count;
 }
 
+/// Pixels where `a` and `b` differ together with all eight neighbours: an area of difference
+/// (a face that shows in one and not the other), not a line along an edge.
+int areaDifference(const QImage &a, const QImage &b)
+{
+    auto differs = [&](int x, int y) { return a.pixel(x, y) != b.pixel(x, y); };
+    int count = 0;
+    for (int y = 1; y + 1 < a.height(); ++y) {
+        for (int x = 1; x + 1 < a.width(); ++x) {
+            bool all = true;
+            for (int dy = -1; dy <= 1 && all; ++dy) {
+                for (int dx = -1; dx <= 1 && all; ++dx)
+                    all = differs(x + dx, y + dy);
+            }
+            count += all;
+        }
+    }
+    return count;
+}
+
 int differingPixels(const QImage &a, const QImage &b)
 {
     if (a.size() != b.size())
@@ -323,12 +342,21 @@ void TestViewportRendering::realCharactersLookTheSameDrawnOneSided()
                 covered += twoSided.pixel(x, y) != background.pixel(x, y);
         }
         const int differing = differingPixels(culled, twoSided);
-        qInfo("%s: %zu of %zu triangles one-sided, %d of %d covered pixels differ",
+        saveFrame(culled, name + QStringLiteral("-one-sided"));
+        saveFrame(twoSided, name + QStringLiteral("-two-sided"));
+        qInfo("%s: %zu of %zu triangles one-sided, %d of %d covered pixels differ, on edges",
               qPrintable(name), oneSided, std::size_t(f.document.mesh().n_faces()), differing,
               covered);
         QCOMPARE(coverageDifference(culled, twoSided, background), 0);
-        // Only silhouette pixels where front and back meet at one depth (see above).
-        QVERIFY2(differing <= covered / 200 + 4, qPrintable(name));
+        // Only along edges, as lines: where a surface turns away (a wing seen edge-on, the rim
+        // of a plate in front of another) its front and back meet at one depth, and drawn
+        // two-sided a pixel there can take the back's darker shade; one-sided it keeps the
+        // front's. No area shows something else (where two such lines cross they can fill a
+        // 3 × 3 spot: a few pixels at most).
+        const int area = areaDifference(culled, twoSided);
+        QVERIFY2(
+            area <= covered / 10000,
+            qPrintable(QStringLiteral("%1: %2 pixels of areas that differ").arg(name).arg(area)));
     }
     QVERIFY2(oneSidedAnywhere > 0, "no closed part in any character: the case is not tested");
 }
