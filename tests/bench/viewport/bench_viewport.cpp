@@ -368,16 +368,17 @@ void BM_MoveSelectionFrame(benchmark::State &state)
         state.SkipWithError("no frame rendered");
         return;
     }
-    // For reference: a frame of the same scene with nothing changed (the renderer's share).
+    QWindow *window = viewport.renderWindow();
+    const QPoint start = viewport.viewRect(ViewKind::Front).center();
+    const QRect proof = proofRegion(start);
+    // For reference: a frame of the same scene with nothing changed (the renderer's share; a
+    // capture makes Qt3D draw the frame even though nothing moved).
     QElapsedTimer idle;
     idle.start();
     constexpr int kIdleFrames = 5;
     for (int i = 0; i < kIdleFrames; ++i)
-        viewport.captureNextFrame(60000);
+        viewport.captureNextFrame(60000, {}, proof);
     state.counters["idle_frame_ms"] = double(idle.elapsed()) / kIdleFrames;
-    QWindow *window = viewport.renderWindow();
-    const QPoint start = viewport.viewRect(ViewKind::Front).center();
-    const QRect proof = proofRegion(start);
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
     int step = 0;
     for (auto _ : state) {
