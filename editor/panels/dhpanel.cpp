@@ -140,15 +140,21 @@ void DhPanel::documentChanged(const ChangeEvent &event)
     }
     if (!event.touchesAny(ChangeEvent::kJointParts))
         return;
+    if (rebuildFromJoints())
+        refresh();
+}
+
+bool DhPanel::rebuildFromJoints()
+{
     QString error;
     std::optional<DhChain> chain =
         DhChain::build(m_state->document()->rig(), m_chain->root, m_chain->end, &error);
     if (!chain) {
         clear();
-        return;
+        return false;
     }
     m_chain = std::move(chain);
-    refresh();
+    return true;
 }
 
 void DhPanel::refresh()
@@ -225,17 +231,9 @@ void DhPanel::setRobotMode(bool on)
     }
     m_robot = on;
     m_robotMode->setChecked(on);
-    if (!on) {
-        // Back to the table the joints give.
-        QString error;
-        std::optional<DhChain> chain =
-            DhChain::build(m_state->document()->rig(), m_chain->root, m_chain->end, &error);
-        if (!chain) {
-            clear();
-            return;
-        }
-        m_chain = std::move(chain);
-    }
+    // Back to the table the joints give.
+    if (!on && !rebuildFromJoints())
+        return;
     refresh();
 }
 

@@ -53,6 +53,9 @@ protected:
 private:
     void documentChanged(const ChangeEvent &event);
     void refresh();
+    /// The chain again from the joints (same root and end); false, and the panel cleared, when
+    /// they no longer make one.
+    bool rebuildFromJoints();
     /// A robot-mode cell edited: the table value, T and the frames follow (a bad number is put
     /// back with a message).
     void cellEdited(int row, int column);
